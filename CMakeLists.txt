@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(wcmps VERSION 0.1.0 LANGUAGES CXX)
+
+# wcmps: weakly compressible MPS solver for dry and submerged granular flows.
+# Layers: core (shared library) <- plugins (MODULE libraries, dlopen'ed) <- drivers.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WCMPS_BUILD_TESTS "Build the test suite" ON)
+option(WCMPS_WERROR "Treat warnings as errors" OFF)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Every target of the project compiles with the same warnings; no -ffast-math anywhere
+# (std::isfinite must keep working for the run-time NaN guards).
+add_library(wcmps_warnings INTERFACE)
+target_compile_options(wcmps_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${WCMPS_WERROR}>:-Werror>)
+
+# Layout of the build and install trees: plugins live in lib/wcmps/plugins relative to the
+# executable's bin/ folder; the loader finds them there without any environment variable.
+set(WCMPS_PLUGIN_SUBDIR "lib/wcmps/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(WCMPS_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${WCMPS_PLUGIN_SUBDIR})
+
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE WCMPS_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+  ERROR_QUIET)
+if(NOT WCMPS_GIT_REVISION)
+  set(WCMPS_GIT_REVISION "unknown")
+endif()
+
+include(cmake/WcmpsPlugin.cmake)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(drivers)
+add_subdirectory(bench)
+
+if(WCMPS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

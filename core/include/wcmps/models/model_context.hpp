@@ -1,0 +1,49 @@
+#pragma once
+// What a model sees of the simulation. Models receive the particle set and the cell grid through
+// this context; they are called once per block of particles, never once per particle.
+#include "wcmps/base/real.hpp"
+
+#include <string>
+#include <vector>
+
+namespace wcmps {
+
+template <int D> class ParticleSet;
+namespace mps {
+template <int D> class CellGrid;
+struct Kernel;
+}  // namespace mps
+
+/// One phase as models see it (Sec. 3.2: each phase has its own density and rheology).
+struct PhaseInfo {
+  std::string name;
+  std::string kind;   // "fluid" or "granular"
+  Real density = 0;   // rho_f for a fluid phase, bulk rho_b for a granular phase [kg/m^3]
+};
+
+/// Constants fixed when the scene is built (spacing, kernel, lattice constants, gravity, phases).
+template <int D>
+struct SceneContext {
+  Real spacing = 0;        // particle spacing dl [m]
+  Real re = 0;             // kernel radius r_e [m]
+  Real n0 = 0;             // lattice number density
+  Real lambda = 0;         // Laplacian correction [m^2]
+  Vec<D> gravity = Vec<D>::Zero();
+  Vec<D> domain_min = Vec<D>::Zero();
+  Vec<D> domain_max = Vec<D>::Zero();
+  std::vector<PhaseInfo> phases;
+  bool clamp_negative_pressure = true;  // numerics.eos.clamp_negative_pressure
+};
+
+/// The state of one time step as a model may use it: particles, neighbour grid, kernel, time.
+template <int D>
+struct StepContext {
+  const SceneContext<D>& scene;
+  ParticleSet<D>& particles;
+  const mps::CellGrid<D>& grid;
+  const mps::Kernel& kernel;
+  Real time = 0;
+  Real dt = 0;
+};
+
+}  // namespace wcmps

@@ -1,0 +1,53 @@
+#pragma once
+// The output folder of one run: resolved_scene.json, particles.pvd + particles/*.vtu,
+// snapshots/*.csv, diagnostics.csv and the measurement tables. Every file is written to a
+// temporary name and renamed, so a crash never leaves a truncated file behind.
+#include "wcmps/output/csv_writer.hpp"
+#include "wcmps/output/point_cloud.hpp"
+#include "wcmps/output/pvd_writer.hpp"
+#include "wcmps/plugin/parameters.hpp"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wcmps::output {
+
+class RunOutput {
+ public:
+  /// Checks, without touching anything, that `dir` may be used: it must not exist, be empty, or
+  /// `overwrite` must be set. Throws InputError naming the folder otherwise.
+  static void check_target(const std::filesystem::path& dir, bool overwrite);
+
+  /// Creates the folder (removing the files of an earlier run when overwriting). IoError on failure.
+  RunOutput(std::filesystem::path dir, bool overwrite, std::vector<std::string> formats);
+
+  const std::filesystem::path& dir() const { return dir_; }
+  /// Writes a JSON document to dir/name atomically.
+  void write_json(const std::string& name, const Json& document) const;
+  /// Writes the particles at time t as output number `index` (VTU + PVD entry, and CSV if asked).
+  void write_particles(Index index, Real time, const PointCloud& cloud);
+  /// Writes the state at a run-time fault: particles/particles_failure.vtu (+ csv), also in the PVD.
+  void write_failure_state(Real time, const PointCloud& cloud);
+  /// A CSV table that is rewritten atomically by flush(); created on first use with these columns.
+  CsvTable& table(const std::string& file, const std::vector<std::string>& columns);
+  /// Rewrites every table.
+  void flush_tables() const;
+  Index outputs_written() const { return outputs_written_; }
+
+ private:
+  void write_cloud(const std::string& stem, Real time, const PointCloud& cloud);
+  std::filesystem::path dir_;
+  bool vtu_ = true, csv_ = false;
+  std::unique_ptr<PvdCollection> pvd_;
+  std::map<std::string, CsvTable> tables_;
+  Index outputs_written_ = 0;
+};
+
+/// The CSV snapshot's leading columns: id, phase, x, y[, z], velocity, pressure, number_density.
+const std::vector<std::string>& snapshot_leading_columns();
+
+}  // namespace wcmps::output

@@ -1,0 +1,43 @@
+#pragma once
+// The plugin loader: opens shared objects with dlopen(RTLD_NOW | RTLD_LOCAL), checks the API
+// version and build fingerprint before calling anything else, and lets the plugin register its
+// models into the host's registry. Plugins are never unloaded (their code backs live objects).
+#include "wcmps/plugin/registry.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace wcmps {
+
+class PluginLoader {
+ public:
+  explicit PluginLoader(Registry& registry) : registry_(registry) {}
+
+  /// Opens one plugin. Throws InputError naming the file on: unreadable file, dlopen failure,
+  /// missing entry symbol, API version mismatch, fingerprint mismatch (both values named).
+  /// A file already loaded (same canonical path) is not loaded again.
+  PluginInfo load_file(const std::filesystem::path& file);
+  /// Opens every lib*.so in the folder, in name order.
+  std::vector<PluginInfo> load_directory(const std::filesystem::path& folder);
+  /// Opens the folders of a search path in order (earlier folders take precedence for a name).
+  void load_search_path(const std::vector<std::filesystem::path>& folders);
+
+  const std::vector<PluginInfo>& loaded() const { return loaded_; }
+
+ private:
+  Registry& registry_;
+  std::vector<PluginInfo> loaded_;
+};
+
+/// The folder of the running executable (from /proc/self/exe).
+std::filesystem::path executable_dir();
+/// The built-in plugin folder: <executable dir>/../lib/wcmps/plugins.
+std::filesystem::path builtin_plugin_dir();
+
+/// The plugin search path: the scene's plugin_paths (already made absolute), then the folders of
+/// WCMPS_PLUGIN_PATH (colon-separated, empty entries ignored), then the built-in folder.
+/// Scene folders must exist (InputError naming the entry); missing environment folders are skipped.
+std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::filesystem::path>& scene_paths);
+
+}  // namespace wcmps

@@ -1,0 +1,104 @@
+#pragma once
+// The scene: everything one simulation needs, read from one JSON file, validated strictly, with
+// every default filled in. Dimension-free: vectors are std::vector<Real> of length D.
+#include "wcmps/plugin/parameters.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wcmps {
+
+class Registry;
+
+/// A model chosen in the scene by name, with its validated parameters.
+struct ModelChoice {
+  std::string model;
+  ParameterValues parameters;
+};
+
+struct PhaseSpec {
+  std::string name;
+  std::string kind;   // "fluid" | "granular"
+  Real density = 0;   // [kg/m^3]
+  ModelChoice rheology;
+};
+
+struct BodySpec {
+  std::string phase;
+  int phase_index = 0;
+  std::string shape;  // "box" | "polygon"
+  std::vector<Real> min, max;                  // box
+  std::vector<std::vector<Real>> vertices;     // polygon (2-D)
+  std::vector<Real> velocity;                  // initial velocity [m/s]
+};
+
+struct TimeSpec {
+  Real t_end = 0;          // [s]
+  Real cfl = 0;            // C_r
+  std::optional<Real> dt_max;  // [s]
+};
+
+struct EosSpec {
+  Real gamma = 7;
+  std::optional<Real> sound_speed;  // c0 [m/s]; derived when unset
+  bool clamp_negative_pressure = true;
+};
+
+struct NumericsSpec {
+  std::string kernel;            // "spiky" | "koshizuka"
+  Real re_over_spacing = 0;      // r_e / dl
+  Real alpha = 0;                // relaxation factor of Algorithm 1
+  std::string viscous_operator;  // "target_viscosity" (I) | "harmonic_mean" (II) | "stress_divergence" (III)
+  Index sort_interval = 0;       // steps between reorderings of particles by cell
+  EosSpec eos;
+};
+
+struct OutputSpec {
+  std::optional<Real> interval;        // [s]; derived: t_end / 100
+  std::vector<std::string> fields;     // extra fields to write ("all": every field the models provide)
+  std::vector<std::string> formats;    // "vtu", "csv"
+  Real progress_interval = 5;          // wall seconds between progress lines
+};
+
+struct GuardSpec {
+  std::optional<Real> max_pressure;    // [Pa]
+  Real dt_min = 0;                     // [s]: a time step below this is a time-step collapse
+};
+
+struct Scene {
+  std::filesystem::path source;        // the scene file
+  int dimension = 2;
+  Real spacing = 0;                    // dl [m]
+  std::vector<Real> domain_min, domain_max;
+  std::vector<Real> gravity;           // [m/s^2]
+  TimeSpec time;
+  std::vector<PhaseSpec> phases;
+  std::vector<BodySpec> bodies;
+  std::vector<ModelChoice> boundaries;
+  std::optional<ModelChoice> effective_pressure;
+  NumericsSpec numerics;
+  OutputSpec output;
+  GuardSpec guards;
+  std::vector<std::filesystem::path> plugin_paths;  // absolute
+  Json resolved;                       // the whole scene with every default filled in
+};
+
+/// Reads and parses a JSON file; InputError with the file name, line and column on bad JSON.
+Json read_json_file(const std::filesystem::path& path);
+
+/// Applies one `--set PATH=VALUE` override (PATH like `time.t_end` or `phases[0].density`; VALUE
+/// is JSON, or a bare word taken as a string). InputError on a bad path or value.
+void apply_override(Json& scene, const std::string& assignment);
+
+/// The scene's plugin_paths made absolute (relative to the scene file's folder), before validation.
+std::vector<std::filesystem::path> scene_plugin_paths(const Json& scene, const std::filesystem::path& source);
+
+/// Validates the raw scene against the scene tables and the models' tables in the registry.
+Scene validate_scene(const Json& raw, const std::filesystem::path& source, const Registry& registry);
+
+/// The tables of the scene's sections (for docs and `wcmps check`).
+const ParameterTable& scene_table(const std::string& section);
+
+}  // namespace wcmps

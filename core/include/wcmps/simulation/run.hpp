@@ -1,0 +1,34 @@
+#pragma once
+// The run loop: steps a simulation to t_end, writes output every interval, logs progress,
+// runs the guards after every step and turns a fault into a written failure state.
+#include "wcmps/output/run_output.hpp"
+#include "wcmps/simulation/simulation.hpp"
+
+#include <optional>
+#include <string>
+
+namespace wcmps {
+
+struct RunOptions {
+  std::optional<Real> t_end;        // overrides time.t_end
+  std::optional<Index> max_steps;   // stop after this many steps
+  bool progress = true;             // progress lines on the console
+};
+
+struct RunSummary {
+  Index steps = 0;
+  Real time = 0;
+  Real wall_seconds = 0;
+  Real max_mach = 0;
+  std::string stopped_by;           // "t_end" | "max_steps"
+};
+
+/// Runs to the end time. Throws NumericalError (after writing the state at failure, the
+/// diagnostics and the PVD) on a run-time fault, IoError on an output failure.
+template <int D>
+RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunOptions& options);
+
+extern template RunSummary run_simulation<2>(Simulation<2>&, output::RunOutput&, const RunOptions&);
+extern template RunSummary run_simulation<3>(Simulation<3>&, output::RunOutput&, const RunOptions&);
+
+}  // namespace wcmps

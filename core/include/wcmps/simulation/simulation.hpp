@@ -1,0 +1,124 @@
+#pragma once
+// One simulation: the scene's models, the particle set, the neighbour grid and the fractional
+// step of Algorithm 1. Everything that persists between steps lives in the particle set's
+// registered fields (plus time and step count), so the state can be checkpointed.
+#include "wcmps/models/boundary_model.hpp"
+#include "wcmps/models/effective_pressure_model.hpp"
+#include "wcmps/models/rheology_model.hpp"
+#include "wcmps/mps/cell_grid.hpp"
+#include "wcmps/mps/kernel.hpp"
+#include "wcmps/output/point_cloud.hpp"
+#include "wcmps/particles/particle_set.hpp"
+#include "wcmps/plugin/registry.hpp"
+#include "wcmps/scene/scene.hpp"
+#include "wcmps/simulation/particle_generator.hpp"
+#include "wcmps/stepping/equation_of_state.hpp"
+#include "wcmps/stepping/time_step.hpp"
+#include "wcmps/stepping/viscous_term.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wcmps {
+
+/// A run-time fault found by the guards: what, which particle, where.
+struct Fault {
+  std::string cause;   // "NaN or Inf in velocity", "particle left the domain", ...
+  Index particle_id = -1;
+  std::string detail;  // position and values
+};
+
+/// Figures of one output row of diagnostics.csv.
+struct Diagnostics {
+  std::vector<std::size_t> count_per_phase;
+  Real kinetic_energy = 0;    // sum 1/2 m |u|^2 [J] (per metre of depth in 2-D)
+  Real potential_energy = 0;  // -sum m g.x [J]
+  Real max_speed = 0;         // [m/s]
+  Real max_density_error = 0; // max |n/n0 - 1| over phase particles
+  Index wall_crossings = 0;   // particles pushed back out of a wall so far
+};
+
+template <int D>
+class Simulation {
+ public:
+  /// Builds the models, the particles and the neighbour grid. InputError on an inconsistent scene.
+  Simulation(const Scene& scene, const Registry& registry);
+  ~Simulation();
+
+  /// Advances one time step of Algorithm 1 with dt = min(limit, dt_cap).
+  void step(Real dt_cap);
+  /// The admissible time step now (Eq. CFL), from the current velocities and viscosities.
+  TimeStepLimit time_step_limit() const;
+  /// The first run-time fault in the current state, if any (NaN/Inf, left the domain, pressure bound).
+  std::optional<Fault> check_guards() const;
+  Diagnostics diagnostics() const;
+  /// The particles as the writers see them: core fields plus the requested model fields.
+  output::PointCloud point_cloud() const;
+
+  const Scene& scene() const { return scene_; }
+  const SceneContext<D>& context() const { return context_; }
+  ParticleSet<D>& particles() { return particles_; }
+  const ParticleSet<D>& particles() const { return particles_; }
+  const mps::Kernel& kernel() const { return kernel_; }
+  const mps::CellGrid<D>& grid() const { return grid_; }
+  Real time() const { return time_; }
+  Index steps() const { return steps_; }
+  Real sound_speed() const { return eos_.sound_speed; }
+  const TimeStepLimit& last_time_step() const { return last_dt_; }
+  Real max_mach() const { return max_mach_; }
+  const GenerationReport& generation() const { return generation_; }
+  /// Plugins whose models this scene uses.
+  std::vector<PluginInfo> plugins_used() const { return plugins_used_; }
+  /// Names of the particle fields written to the output.
+  const std::vector<std::string>& output_fields() const { return output_fields_; }
+
+ private:
+  void reorder();
+  void rebuild_index_lists();
+  void update_ghosts(Real time);
+  void compute_viscosity();
+  StepContext<D> step_context(Real time, Real dt);
+
+  Scene scene_;
+  SceneContext<D> context_;
+  mps::Kernel kernel_;
+  TaitEos eos_;
+  ViscousOperator viscous_operator_;
+  std::vector<std::unique_ptr<RheologyModel>> rheology_;           // one per phase
+  std::unique_ptr<EffectivePressureModel<D>> effective_pressure_;  // may be null
+  std::vector<std::unique_ptr<BoundaryModel<D>>> boundaries_;
+  std::vector<PluginInfo> plugins_used_;
+  ParticleSet<D> particles_;
+  mps::CellGrid<D> grid_;
+  GenerationReport generation_;
+
+  // Which optional fields this scene computes (only what some model or the output needs).
+  bool need_strain_rate_ = false;
+  bool need_yield_stress_ = false;
+  std::vector<std::string> output_fields_;
+
+  // Index lists rebuilt after every reordering.
+  std::vector<std::vector<Index>> phase_members_;   // per phase
+  std::vector<std::vector<Index>> ghost_members_;   // per boundary
+  std::vector<std::uint8_t> phase_mask_;            // 1 for phase particles
+  std::vector<std::uint8_t> wall_mask_;             // 1 for ghosts
+
+  // Scratch of one step (recomputed every step, never permuted).
+  std::vector<Mat<D>> strain_tensor_, stress_;
+  std::vector<Vec<D>> viscous_force_, pressure_gradient_, old_position_;
+  std::vector<Real> block_in_, block_p_, block_eta_, block_tau_;
+  mutable std::vector<std::int32_t> output_phase_;  // phase index as written (walls after the phases)
+
+  Real time_ = 0;
+  Index steps_ = 0;
+  TimeStepLimit last_dt_;
+  Real max_mach_ = 0;
+  Index wall_crossings_ = 0;
+};
+
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace wcmps

@@ -1,0 +1,55 @@
+// Ghost pressure and velocity from the flow (see ghost_extrapolation.hpp).
+#include "wcmps/models/ghost_extrapolation.hpp"
+
+#include "wcmps/mps/cell_grid.hpp"
+#include "wcmps/mps/kernel.hpp"
+#include "wcmps/particles/particle_set.hpp"
+
+namespace wcmps {
+
+template <int D>
+void extrapolate_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts, WallSlip slip,
+                        const Vec<D>& wall_velocity, bool clamp_negative_pressure) noexcept {
+  ParticleSet<D>& ps = ctx.particles;
+  std::span<const Vec<D>> x(ps.position());
+  const auto& kind = ps.kind();
+  const auto& p = ps.pressure();
+  const auto& rho = ps.density();
+  const auto& u = ps.velocity();
+  auto& normal = ps.template field<Vec<D>>("wall_normal");
+  auto& p_out = ps.pressure();
+  auto& u_out = ps.velocity();
+  const auto n = static_cast<Index>(ghosts.size());
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < n; ++k) {
+    const auto g = static_cast<std::size_t>(ghosts[static_cast<std::size_t>(k)]);
+    Real wsum = 0, psum = 0;
+    Vec<D> usum = Vec<D>::Zero();
+    ctx.grid.for_each_neighbour(x, static_cast<Index>(g), ctx.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (kind[uj] != static_cast<std::uint8_t>(ParticleKind::phase)) return;
+      const Real w = ctx.kernel(r);
+      wsum += w;
+      // d = r_j - r_g, so r_g - r_j = -d.
+      psum += w * (p[uj] - rho[uj] * ctx.scene.gravity.dot(d));
+      usum += w * u[uj];
+    });
+    if (wsum > 0) {
+      Real pg = psum / wsum;
+      if (clamp_negative_pressure && pg < 0) pg = 0;
+      p_out[g] = pg;
+      const Vec<D> rel = usum / wsum - wall_velocity;
+      const Vec<D>& nrm = normal[g];
+      const Vec<D> tangential = rel - rel.dot(nrm) * nrm;
+      u_out[g] = wall_velocity + (slip == WallSlip::no_slip ? Vec<D>(-tangential) : tangential);
+    } else {
+      p_out[g] = 0;
+      u_out[g] = wall_velocity;
+    }
+  }
+}
+
+template void extrapolate_ghosts<2>(const StepContext<2>&, std::span<const Index>, WallSlip, const Vec<2>&, bool) noexcept;
+template void extrapolate_ghosts<3>(const StepContext<3>&, std::span<const Index>, WallSlip, const Vec<3>&, bool) noexcept;
+
+}  // namespace wcmps

@@ -1,0 +1,128 @@
+// The cell grid: geometry, binning and the counting sort.
+#include "wcmps/mps/cell_grid.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace wcmps::mps {
+
+template <int D>
+CellGrid<D>::CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real cell_size,
+                      Periodicity periodic)
+    : lower_(lower), upper_(upper), cell_size_(cell_size), periodic_(periodic) {
+  if (!std::isfinite(cell_size) || !(cell_size > 0)) {
+    throw std::invalid_argument(
+        fmt::format("cell grid: cell size must be finite and > 0, got {}", cell_size));
+  }
+  Real total = 1;
+  for (int a = 0; a < D; ++a) {
+    if (!std::isfinite(lower[a]) || !std::isfinite(upper[a]) || !(upper[a] > lower[a])) {
+      throw std::invalid_argument(
+          fmt::format("cell grid: axis {} needs finite corners with max > min, got [{}, {}]", a,
+                      lower[a], upper[a]));
+    }
+    const Real extent = upper[a] - lower[a];
+    const Real ratio = std::floor(extent / cell_size);
+    if (!(ratio < Real(max_cells))) {
+      throw std::invalid_argument(fmt::format(
+          "cell grid: axis {} would have {} cells (extent {}, cell size {}); use a larger "
+          "cell size or a smaller domain",
+          a, ratio, extent, cell_size));
+    }
+    Index n = std::max<Index>(1, static_cast<Index>(ratio));
+    while (n > 1 && extent / Real(n) < cell_size) --n;  // width >= cell_size despite rounding
+    if (periodic[a] && n < 3) {
+      throw std::invalid_argument(fmt::format(
+          "cell grid: periodic axis {} has {} cell(s) (extent {}, cell size {}); it needs at "
+          "least 3 so that no neighbour is seen twice",
+          a, n, extent, cell_size));
+    }
+    cells_[a] = n;
+    extent_[a] = extent;
+    inv_extent_[a] = 1 / extent;
+    width_[a] = extent / Real(n);
+    inv_width_[a] = Real(n) / extent;
+    total *= Real(n);
+  }
+  if (!(total <= Real(max_cells))) {
+    throw std::invalid_argument(fmt::format(
+        "cell grid: {} cells exceed the limit of {}; use a larger cell size or a smaller domain",
+        total, max_cells));
+  }
+  num_cells_ = 1;
+  for (int a = 0; a < D; ++a) num_cells_ *= cells_[a];
+  cell_start_.assign(static_cast<std::size_t>(num_cells_) + 1, 0);
+}
+
+template <int D>
+void CellGrid<D>::require_radius(Real re) const {
+  if (!std::isfinite(re) || !(re > 0)) {
+    throw std::invalid_argument(
+        fmt::format("cell grid: search radius must be finite and > 0, got {}", re));
+  }
+  if (re > cell_size_) {
+    throw std::invalid_argument(fmt::format(
+        "cell grid: search radius {} exceeds the cell size {}; build the grid with a cell size "
+        ">= r_e",
+        re, cell_size_));
+  }
+}
+
+template <int D>
+Index CellGrid<D>::cell_index(const Vec<D>& x) const noexcept {
+  Index cell = 0;
+  Index stride = 1;
+  for (int a = 0; a < D; ++a) {
+    const Index n = cells_[a];
+    Index k = 0;
+    if (std::isfinite(x[a])) {
+      Real s = x[a] - lower_[a];
+      if (periodic_[a]) s -= extent_[a] * std::floor(s * inv_extent_[a]);
+      const Real t = s * inv_width_[a];
+      if (t >= Real(n)) {
+        k = n - 1;
+      } else if (t > 0) {
+        k = static_cast<Index>(t);
+      }
+    }
+    cell += k * stride;
+    stride *= n;
+  }
+  return cell;
+}
+
+template <int D>
+void CellGrid<D>::build(std::span<const Vec<D>> positions) {
+  const auto n = static_cast<Index>(positions.size());
+  cell_of_.resize(positions.size());
+  sorted_.resize(positions.size());
+
+  // The cell of each particle: independent per particle.
+#pragma omp parallel for schedule(static) if (n > 8192)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    cell_of_[ui] = cell_index(positions[ui]);
+  }
+
+  // Counting sort. cell_start_[c] first counts cell c, then (inclusive prefix sum) marks its end;
+  // placing the particles backwards moves it to the start of c, ascending indices within a cell.
+  std::fill(cell_start_.begin(), cell_start_.end(), Index{0});
+  for (const Index c : cell_of_) ++cell_start_[static_cast<std::size_t>(c)];
+  Index running = 0;
+  for (std::size_t c = 0; c < static_cast<std::size_t>(num_cells_); ++c) {
+    running += cell_start_[c];
+    cell_start_[c] = running;
+  }
+  cell_start_[static_cast<std::size_t>(num_cells_)] = n;
+  for (Index i = n - 1; i >= 0; --i) {
+    const auto c = static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)]);
+    sorted_[static_cast<std::size_t>(--cell_start_[c])] = i;
+  }
+}
+
+template class CellGrid<2>;
+template class CellGrid<3>;
+
+}  // namespace wcmps::mps

@@ -1,0 +1,307 @@
+// The MPS operators. Every one is a gather loop over the target particles i (in the grid's sorted
+// order, for locality) whose body sums over the neighbours j of i and writes only out[i].
+#include "wcmps/mps/operators.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wcmps::mps {
+
+namespace {
+
+/// Validates what every neighbour-summing operator needs; returns the particle count.
+template <int D>
+Index check_common(const char* op, const CellGrid<D>& grid, std::span<const Vec<D>> x,
+                   const Kernel& kernel, ActiveMask active) {
+  validate(kernel);
+  grid.require_radius(kernel.re);
+  const auto n = static_cast<Index>(x.size());
+  if (grid.num_particles() != n) {
+    throw std::invalid_argument(fmt::format(
+        "{}: the cell grid was built for {} particles, the positions have {} (rebuild the grid)",
+        op, grid.num_particles(), n));
+  }
+  if (!active.empty() && static_cast<Index>(active.size()) != n) {
+    throw std::invalid_argument(
+        fmt::format("{}: the active mask has {} entries for {} particles", op, active.size(), n));
+  }
+  return n;
+}
+
+void check_size(const char* op, const char* what, std::size_t size, Index n) {
+  if (static_cast<Index>(size) != n) {
+    throw std::invalid_argument(
+        fmt::format("{}: {} has {} entries for {} particles", op, what, size, n));
+  }
+}
+
+void check_positive(const char* op, const char* what, Real value) {
+  if (!std::isfinite(value) || !(value > 0)) {
+    throw std::invalid_argument(
+        fmt::format("{}: {} must be finite and > 0, got {}", op, what, value));
+  }
+}
+
+/// Runs body(i) for every active particle i, in parallel, in the grid's sorted order. The order
+/// of the targets does not matter for the result (each out[i] is computed by one iteration, its
+/// neighbour sum in the grid's fixed order), so any schedule and thread count give the same bits.
+template <int D, class Body>
+void for_each_target(const CellGrid<D>& grid, ActiveMask active, const Body& body) noexcept {
+  const std::span<const Index> order = grid.sorted_indices();
+  const auto n = static_cast<Index>(order.size());
+  const bool all = active.empty();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (Index k = 0; k < n; ++k) {
+    const Index i = order[static_cast<std::size_t>(k)];
+    if (all || active[static_cast<std::size_t>(i)] != 0) body(static_cast<std::size_t>(i));
+  }
+}
+
+/// A value of the field type T set to zero (T = Real or an Eigen vector).
+template <class T>
+T zero() noexcept {
+  if constexpr (std::is_arithmetic_v<T>) {
+    return T(0);
+  } else {
+    return T::Zero();
+  }
+}
+
+/// sum_{j!=i} f_j W_ij and sum_{j!=i} W_ij for every active i, handed to finish(i, sum_fw, sum_w).
+template <int D, class T, class Finish>
+void sum_weighted(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
+                  std::span<const T> f, ActiveMask active, const Finish& finish) noexcept {
+  for_each_target(grid, active, [&](std::size_t i) {
+    T sum_fw = zero<T>();
+    Real sum_w = 0;
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re,
+                            [&](Index j, const Vec<D>&, Real r) {
+                              const Real w = kernel(r);
+                              sum_fw += f[static_cast<std::size_t>(j)] * w;
+                              sum_w += w;
+                            });
+    finish(i, sum_fw, sum_w);
+  });
+}
+
+/// (2D/(lambda n0)) sum_{j!=i} (f_j - f_i) W_ij.
+template <int D, class T>
+void laplacian_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
+                    Real n0, Real lambda, std::span<const T> f, std::span<T> out,
+                    ActiveMask active) {
+  const Index n = check_common("laplacian", grid, x, kernel, active);
+  check_positive("laplacian", "n0", n0);
+  check_positive("laplacian", "lambda", lambda);
+  check_size("laplacian", "the field", f.size(), n);
+  check_size("laplacian", "the output", out.size(), n);
+  const Real factor = 2 * D / (lambda * n0);
+  for_each_target(grid, active, [&](std::size_t i) {
+    const T fi = f[i];
+    T sum = zero<T>();
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re,
+                            [&](Index j, const Vec<D>&, Real r) {
+                              sum += (f[static_cast<std::size_t>(j)] - fi) * kernel(r);
+                            });
+    out[i] = factor * sum;
+  });
+}
+
+template <int D, class T>
+void weighted_average_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
+                           Real n0, std::span<const T> f, std::span<T> out, ActiveMask active) {
+  const Index n = check_common("weighted_average", grid, x, kernel, active);
+  check_positive("weighted_average", "n0", n0);
+  check_size("weighted_average", "the field", f.size(), n);
+  check_size("weighted_average", "the output", out.size(), n);
+  const Real inv_n0 = 1 / n0;
+  sum_weighted(grid, x, kernel, f, active,
+               [&](std::size_t i, const T& sum_fw, Real) { out[i] = inv_n0 * sum_fw; });
+}
+
+template <int D, class T>
+void smoothed_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
+                   std::span<const T> f, std::span<T> out, ActiveMask active) {
+  const Index n = check_common("smoothed", grid, x, kernel, active);
+  check_size("smoothed", "the field", f.size(), n);
+  check_size("smoothed", "the output", out.size(), n);
+  sum_weighted(grid, x, kernel, f, active, [&](std::size_t i, const T& sum_fw, Real sum_w) {
+    out[i] = (sum_w > 0) ? T(sum_fw / sum_w) : zero<T>();
+  });
+}
+
+}  // namespace
+
+template <int D>
+void number_density(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel,
+                    FieldOut<Real> n, ActiveMask active) {
+  const Index count = check_common("number_density", grid, x, kernel, active);
+  check_size("number_density", "the output", n.size(), count);
+  // Eq. (n): number density <n>_i = sum_{j!=i} W(r_ij, r_e)
+  for_each_target(grid, active, [&](std::size_t i) {
+    Real sum = 0;
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re,
+                            [&](Index, const Vec<D>&, Real r) { sum += kernel(r); });
+    n[i] = sum;
+  });
+}
+
+template <int D>
+void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                      FieldIn<Real> f, FieldOut<Real> out, ActiveMask active) {
+  // Eq. (weighted average): <f>_i = (1/n0) sum_{j!=i} f_j W(r_ij, r_e)
+  weighted_average_impl<D, Real>(grid, x, kernel, n0, f, out, active);
+}
+
+template <int D>
+void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                      FieldIn<Vec<D>> f, FieldOut<Vec<D>> out, ActiveMask active) {
+  // Eq. (weighted average), per component: <F>_i = (1/n0) sum_{j!=i} F_j W(r_ij, r_e)
+  weighted_average_impl<D, Vec<D>>(grid, x, kernel, n0, f, out, active);
+}
+
+template <int D>
+void gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+              FieldIn<Real> f, FieldOut<Vec<D>> out, ActiveMask active) {
+  const Index n = check_common("gradient", grid, x, kernel, active);
+  check_positive("gradient", "n0", n0);
+  check_size("gradient", "the field", f.size(), n);
+  check_size("gradient", "the output", out.size(), n);
+  const Real factor = Real(D) / n0;
+  // Eq. (gradient, erratum 1): <grad f>_i = (D/n0) sum_{j!=i} (f_j - f_i)/r_ij e_ij W(r_ij, r_e)
+  for_each_target(grid, active, [&](std::size_t i) {
+    const Real fi = f[i];
+    Vec<D> sum = Vec<D>::Zero();
+    grid.for_each_neighbour(
+        x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+          if (r == 0) return;  // coincident: no direction
+          sum += ((f[static_cast<std::size_t>(j)] - fi) * kernel(r) / (r * r)) * d;
+        });
+    out[i] = factor * sum;
+  });
+}
+
+template <int D>
+void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                       FieldIn<Real> p, FieldIn<Real> rho, FieldOut<Vec<D>> out,
+                       ActiveMask active) {
+  const Index n = check_common("pressure_gradient", grid, x, kernel, active);
+  check_positive("pressure_gradient", "n0", n0);
+  check_size("pressure_gradient", "the pressure", p.size(), n);
+  check_size("pressure_gradient", "the density", rho.size(), n);
+  check_size("pressure_gradient", "the output", out.size(), n);
+  // Eq. (p_grad, erratum 3): <grad p>_i / rho_i = D/(rho_i n0) sum_{j!=i} (p_j - p_hat_i)/r_ij e_ij
+  // W, p_hat_i = min(p_i, min_{j: r_ij < r_e} p_j)
+  for_each_target(grid, active, [&](std::size_t i) {
+    const auto ii = static_cast<Index>(i);
+    Real p_hat = p[i];
+    grid.for_each_neighbour(x, ii, kernel.re, [&](Index j, const Vec<D>&, Real) {
+      const Real pj = p[static_cast<std::size_t>(j)];
+      if (pj < p_hat) p_hat = pj;
+    });
+    Vec<D> sum = Vec<D>::Zero();
+    grid.for_each_neighbour(x, ii, kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      if (r == 0) return;  // coincident: no direction
+      sum += ((p[static_cast<std::size_t>(j)] - p_hat) * kernel(r) / (r * r)) * d;
+    });
+    out[i] = (Real(D) / (rho[i] * n0)) * sum;
+  });
+}
+
+template <int D>
+void divergence(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                FieldIn<Vec<D>> f, FieldOut<Real> out, ActiveMask active) {
+  const Index n = check_common("divergence", grid, x, kernel, active);
+  check_positive("divergence", "n0", n0);
+  check_size("divergence", "the field", f.size(), n);
+  check_size("divergence", "the output", out.size(), n);
+  const Real factor = Real(D) / n0;
+  // Eq. (divergence): <div F>_i = (D/n0) sum_{j!=i} (F_j - F_i)/r_ij . e_ij W(r_ij, r_e)
+  for_each_target(grid, active, [&](std::size_t i) {
+    const Vec<D> fi = f[i];
+    Real sum = 0;
+    grid.for_each_neighbour(
+        x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+          if (r == 0) return;  // coincident: no direction
+          sum += (f[static_cast<std::size_t>(j)] - fi).dot(d) * kernel(r) / (r * r);
+        });
+    out[i] = factor * sum;
+  });
+}
+
+template <int D>
+void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+               Real lambda, FieldIn<Real> f, FieldOut<Real> out, ActiveMask active) {
+  // Eq. (Laplacian): <lap f>_i = (2D/(lambda n0)) sum_{j!=i} (f_j - f_i) W(r_ij, r_e)
+  laplacian_impl<D, Real>(grid, x, kernel, n0, lambda, f, out, active);
+}
+
+template <int D>
+void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+               Real lambda, FieldIn<Vec<D>> f, FieldOut<Vec<D>> out, ActiveMask active) {
+  // Eq. (Laplacian): <lap F>_i = (2D/(lambda n0)) sum_{j!=i} (F_j - F_i) W(r_ij, r_e)
+  laplacian_impl<D, Vec<D>>(grid, x, kernel, n0, lambda, f, out, active);
+}
+
+template <int D>
+void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                 FieldIn<Vec<D>> u, FieldOut<Mat<D>> out, ActiveMask active) {
+  const Index n = check_common("strain_rate", grid, x, kernel, active);
+  check_positive("strain_rate", "n0", n0);
+  check_size("strain_rate", "the velocity", u.size(), n);
+  check_size("strain_rate", "the output", out.size(), n);
+  const Real factor = Real(D) / (2 * n0);
+  // Eq. (srt, erratum 6): E_i = D/(2 n0) sum_{j!=i} W_ij/r_ij^2 (u_ij (x) r_ij + r_ij (x) u_ij)
+  for_each_target(grid, active, [&](std::size_t i) {
+    const Vec<D> ui = u[i];
+    Mat<D> sum = Mat<D>::Zero();  // sum W/r^2 u_ij (x) r_ij; E is its symmetric part
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re,
+                            [&](Index j, const Vec<D>& d, Real r) {
+                              if (r == 0) return;  // coincident: no direction
+                              const Vec<D> uij = u[static_cast<std::size_t>(j)] - ui;
+                              sum.noalias() += (kernel(r) / (r * r)) * uij * d.transpose();
+                            });
+    out[i] = factor * (sum + sum.transpose());
+  });
+}
+
+template <int D>
+Real strain_rate_norm(const Mat<D>& e) noexcept {
+  // Erratum 6: ||E'|| = sqrt(0.5 E':E'), E' = E - tr(E)/D I
+  const Mat<D> dev = e - (e.trace() / Real(D)) * Mat<D>::Identity();
+  return std::sqrt(Real(0.5) * dev.squaredNorm());
+}
+
+template <int D>
+void strain_rate_norm(FieldIn<Mat<D>> e, FieldOut<Real> out, ActiveMask active) {
+  const auto n = static_cast<Index>(e.size());
+  check_size("strain_rate_norm", "the output", out.size(), n);
+  if (!active.empty()) check_size("strain_rate_norm", "the active mask", active.size(), n);
+  const bool all = active.empty();
+  // Erratum 6: ||E'_i|| = sqrt(0.5 E'_i:E'_i) per particle
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (all || active[i] != 0) out[i] = strain_rate_norm<D>(e[i]);
+  }
+}
+
+template <int D>
+void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Real> f,
+              FieldOut<Real> out, ActiveMask active) {
+  // Erratum 4: <f>_i = sum_{j!=i} f_j W_ij / sum_{j!=i} W_ij (0 without neighbours)
+  smoothed_impl<D, Real>(grid, x, kernel, f, out, active);
+}
+
+template <int D>
+void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Vec<D>> f,
+              FieldOut<Vec<D>> out, ActiveMask active) {
+  // Erratum 4, per component: <F>_i = sum_{j!=i} F_j W_ij / sum_{j!=i} W_ij (0 without neighbours)
+  smoothed_impl<D, Vec<D>>(grid, x, kernel, f, out, active);
+}
+
+WCMPS_MPS_OPERATORS_INSTANTIATE(template, 2)
+WCMPS_MPS_OPERATORS_INSTANTIATE(template, 3)
+
+}  // namespace wcmps::mps

@@ -1,0 +1,116 @@
+// The plugin loader (see loader.hpp).
+#include "wcmps/plugin/loader.hpp"
+
+#include "wcmps/base/errors.hpp"
+#include "wcmps/plugin/plugin_api.hpp"
+
+#include <dlfcn.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+
+namespace wcmps {
+
+namespace fs = std::filesystem;
+
+PluginInfo PluginLoader::load_file(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw InputError(fmt::format("plugin {}: not found or not a regular file", file.string()));
+  {
+    std::ifstream probe(file, std::ios::binary);
+    if (!probe) throw InputError(fmt::format("plugin {}: cannot be read: {}", file.string(), std::strerror(errno)));
+  }
+  const fs::path canonical = fs::canonical(file, ec);
+  const std::string path = ec ? file.string() : canonical.string();
+  for (const auto& p : loaded_)
+    if (p.path == path) return p;
+
+  // RTLD_LOCAL: a plugin's symbols do not leak into other plugins. Never dlclose'd.
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw InputError(fmt::format("plugin {}: cannot be loaded: {}", path, dlerror()));
+  dlerror();
+  void* sym = dlsym(handle, WCMPS_PLUGIN_ENTRY_SYMBOL);
+  if (!sym)
+    throw InputError(fmt::format("plugin {}: is not a wcmps plugin (no '{}' entry point)", path,
+                                 WCMPS_PLUGIN_ENTRY_SYMBOL));
+  auto entry = reinterpret_cast<wcmps_plugin_entry_fn>(sym);
+  const wcmps_plugin_descriptor* d = entry();
+  if (!d) throw InputError(fmt::format("plugin {}: entry point returned no descriptor", path));
+  if (d->api_version != WCMPS_PLUGIN_API_VERSION)
+    throw InputError(fmt::format("plugin {}: built for plugin API version {}, but this wcmps has API version {}; "
+                                 "rebuild the plugin against this wcmps",
+                                 path, d->api_version, WCMPS_PLUGIN_API_VERSION));
+  const char* host_fp = host_build_fingerprint();
+  if (!d->fingerprint || std::strcmp(d->fingerprint, host_fp) != 0)
+    throw InputError(fmt::format("plugin {}: build fingerprint '{}' does not match this wcmps's '{}'; "
+                                 "rebuild the plugin with the same compiler and libraries",
+                                 path, d->fingerprint ? d->fingerprint : "(none)", host_fp));
+  if (!d->name || !d->version || !d->register_models)
+    throw InputError(fmt::format("plugin {}: descriptor lacks a name, version or register function", path));
+
+  PluginInfo info{d->name, d->version, path};
+  registry_.set_current_plugin(info);
+  d->register_models(registry_);
+  registry_.set_current_plugin({});
+  loaded_.push_back(info);
+  spdlog::debug("loaded plugin {} {} from {}", info.name, info.version, info.path);
+  return info;
+}
+
+std::vector<PluginInfo> PluginLoader::load_directory(const fs::path& folder) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name.rfind("lib", 0) == 0 && e.path().extension() == ".so") files.push_back(e.path());
+  }
+  if (ec) throw InputError(fmt::format("plugin folder {}: cannot be listed: {}", folder.string(), ec.message()));
+  std::sort(files.begin(), files.end());
+  std::vector<PluginInfo> out;
+  for (const auto& f : files) out.push_back(load_file(f));
+  return out;
+}
+
+void PluginLoader::load_search_path(const std::vector<fs::path>& folders) {
+  for (const auto& f : folders) load_directory(f);
+}
+
+fs::path executable_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::current_path() : exe.parent_path();
+}
+
+fs::path builtin_plugin_dir() { return (executable_dir() / ".." / WCMPS_PLUGIN_SUBDIR).lexically_normal(); }
+
+std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& scene_paths) {
+  std::vector<fs::path> out;
+  for (const auto& p : scene_paths) {
+    std::error_code ec;
+    if (!fs::is_directory(p, ec)) throw InputError(fmt::format("plugin_paths: folder {} does not exist", p.string()));
+    out.push_back(p);
+  }
+  if (const char* env = std::getenv("WCMPS_PLUGIN_PATH")) {
+    std::string all(env);
+    std::size_t start = 0;
+    while (start <= all.size()) {
+      const std::size_t end = std::min(all.find(':', start), all.size());
+      const std::string item = all.substr(start, end - start);
+      if (!item.empty()) {
+        std::error_code ec;
+        if (fs::is_directory(item, ec)) out.emplace_back(item);
+        else spdlog::warn("WCMPS_PLUGIN_PATH: folder {} does not exist; skipped", item);
+      }
+      start = end + 1;
+    }
+  }
+  out.push_back(builtin_plugin_dir());
+  return out;
+}
+
+}  // namespace wcmps

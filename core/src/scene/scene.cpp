@@ -1,0 +1,373 @@
+// Scene reading and validation (see scene.hpp). Each section of the scene is declared once as a
+// ParameterTable; model sections are validated against the model's own table from the registry.
+#include "wcmps/scene/scene.hpp"
+
+#include "wcmps/base/errors.hpp"
+#include "wcmps/plugin/registry.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace wcmps {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::map<std::string, ParameterTable> make_tables() {
+  std::map<std::string, ParameterTable> t;
+  t["scene"]
+      .string("description", "", "free text describing the scene")
+      .integer("dimension", std::nullopt, Range::closed(2, 3), "number of space dimensions D (2 or 3)")
+      .real("particle_spacing", "m", std::nullopt, Range::positive(), "initial particle spacing dl (lattice step)")
+      .object("domain", true, "the box particles must stay in: {min, max}")
+      .vector("gravity", "m/s^2", -1, std::nullopt, Range::any(), "gravity vector g (default: -9.81 along the last axis)")
+      .object("time", true, "end time, CFL number, time-step bounds")
+      .array("phases", true, "the materials: name, kind, density, rheology")
+      .array("bodies", true, "regions filled with particles of a phase on the lattice")
+      .array("boundaries", false, "walls and other boundaries, each {model, ...parameters}")
+      .object("effective_pressure", false, "effective-pressure model {model, ...parameters} (granular phases)")
+      .object("numerics", false, "kernel, r_e, relaxation alpha, EOS, viscous operator")
+      .object("output", false, "output interval, fields and formats")
+      .object("guards", false, "run-time fault bounds")
+      .string_list("plugin_paths", std::vector<std::string>{}, "extra plugin folders, relative to the scene file");
+  // gravity defaults depend on the dimension: filled in by validate_scene.
+  const_cast<ParameterSpec*>(t["scene"].find("gravity"))->default_value = Json();
+  t["domain"]
+      .vector("min", "m", -1, std::nullopt, Range::any(), "lower corner of the domain")
+      .vector("max", "m", -1, std::nullopt, Range::any(), "upper corner of the domain");
+  t["time"]
+      .real("t_end", "s", std::nullopt, Range::positive(), "end time T_final")
+      .real("cfl", "-", 0.2, Range::open_closed(0, 1), "CFL number C_r of the time-step limit")
+      .optional_real("dt_max", "s", Range::positive(), "upper bound of the time step (unset: none)");
+  t["numerics"]
+      .choice("kernel", {"spiky", "koshizuka"}, "spiky", "weight function W: spiky (1-r/r_e)^3 or Koshizuka r_e/r-1")
+      .real("re_over_spacing", "-", 3.1, Range::closed(1.5, 6.0), "kernel radius r_e as a multiple of dl")
+      .real("alpha", "-", 0.5, Range::closed(0, 1), "relaxation factor alpha of the fractional step")
+      .choice("viscous_operator", {"target_viscosity", "harmonic_mean", "stress_divergence"}, "harmonic_mean",
+              "divergence of the shear stress: I target_viscosity (Eq. SS1), II harmonic_mean (Eq. SS2), "
+              "III stress_divergence (Eq. SS3)")
+      .integer("sort_interval", 10, Range::closed(1, 1e9), "steps between reorderings of particles by cell")
+      .object("eos", false, "equation of state (Tait)");
+  t["eos"]
+      .real("gamma", "-", 7.0, Range::closed(1, 20), "Tait exponent gamma")
+      .optional_real("sound_speed", "m/s", Range::positive(),
+                     "numerical sound speed c0 (unset: 10 sqrt(2 g H), H the highest body top above the lowest bottom)")
+      .boolean("clamp_negative_pressure", true, "clamp p at 0 where n < n0 (free surface)");
+  t["output"]
+      .optional_real("interval", "s", Range::positive(), "simulated time between outputs (unset: t_end / 100)")
+      .string_list("fields", std::vector<std::string>{"all"},
+                   "extra particle fields to write besides id, phase, velocity, pressure, number_density "
+                   "(\"all\": every field the active models provide)")
+      .string_list("formats", std::vector<std::string>{"vtu"}, "particle output formats: vtu, csv")
+      .real("progress_interval_s", "s", 5.0, Range::positive(), "wall-clock seconds between progress lines");
+  t["guards"]
+      .optional_real("max_pressure", "Pa", Range::positive(), "stop when |p| exceeds this (unset: no bound)")
+      .real("dt_min", "s", 1e-12, Range::positive(), "stop when the time step falls below this (time-step collapse)");
+  t["phase"]
+      .string("name", std::nullopt, "phase name (used by bodies and in the output)")
+      .choice("kind", {"fluid", "granular"}, "fluid", "fluid or granular phase")
+      .real("density", "kg/m^3", std::nullopt, Range::positive(), "density rho (bulk density rho_b for granular)")
+      .object("rheology", true, "rheology model {model, ...parameters}");
+  t["body"]
+      .string("phase", std::nullopt, "name of the phase the body is made of")
+      .choice("shape", {"box", "polygon"}, std::nullopt, "box {min, max} or polygon {vertices} (2-D)")
+      .vector("min", "m", -1, std::nullopt, Range::any(), "box: lower corner")
+      .vector("max", "m", -1, std::nullopt, Range::any(), "box: upper corner")
+      .array("vertices", false, "polygon: vertices [[x, y], ...] in order")
+      .vector("velocity", "m/s", -1, std::nullopt, Range::any(), "initial velocity (default: at rest)");
+  for (const char* key : {"min", "max", "velocity"}) const_cast<ParameterSpec*>(t["body"].find(key))->default_value = Json();
+  return t;
+}
+
+const std::map<std::string, ParameterTable>& tables() {
+  static const std::map<std::string, ParameterTable> t = make_tables();
+  return t;
+}
+
+std::string child(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string item(const std::string& path, std::size_t i) { return fmt::format("{}[{}]", path, i); }
+
+// A model section {model: NAME, ...parameters}: finds the model and validates its parameters.
+ModelChoice read_model(const Json& obj, const std::string& path, const std::string& src, ModelKind kind,
+                       const Registry& registry, int dim) {
+  if (!obj.is_object()) throw InputError(fmt::format("{}: {}: expected an object {{\"model\": NAME, ...}}, found {}", src, path, show_value(obj)));
+  auto it = obj.find("model");
+  if (it == obj.end())
+    throw InputError(fmt::format("{}: {}: missing required key: expected a string naming a {} model; known: {}", src,
+                                 child(path, "model"), kind_name(kind), join(registry.names(kind))));
+  if (!it->is_string())
+    throw InputError(fmt::format("{}: {}: expected a string naming a {} model, found {}", src, child(path, "model"),
+                                 kind_name(kind), show_value(*it)));
+  const std::string name = it->get<std::string>();
+  const ModelEntry& entry = registry.find(kind, name, fmt::format("{}: {}", src, child(path, "model")));
+  Json params = obj;
+  params.erase("model");
+  ParameterValues values = entry.parameters.validate(params, path, src, dim);
+  Json resolved = Json::object();
+  resolved["model"] = name;
+  for (auto& [k, v] : values.resolved().items()) resolved[k] = v;
+  return ModelChoice{name, ParameterValues(std::move(resolved), path)};
+}
+
+std::vector<Real> vec_or(const ParameterValues& v, const std::string& key, std::vector<Real> fallback) {
+  return v.json(key).is_null() ? fallback : v.vector(key);
+}
+
+}  // namespace
+
+const ParameterTable& scene_table(const std::string& section) { return tables().at(section); }
+
+Json read_json_file(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(fmt::format("{}: file not found", path.string()));
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot be read", path.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return Json::parse(ss.str());
+  } catch (const Json::parse_error& e) {
+    // nlohmann's message already says "at line L, column C"; keep it, prefixed by the file.
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    throw InputError(fmt::format("{}: malformed JSON: {}", path.string(), pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const Json::out_of_range& e) {
+    throw InputError(fmt::format("{}: malformed JSON: {}", path.string(), e.what()));
+  }
+}
+
+void apply_override(Json& scene, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("--set {}: expected PATH=VALUE, e.g. time.t_end=0.2", assignment));
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  Json value;
+  try {
+    value = Json::parse(text);
+  } catch (const Json::exception&) {
+    static const std::regex bare_word("[A-Za-z_][A-Za-z0-9_.-]*");
+    if (!std::regex_match(text, bare_word))
+      throw InputError(fmt::format("--set {}: value '{}' is neither JSON nor a bare word", path, text));
+    value = text;
+  }
+  // Walk the path: keys separated by '.', array indices as [i].
+  static const std::regex token("([A-Za-z_][A-Za-z0-9_]*)((\\[[0-9]+\\])*)");
+  Json* node = &scene;
+  std::string walked;
+  std::size_t start = 0;
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> parts;
+  while (start <= path.size()) {
+    const std::size_t end = std::min(path.find('.', start), path.size());
+    const std::string part = path.substr(start, end - start);
+    std::smatch m;
+    if (!std::regex_match(part, m, token))
+      throw InputError(fmt::format("--set {}: '{}' is not a valid path element (use key, key[i])", path, part));
+    std::vector<std::size_t> idx;
+    static const std::regex index_re("\\[([0-9]+)\\]");
+    const std::string indices = m[2].str();
+    for (auto it = std::sregex_iterator(indices.begin(), indices.end(), index_re); it != std::sregex_iterator(); ++it)
+      idx.push_back(std::stoul((*it)[1].str()));
+    parts.emplace_back(m[1].str(), idx);
+    start = end + 1;
+  }
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const auto& [key, indices] = parts[p];
+    const bool last = p + 1 == parts.size() && indices.empty();
+    if (!node->is_object())
+      throw InputError(fmt::format("--set {}: '{}' is not an object", path, walked.empty() ? "(top level)" : walked));
+    walked = child(walked, key);
+    if (last) {
+      (*node)[key] = value;  // a new key is checked by validation like any other (unknown key, did-you-mean)
+      return;
+    }
+    if (!node->contains(key)) {
+      if (indices.empty()) {
+        (*node)[key] = Json::object();  // an optional section absent from the file
+      } else {
+        throw InputError(fmt::format("--set {}: '{}' does not exist in the scene", path, walked));
+      }
+    }
+    node = &(*node)[key];
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      if (!node->is_array() || indices[k] >= node->size())
+        throw InputError(fmt::format("--set {}: '{}' has no element [{}]", path, walked, indices[k]));
+      walked = item(walked, indices[k]);
+      node = &(*node)[indices[k]];
+      if (p + 1 == parts.size() && k + 1 == indices.size()) {
+        *node = value;
+        return;
+      }
+    }
+  }
+}
+
+std::vector<fs::path> scene_plugin_paths(const Json& scene, const fs::path& source) {
+  std::vector<fs::path> out;
+  if (!scene.is_object() || !scene.contains("plugin_paths")) return out;
+  const Json& list = scene["plugin_paths"];
+  const std::string src = source.string();
+  if (!list.is_array()) throw InputError(fmt::format("{}: plugin_paths: expected an array of strings, found {}", src, show_value(list)));
+  const fs::path base = fs::absolute(source).parent_path();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].is_string())
+      throw InputError(fmt::format("{}: plugin_paths[{}]: expected a string, found {}", src, i, show_value(list[i])));
+    fs::path p(list[i].get<std::string>());
+    p = p.is_absolute() ? p : base / p;
+    std::error_code ec;
+    if (!fs::is_directory(p, ec))
+      throw InputError(fmt::format("{}: plugin_paths[{}]: folder {} does not exist", src, i, p.lexically_normal().string()));
+    out.push_back(p.lexically_normal());
+  }
+  return out;
+}
+
+Scene validate_scene(const Json& raw, const fs::path& source, const Registry& registry) {
+  const std::string src = source.string();
+  Scene s;
+  s.source = source;
+  if (!raw.is_object()) throw InputError(fmt::format("{}: expected a JSON object at the top level, found {}", src, show_value(raw)));
+  // The dimension first: vectors are checked against it.
+  ParameterValues top = scene_table("scene").validate(raw, "", src, 0);
+  s.dimension = static_cast<int>(top.integer("dimension"));
+  const int D = s.dimension;
+  top = scene_table("scene").validate(raw, "", src, D);
+  s.spacing = top.real("particle_spacing");
+  Json resolved = top.resolved();
+
+  ParameterValues dom = scene_table("domain").validate(top.json("domain"), "domain", src, D);
+  s.domain_min = dom.vector("min");
+  s.domain_max = dom.vector("max");
+  for (int k = 0; k < D; ++k)
+    if (!(s.domain_max[k] > s.domain_min[k]))
+      throw InputError(fmt::format("{}: domain: expected max > min on every axis, found min {} and max {} on axis {}",
+                                   src, s.domain_min[k], s.domain_max[k], k));
+  resolved["domain"] = dom.resolved();
+
+  std::vector<Real> g(D, 0.0);
+  g[D - 1] = -9.81;
+  s.gravity = vec_or(top, "gravity", g);
+  resolved["gravity"] = s.gravity;
+
+  ParameterValues time = scene_table("time").validate(top.json("time"), "time", src, D);
+  s.time = {time.real("t_end"), time.real("cfl"), time.optional_real("dt_max")};
+  resolved["time"] = time.resolved();
+
+  ParameterValues num = scene_table("numerics").validate(top.json("numerics"), "numerics", src, D);
+  ParameterValues eos = scene_table("eos").validate(num.json("eos"), "numerics.eos", src, D);
+  s.numerics = {num.string("kernel"), num.real("re_over_spacing"), num.real("alpha"), num.string("viscous_operator"),
+                num.integer("sort_interval"),
+                {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")}};
+  resolved["numerics"] = num.resolved();
+  resolved["numerics"]["eos"] = eos.resolved();
+
+  ParameterValues out = scene_table("output").validate(top.json("output"), "output", src, D);
+  s.output = {out.optional_real("interval"), out.string_list("fields"), out.string_list("formats"),
+              out.real("progress_interval_s")};
+  for (std::size_t i = 0; i < s.output.formats.size(); ++i) {
+    const auto& f = s.output.formats[i];
+    if (f != "vtu" && f != "csv")
+      throw InputError(fmt::format("{}: output.formats[{}]: expected one of: vtu, csv, found \"{}\"", src, i, f));
+  }
+  resolved["output"] = out.resolved();
+
+  ParameterValues guards = scene_table("guards").validate(top.json("guards"), "guards", src, D);
+  s.guards = {guards.optional_real("max_pressure"), guards.real("dt_min")};
+  resolved["guards"] = guards.resolved();
+
+  // Phases.
+  const Json& phases = top.json("phases");
+  if (phases.empty()) throw InputError(fmt::format("{}: phases: expected at least one phase, found []", src));
+  resolved["phases"] = Json::array();
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    const std::string p = item("phases", i);
+    ParameterValues ph = scene_table("phase").validate(phases[i], p, src, D);
+    PhaseSpec spec{ph.string("name"), ph.string("kind"), ph.real("density"),
+                   read_model(ph.json("rheology"), child(p, "rheology"), src, ModelKind::rheology, registry, D)};
+    for (const auto& other : s.phases)
+      if (other.name == spec.name)
+        throw InputError(fmt::format("{}: {}.name: phase name \"{}\" is used twice", src, p, spec.name));
+    Json r = ph.resolved();
+    r["rheology"] = spec.rheology.parameters.resolved();
+    resolved["phases"].push_back(r);
+    s.phases.push_back(std::move(spec));
+  }
+
+  // Bodies.
+  const Json& bodies = top.json("bodies");
+  if (bodies.empty()) throw InputError(fmt::format("{}: bodies: expected at least one body of particles, found []", src));
+  resolved["bodies"] = Json::array();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const std::string p = item("bodies", i);
+    ParameterValues b = scene_table("body").validate(bodies[i], p, src, D);
+    BodySpec body;
+    body.phase = b.string("phase");
+    body.shape = b.string("shape");
+    bool found = false;
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < s.phases.size(); ++k) {
+      names.push_back(s.phases[k].name);
+      if (s.phases[k].name == body.phase) {
+        body.phase_index = static_cast<int>(k);
+        found = true;
+      }
+    }
+    if (!found) {
+      const std::string guess = closest_match(body.phase, names);
+      throw InputError(fmt::format("{}: {}.phase: no phase named \"{}\"{}; phases: {}", src, p, body.phase,
+                                   guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess), join(names)));
+    }
+    body.velocity = vec_or(b, "velocity", std::vector<Real>(D, 0.0));
+    if (body.shape == "box") {
+      for (const char* key : {"min", "max"})
+        if (b.json(key).is_null())
+          throw InputError(fmt::format("{}: {}.{}: missing required key for shape \"box\": expected an array of {} real numbers [m]", src, p, key, D));
+      body.min = b.vector("min");
+      body.max = b.vector("max");
+      for (int k = 0; k < D; ++k)
+        if (!(body.max[k] > body.min[k]))
+          throw InputError(fmt::format("{}: {}: expected max > min on every axis, found min {} and max {} on axis {}",
+                                       src, p, body.min[k], body.max[k], k));
+    } else {
+      if (D != 2) throw InputError(fmt::format("{}: {}.shape: polygon bodies are 2-D only; use box in 3-D", src, p));
+      const Json& v = b.json("vertices");
+      if (v.size() < 3) throw InputError(fmt::format("{}: {}.vertices: expected at least 3 vertices [[x, y], ...], found {}", src, p, show_value(v)));
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        if (!v[k].is_array() || v[k].size() != 2 || !v[k][0].is_number() || !v[k][1].is_number() ||
+            !std::isfinite(v[k][0].get<Real>()) || !std::isfinite(v[k][1].get<Real>()))
+          throw InputError(fmt::format("{}: {}.vertices[{}]: expected [x, y] (2 real numbers) [m], found {}", src, p, k, show_value(v[k])));
+        body.vertices.push_back(v[k].get<std::vector<Real>>());
+      }
+    }
+    Json r = b.resolved();
+    r["velocity"] = body.velocity;
+    resolved["bodies"].push_back(r);
+    s.bodies.push_back(std::move(body));
+  }
+
+  // Boundaries and the effective-pressure model.
+  const Json& bnds = top.json("boundaries");
+  resolved["boundaries"] = Json::array();
+  for (std::size_t i = 0; i < bnds.size(); ++i) {
+    s.boundaries.push_back(read_model(bnds[i], item("boundaries", i), src, ModelKind::boundary, registry, D));
+    resolved["boundaries"].push_back(s.boundaries.back().parameters.resolved());
+  }
+  if (raw.contains("effective_pressure")) {
+    s.effective_pressure = read_model(raw["effective_pressure"], "effective_pressure", src, ModelKind::effective_pressure, registry, D);
+    resolved["effective_pressure"] = s.effective_pressure->parameters.resolved();
+  } else {
+    resolved.erase("effective_pressure");
+  }
+
+  s.plugin_paths = scene_plugin_paths(raw, source);
+  s.resolved = std::move(resolved);
+  return s;
+}
+
+}  // namespace wcmps

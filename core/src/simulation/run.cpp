@@ -1,0 +1,114 @@
+// The run loop (see run.hpp).
+#include "wcmps/simulation/run.hpp"
+
+#include "wcmps/base/errors.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace wcmps {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::string> diagnostics_columns(const Scene& scene) {
+  std::vector<std::string> c{"t", "step", "dt", "dt_limiter"};
+  for (const auto& ph : scene.phases) c.push_back("count_" + ph.name);
+  for (const char* k : {"kinetic_energy", "potential_energy", "max_speed", "mach", "max_density_error", "wall_crossings",
+                        "wall_seconds"})
+    c.emplace_back(k);
+  return c;
+}
+
+template <int D>
+void record_diagnostics(const Simulation<D>& sim, output::RunOutput& out, Real wall) {
+  const Diagnostics d = sim.diagnostics();
+  std::vector<output::CsvValue> row{sim.time(), sim.steps(), sim.last_time_step().dt,
+                                    sim.last_time_step().limiter.empty() ? std::string("-") : sim.last_time_step().limiter};
+  for (auto c : d.count_per_phase) row.emplace_back(static_cast<Index>(c));
+  row.insert(row.end(), {d.kinetic_energy, d.potential_energy, d.max_speed, d.max_speed / sim.sound_speed(),
+                         d.max_density_error, d.wall_crossings, wall});
+  out.table("diagnostics.csv", diagnostics_columns(sim.scene())).add_row(std::move(row));
+  out.flush_tables();
+}
+
+}  // namespace
+
+template <int D>
+RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunOptions& options) {
+  const Scene& scene = sim.scene();
+  const Real t_end = options.t_end.value_or(scene.time.t_end);
+  const Real interval = scene.output.interval.value_or(scene.time.t_end / 100);
+  const Real eps = 1e-12 * std::max<Real>(1, t_end);
+  const auto start = Clock::now();
+  auto wall = [&]() { return std::chrono::duration<Real>(Clock::now() - start).count(); };
+
+  Index output_index = 0;
+  out.write_particles(output_index++, sim.time(), sim.point_cloud());
+  record_diagnostics(sim, out, wall());
+  Real last_output_time = sim.time();
+  Real next_output = sim.time() + interval;
+  Real next_progress = scene.output.progress_interval;
+  Index steps_at_progress = 0;
+  Real wall_at_progress = 0;
+  RunSummary summary;
+  summary.stopped_by = "t_end";
+
+  auto fail = [&](const std::string& cause) {
+    spdlog::error("{}", cause);
+    out.write_failure_state(sim.time(), sim.point_cloud());
+    record_diagnostics(sim, out, wall());
+    throw NumericalError(cause);
+  };
+
+  while (sim.time() < t_end - eps) {
+    if (options.max_steps && sim.steps() >= *options.max_steps) {
+      summary.stopped_by = "max_steps";
+      break;
+    }
+    const TimeStepLimit limit = sim.time_step_limit();
+    if (limit.dt < scene.guards.dt_min)
+      fail(fmt::format("time-step collapse at step {}, t = {} s: the {} limit gives dt = {} s < guards.dt_min = {} s",
+                       sim.steps(), sim.time(), limit.limiter, limit.dt, scene.guards.dt_min));
+    sim.step(t_end - sim.time());
+    if (auto fault = sim.check_guards())
+      fail(fmt::format("{} at step {}, t = {} s: particle id {}: {}", fault->cause, sim.steps(), sim.time(),
+                       fault->particle_id, fault->detail));
+    if (sim.time() >= next_output - eps) {
+      out.write_particles(output_index++, sim.time(), sim.point_cloud());
+      record_diagnostics(sim, out, wall());
+      last_output_time = sim.time();
+      while (next_output <= sim.time() + eps) next_output += interval;
+    }
+    const Real w = wall();
+    if (options.progress && w >= next_progress) {
+      const Real rate = static_cast<Real>(sim.steps() - steps_at_progress) / std::max<Real>(w - wall_at_progress, 1e-9);
+      const Real sim_rate = sim.time() / std::max<Real>(w, 1e-9);
+      const Real eta = sim_rate > 0 ? (t_end - sim.time()) / sim_rate : 0;
+      spdlog::info("step {:>8}  t = {:.6g} s  dt = {:.3e} s ({})  {:.1f} steps/s  ETA {:.0f} s", sim.steps(), sim.time(),
+                   sim.last_time_step().dt, sim.last_time_step().limiter, rate, eta);
+      next_progress = w + scene.output.progress_interval;
+      steps_at_progress = sim.steps();
+      wall_at_progress = w;
+    }
+  }
+  // The final state is always written (unless the last output was at this very time).
+  if (sim.time() > last_output_time + eps) {
+    out.write_particles(output_index++, sim.time(), sim.point_cloud());
+    record_diagnostics(sim, out, wall());
+  }
+  summary.steps = sim.steps();
+  summary.time = sim.time();
+  summary.wall_seconds = wall();
+  summary.max_mach = sim.max_mach();
+  return summary;
+}
+
+template RunSummary run_simulation<2>(Simulation<2>&, output::RunOutput&, const RunOptions&);
+template RunSummary run_simulation<3>(Simulation<3>&, output::RunOutput&, const RunOptions&);
+
+}  // namespace wcmps

@@ -1,0 +1,124 @@
+// The three viscous operators of Sec. 3.3.2 (see viscous_term.hpp). Gather-only loops.
+#include "wcmps/stepping/viscous_term.hpp"
+
+#include <stdexcept>
+
+namespace wcmps {
+
+ViscousOperator viscous_operator_from_name(const std::string& name) {
+  if (name == "target_viscosity") return ViscousOperator::target_viscosity;
+  if (name == "harmonic_mean") return ViscousOperator::harmonic_mean;
+  if (name == "stress_divergence") return ViscousOperator::stress_divergence;
+  throw std::invalid_argument("unknown viscous operator '" + name +
+                              "'; known: harmonic_mean, stress_divergence, target_viscosity");
+}
+
+namespace {
+
+inline Real harmonic(Real a, Real b) noexcept { return a + b > 0 ? a * b / (a + b) : Real(0); }
+
+// Eq. (SS2): 4D/(lambda n0) sum_j eta_i eta_j / (eta_i + eta_j) (u_j - u_i) W_ij.
+template <int D>
+void harmonic_mean_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
+  const Real c = 4.0 * D / (in.lambda * in.n0);
+  const auto n = static_cast<Index>(in.position.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    Vec<D> sum = Vec<D>::Zero();
+    if (!in.is_wall[ui]) {
+      const Real eta_i = in.viscosity[ui];
+      in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>&, Real r) {
+        const auto uj = static_cast<std::size_t>(j);
+        const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
+        sum += harmonic(eta_i, eta_j) * (in.velocity[uj] - in.velocity[ui]) * in.kernel(r);
+      });
+    }
+    out[ui] = c * sum;
+  }
+}
+
+// Eq. (SS1): eta_i lap u_i + (grad u_i + grad u_i^T) grad eta_i - (div u_i) grad eta_i.
+template <int D>
+void target_viscosity_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
+  const Real c_lap = 2.0 * D / (in.lambda * in.n0);
+  const Real c_grad = Real(D) / in.n0;
+  const auto n = static_cast<Index>(in.position.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (in.is_wall[ui]) {
+      out[ui] = Vec<D>::Zero();
+      continue;
+    }
+    const Real eta_i = in.viscosity[ui];
+    Vec<D> lap = Vec<D>::Zero();
+    Vec<D> grad_eta = Vec<D>::Zero();
+    Mat<D> grad_u = Mat<D>::Zero();  // (grad u)_ab = d u_a / d x_b
+    in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      const auto uj = static_cast<std::size_t>(j);
+      const Real w = in.kernel(r);
+      const Vec<D> du = in.velocity[uj] - in.velocity[ui];
+      const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
+      lap += du * w;
+      grad_eta += (eta_j - eta_i) / (r * r) * d * w;
+      grad_u += du * d.transpose() * (w / (r * r));
+    });
+    lap *= c_lap;
+    grad_eta *= c_grad;
+    grad_u *= c_grad;
+    out[ui] = eta_i * lap + (grad_u + grad_u.transpose()) * grad_eta - grad_u.trace() * grad_eta;
+  }
+}
+
+// Eq. (SS3): the stress tensor first (harmonic-mean pair viscosity), then its divergence.
+template <int D>
+void stress_divergence_term(const ViscousInput<D>& in, std::span<Vec<D>> out, std::span<Mat<D>> tau) {
+  const Real c = Real(D) / in.n0;
+  const auto n = static_cast<Index>(in.position.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const bool wall_i = in.is_wall[ui];
+    Mat<D> t = Mat<D>::Zero();
+    in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      const auto uj = static_cast<std::size_t>(j);
+      if (wall_i && in.is_wall[uj]) return;  // ghost-ghost pairs carry no stress
+      const Real eta_i = wall_i ? in.viscosity[uj] : in.viscosity[ui];
+      const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
+      const Vec<D> du = in.velocity[uj] - in.velocity[ui];
+      // 2 eta_ij with eta_ij = 2 eta_i eta_j / (eta_i + eta_j): the pair viscosity of Eq. SS2.
+      const Real eta_ij = 2.0 * harmonic(eta_i, eta_j);
+      t += eta_ij * in.kernel(r) / (r * r) * (du * d.transpose() + d * du.transpose());
+    });
+    tau[ui] = c * t;
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    Vec<D> div = Vec<D>::Zero();
+    if (!in.is_wall[ui]) {
+      in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+        const auto uj = static_cast<std::size_t>(j);
+        div += (tau[uj] - tau[ui]) * d * (in.kernel(r) / (r * r));
+      });
+    }
+    out[ui] = c * div;
+  }
+}
+
+}  // namespace
+
+template <int D>
+void viscous_term(ViscousOperator op, const ViscousInput<D>& in, std::span<Vec<D>> out, std::span<Mat<D>> stress) {
+  switch (op) {
+    case ViscousOperator::harmonic_mean: harmonic_mean_term(in, out); return;
+    case ViscousOperator::target_viscosity: target_viscosity_term(in, out); return;
+    case ViscousOperator::stress_divergence: stress_divergence_term(in, out, stress); return;
+  }
+}
+
+template void viscous_term<2>(ViscousOperator, const ViscousInput<2>&, std::span<Vec<2>>, std::span<Mat<2>>);
+template void viscous_term<3>(ViscousOperator, const ViscousInput<3>&, std::span<Vec<3>>, std::span<Mat<3>>);
+
+}  // namespace wcmps

@@ -1,0 +1,94 @@
+// Command-line parsing (see cli.hpp).
+#include "cli.hpp"
+
+#include "wcmps/base/errors.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace wcmps::cli {
+
+const char* usage() {
+  return "usage:\n"
+         "  wcmps run SCENE.json -o OUT [--threads N] [--set PATH=JSON]... [--t-end T] [--max-steps N]\n"
+         "            [--log-level trace|debug|info|warn|error] [--quiet] [--overwrite]\n"
+         "  wcmps check SCENE.json [--set PATH=JSON]...\n"
+         "  wcmps plugins [NAME]\n"
+         "  wcmps --version\n"
+         "exit codes: 0 done, 2 bad input, 3 numerical failure, 4 I/O failure\n";
+}
+
+namespace {
+[[noreturn]] void bad(const std::string& what) { throw InputError(fmt::format("command line: {}\n{}", what, usage())); }
+
+template <class T>
+T number(const std::string& flag, const std::string& text) {
+  T value{};
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) bad(fmt::format("{}: expected a number, found '{}'", flag, text));
+  return value;
+}
+}  // namespace
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 0; i < argc; ++i) o.argv.emplace_back(argv[i]);
+  if (argc < 2) bad("no command given");
+  const std::string first = argv[1];
+  if (first == "--version" || first == "version") {
+    o.command = "version";
+    return o;
+  }
+  if (first == "--help" || first == "-h" || first == "help") {
+    o.command = "help";
+    return o;
+  }
+  if (first != "run" && first != "check" && first != "plugins") bad(fmt::format("unknown command '{}'", first));
+  o.command = first;
+  std::vector<std::string> positional;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) bad(fmt::format("{} needs a value", a));
+      return argv[++i];
+    };
+    if (a == "-o" || a == "--output") o.output = value();
+    else if (a == "--set") o.overrides.push_back(value());
+    else if (a == "--threads") {
+      const int n = number<int>(a, value());
+      if (n < 1) bad("--threads: expected an integer >= 1");
+      o.threads = n;
+    } else if (a == "--t-end") {
+      const double t = number<double>(a, value());
+      if (!(t > 0) || !std::isfinite(t)) bad("--t-end: expected a time > 0 [s]");
+      o.t_end = t;
+    } else if (a == "--max-steps") {
+      const long long n = number<long long>(a, value());
+      if (n < 0) bad("--max-steps: expected an integer >= 0");
+      o.max_steps = n;
+    } else if (a == "--log-level") {
+      o.log_level = value();
+      if (o.log_level != "trace" && o.log_level != "debug" && o.log_level != "info" && o.log_level != "warn" &&
+          o.log_level != "error")
+        bad(fmt::format("--log-level: expected trace, debug, info, warn or error, found '{}'", o.log_level));
+    } else if (a == "--quiet" || a == "-q") o.quiet = true;
+    else if (a == "--overwrite") o.overwrite = true;
+    else if (!a.empty() && a[0] == '-') bad(fmt::format("unknown option '{}'", a));
+    else positional.push_back(a);
+  }
+  if (o.command == "plugins") {
+    if (positional.size() > 1) bad("plugins takes at most one model name");
+    if (!positional.empty()) o.plugin_name = positional[0];
+    return o;
+  }
+  if (positional.size() != 1) bad(fmt::format("{} needs exactly one scene file", o.command));
+  o.scene = positional[0];
+  if (o.command == "run" && o.output.empty()) bad("run needs an output folder: -o OUT");
+  return o;
+}
+
+}  // namespace wcmps::cli

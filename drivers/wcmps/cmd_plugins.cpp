@@ -1,0 +1,48 @@
+// `wcmps plugins [NAME]`: the models of every kind, or one model's parameter table.
+#include "cli.hpp"
+
+#include "logging.hpp"
+#include "wcmps/base/errors.hpp"
+#include "wcmps/plugin/loader.hpp"
+
+#include <fmt/format.h>
+
+namespace wcmps::cli {
+
+int plugins_command(const Options& o) {
+  setup_console_logging(o.log_level, o.quiet);
+  Registry registry;
+  PluginLoader loader(registry);
+  loader.load_search_path(plugin_search_path({}));
+  if (o.plugin_name.empty()) {
+    for (ModelKind kind : {ModelKind::rheology, ModelKind::effective_pressure, ModelKind::boundary}) {
+      fmt::print("{} models:\n", kind_name(kind));
+      for (const auto& name : registry.names(kind)) {
+        const ModelEntry& e = registry.find(kind, name);
+        fmt::print("  {:<22} {}  [{} {}]\n", name, e.summary, e.plugin.name, e.plugin.version);
+      }
+    }
+    fmt::print("plugins loaded:\n");
+    for (const auto& p : loader.loaded()) fmt::print("  {} {}  {}\n", p.name, p.version, p.path);
+    return 0;
+  }
+  bool found = false;
+  for (ModelKind kind : {ModelKind::rheology, ModelKind::effective_pressure, ModelKind::boundary}) {
+    const ModelEntry* e = registry.try_find(kind, o.plugin_name);
+    if (!e) continue;
+    found = true;
+    fmt::print("{} model '{}': {}\n  from plugin {} {} ({})\n\n{}", kind_name(kind), e->name, e->summary, e->plugin.name,
+               e->plugin.version, e->plugin.path, e->parameters.describe());
+  }
+  if (!found) {
+    std::vector<std::string> all;
+    for (const auto* e : registry.all()) all.push_back(e->name);
+    std::sort(all.begin(), all.end());
+    const std::string guess = closest_match(o.plugin_name, all);
+    throw InputError(fmt::format("no model named '{}'{}; known models: {}", o.plugin_name,
+                                 guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess), join(all)));
+  }
+  return 0;
+}
+
+}  // namespace wcmps::cli

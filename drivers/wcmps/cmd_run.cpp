@@ -1,0 +1,94 @@
+// `wcmps run SCENE.json -o OUT ...`: validates everything first (bad input: exit 2, nothing
+// written), then creates OUT, records the resolved scene and runs to t_end.
+#include "cli.hpp"
+
+#include "logging.hpp"
+#include "wcmps/base/errors.hpp"
+#include "wcmps/base/version.hpp"
+#include "wcmps/output/run_output.hpp"
+#include "wcmps/scene/scene_loader.hpp"
+#include "wcmps/simulation/run.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <ctime>
+
+namespace wcmps::cli {
+
+namespace {
+
+std::string now_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+template <int D>
+int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
+  Simulation<D> sim(scene, registry);  // may throw InputError: OUT is still untouched
+  output::RunOutput out(o.output, o.overwrite, scene.output.formats);
+  add_log_file(out.dir() / "log.txt");
+
+  spdlog::info("wcmps {} (git {}), {}, {} OpenMP threads", version(), git_revision(), compiler_description(),
+               omp_get_max_threads());
+  spdlog::info("scene {}: {}-D, {} phase particles, {} wall particles, dl = {} m, r_e = {} m", scene.source.string(), D,
+               sim.generation().phase_particles, sim.generation().wall_particles, scene.spacing, sim.kernel().re);
+  if (sim.generation().removed_inside_walls)
+    spdlog::warn("{} body lattice points lie inside walls and were not filled", sim.generation().removed_inside_walls);
+  if (sim.generation().removed_duplicates)
+    spdlog::warn("{} lattice points belong to two bodies; the first body keeps them", sim.generation().removed_duplicates);
+  spdlog::info("n0 = {:.6g}, lambda = {:.6g} m^2, c0 = {:.6g} m/s{}", sim.context().n0, sim.context().lambda,
+               sim.sound_speed(), scene.numerics.eos.sound_speed ? "" : " (derived: 10 sqrt(2 g H))");
+  const TimeStepLimit dt0 = sim.time_step_limit();
+  spdlog::info("initial time step {:.4g} s, set by the {} limit", dt0.dt, dt0.limiter);
+
+  Json resolved = sim.scene().resolved;
+  Json run = Json::object();
+  run["command_line"] = o.argv;
+  run["version"] = version();
+  run["git_revision"] = git_revision();
+  run["compiler"] = compiler_description();
+  run["threads"] = omp_get_max_threads();
+  run["started"] = now_iso();
+  run["phase_particles"] = sim.generation().phase_particles;
+  run["wall_particles"] = sim.generation().wall_particles;
+  Json plugins = Json::array();
+  for (const auto& p : sim.plugins_used()) {
+    plugins.push_back({{"name", p.name}, {"version", p.version}, {"path", p.path}});
+    spdlog::info("plugin {} {} from {}", p.name, p.version, p.path);
+  }
+  run["plugins_used"] = plugins;
+  resolved["run"] = run;
+  out.write_json("resolved_scene.json", resolved);
+
+  RunOptions options;
+  options.progress = true;
+  if (o.t_end) options.t_end = *o.t_end;
+  if (o.max_steps) options.max_steps = static_cast<Index>(*o.max_steps);
+  const RunSummary s = run_simulation<D>(sim, out, options);
+  spdlog::info("done: {} steps to t = {:.6g} s ({}) in {:.1f} s wall, {:.3g} particle-steps/s; max Mach {:.3f}", s.steps,
+               s.time, s.stopped_by, s.wall_seconds,
+               static_cast<double>(s.steps) * static_cast<double>(sim.particles().size()) / std::max(s.wall_seconds, 1e-9),
+               s.max_mach);
+  if (s.max_mach > 0.1) spdlog::warn("the Mach number reached {:.3f} > 0.1: raise numerics.eos.sound_speed", s.max_mach);
+  spdlog::info("results in {}", std::filesystem::absolute(out.dir()).string());
+  return exit_ok;
+}
+
+}  // namespace
+
+int run_command(const Options& o) {
+  setup_console_logging(o.log_level, o.quiet);
+  if (o.threads) omp_set_num_threads(*o.threads);
+  output::RunOutput::check_target(o.output, o.overwrite);
+  Registry registry;
+  PluginLoader loader(registry);
+  const Scene scene = load_scene(o.scene, o.overrides, registry, loader);
+  return scene.dimension == 2 ? run_scene<2>(o, scene, registry) : run_scene<3>(o, scene, registry);
+}
+
+}  // namespace wcmps::cli

@@ -1,0 +1,38 @@
+// wcmps: the driver. Maps errors to the documented exit codes:
+// 0 done, 2 bad input, 3 numerical failure, 4 I/O failure (1: internal error).
+#include "cli.hpp"
+
+#include "wcmps/base/errors.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  using namespace wcmps;
+  try {
+    const cli::Options o = cli::parse(argc, argv);
+    if (o.command == "help") {
+      std::fputs(cli::usage(), stdout);
+      return exit_ok;
+    }
+    if (o.command == "version") return cli::version_command();
+    if (o.command == "plugins") return cli::plugins_command(o);
+    if (o.command == "check") return cli::check_command(o);
+    return cli::run_command(o);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "wcmps: error: %s\n", e.what());
+    return exit_bad_input;
+  } catch (const NumericalError& e) {
+    spdlog::error("numerical failure: {}", e.what());
+    std::fprintf(stderr, "wcmps: numerical failure: %s\n", e.what());
+    return exit_numerical;
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "wcmps: I/O failure: %s\n", e.what());
+    return exit_io;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wcmps: internal error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,12 @@
+# Built-in models, each a MODULE plugin loaded at run time exactly like a user's.
+file(GLOB WCMPS_PLUGIN_KIND_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(kind_dir ${WCMPS_PLUGIN_KIND_DIRS})
+  if(IS_DIRECTORY ${kind_dir})
+    file(GLOB plugin_dirs LIST_DIRECTORIES true ${kind_dir}/*)
+    foreach(plugin_dir ${plugin_dirs})
+      if(EXISTS ${plugin_dir}/CMakeLists.txt)
+        add_subdirectory(${plugin_dir})
+      endif()
+    endforeach()
+  endif()
+endforeach()

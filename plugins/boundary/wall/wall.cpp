@@ -1,0 +1,130 @@
+// Solid walls of fixed ghost (dummy) particles (Sec. 3.3.3): a tank (the walls around an
+// interior box, top open by default) or a solid box. Ghosts sit on the particle lattice outside
+// the flow, enough layers to fill r_e; their pressure is extrapolated hydrostatically from the
+// flow and their velocity mirrors (no-slip) or copies (free-slip) the tangential flow velocity
+// with zero normal component. Phase particles are never allowed inside the wall.
+#include "wcmps/base/errors.hpp"
+#include "wcmps/models/ghost_extrapolation.hpp"
+#include "wcmps/plugin/plugin_api.hpp"
+#include "wcmps/plugin/registry.hpp"
+#include "wcmps/simulation/particle_generator.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace wcmps;
+
+template <int D>
+class Wall final : public BoundaryModel<D> {
+ public:
+  Wall(const ParameterValues& p, const SceneContext<D>& scene) {
+    tank_ = p.string("shape") == "tank";
+    slip_ = p.string("slip") == "free_slip" ? WallSlip::free_slip : WallSlip::no_slip;
+    open_top_ = p.boolean("open_top");
+    clamp_ = scene.clamp_negative_pressure;
+    const auto lo = p.vector("min"), hi = p.vector("max");
+    for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
+    for (int a = 0; a < D; ++a)
+      if (!(max_[a] > min_[a]))
+        throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", p.path(), min_[a], max_[a], a));
+    const Index layers = p.integer("layers");
+    layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
+    thickness_ = static_cast<Real>(layers_) * scene.spacing;
+  }
+
+  GhostLayer<D> generate(const SceneContext<D>& scene) const override {
+    GhostLayer<D> out;
+    const Real dl = scene.spacing;
+    if (tank_) {
+      Vec<D> lo = min_ - Vec<D>::Constant(thickness_), hi = max_ + Vec<D>::Constant(thickness_);
+      if (open_top_) hi[D - 1] = max_[D - 1];
+      for (const Vec<D>& x : lattice_points_in_box<D>(lo, hi, dl)) {
+        if (inside(x, min_, max_)) continue;  // the interior is the flow
+        const Vec<D> c = x.cwiseMax(min_).cwiseMin(max_);
+        out.position.push_back(x);
+        out.normal.push_back((c - x).normalized());
+      }
+    } else {
+      for (const Vec<D>& x : lattice_points_in_box<D>(min_, max_, dl)) {
+        Real depth = std::numeric_limits<Real>::infinity();
+        for (int a = 0; a < D; ++a) depth = std::min({depth, x[a] - min_[a], max_[a] - x[a]});
+        if (depth > thickness_) continue;  // deeper than r_e: never a neighbour of the flow
+        Vec<D> n = Vec<D>::Zero();
+        for (int a = 0; a < D; ++a) {
+          if (x[a] - min_[a] <= depth + 1e-9 * dl) n[a] -= 1;
+          if (max_[a] - x[a] <= depth + 1e-9 * dl) n[a] += 1;
+        }
+        out.position.push_back(x);
+        out.normal.push_back(n.normalized());
+      }
+    }
+    return out;
+  }
+
+  void update_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept override {
+    extrapolate_ghosts<D>(ctx, ghosts, slip_, Vec<D>::Zero(), clamp_);
+  }
+
+  bool constrain(const SceneContext<D>&, Vec<D>& x, Vec<D>& u) const noexcept override {
+    bool ok = true;
+    if (tank_) {
+      // Keep the particle inside the interior (except through an open top).
+      for (int a = 0; a < D; ++a) {
+        if (x[a] < min_[a]) { x[a] = min_[a]; u[a] = std::max<Real>(u[a], 0); ok = false; }
+        if (x[a] > max_[a] && !(open_top_ && a == D - 1)) { x[a] = max_[a]; u[a] = std::min<Real>(u[a], 0); ok = false; }
+      }
+      return ok;
+    }
+    if (!inside_open(x)) return true;
+    // Push out of the solid box through the nearest face.
+    int axis = 0;
+    bool upper = false;
+    Real best = std::numeric_limits<Real>::infinity();
+    for (int a = 0; a < D; ++a) {
+      if (x[a] - min_[a] < best) { best = x[a] - min_[a]; axis = a; upper = false; }
+      if (max_[a] - x[a] < best) { best = max_[a] - x[a]; axis = a; upper = true; }
+    }
+    x[axis] = upper ? max_[axis] : min_[axis];
+    u[axis] = upper ? std::max<Real>(u[axis], 0) : std::min<Real>(u[axis], 0);
+    return false;
+  }
+
+ private:
+  static bool inside(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
+    for (int a = 0; a < D; ++a)
+      if (x[a] < lo[a] || x[a] >= hi[a]) return false;
+    return true;
+  }
+  bool inside_open(const Vec<D>& x) const {
+    for (int a = 0; a < D; ++a)
+      if (!(x[a] > min_[a] && x[a] < max_[a])) return false;
+    return true;
+  }
+
+  bool tank_ = true;
+  bool open_top_ = true;
+  bool clamp_ = true;
+  WallSlip slip_ = WallSlip::no_slip;
+  Vec<D> min_, max_;
+  Index layers_ = 0;
+  Real thickness_ = 0;
+};
+
+void register_models(Registry& registry) {
+  ParameterTable t;
+  t.choice("shape", {"tank", "box"}, std::nullopt,
+           "tank: walls around the interior box [min, max] (flow inside); box: a solid block [min, max] (flow outside)")
+      .vector("min", "m", -1, std::nullopt, Range::any(), "lower corner (tank: of the interior; box: of the block)")
+      .vector("max", "m", -1, std::nullopt, Range::any(), "upper corner (tank: of the interior; box: of the block)")
+      .choice("slip", {"no_slip", "free_slip"}, "no_slip", "tangential condition: mirrored (no-slip) or copied (free-slip)")
+      .boolean("open_top", true, "tank: no wall above the interior")
+      .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: enough to fill r_e, ceil(r_e / dl))");
+  registry.add_boundary<Wall>("wall", "solid wall of fixed ghost particles (tank or box)", std::move(t));
+}
+
+}  // namespace
+
+WCMPS_PLUGIN("wall", "1.0.0", register_models)

@@ -1,0 +1,40 @@
+find_package(doctest REQUIRED)
+include(${doctest_DIR}/doctest.cmake)
+
+# One doctest executable; every TEST_CASE becomes its own ctest test.
+file(GLOB_RECURSE WCMPS_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/driver/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(wcmps_tests ${WCMPS_TEST_SOURCES})
+target_link_libraries(wcmps_tests PRIVATE wcmps::core doctest::doctest wcmps_warnings)
+target_include_directories(wcmps_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(wcmps_tests PROPERTIES BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
+target_compile_definitions(wcmps_tests PRIVATE
+  WCMPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  WCMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WCMPS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  WCMPS_DRIVER_EXE="$<TARGET_FILE:wcmps>"
+  WCMPS_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins"
+  WCMPS_PLUGIN_DIR="${WCMPS_PLUGIN_OUTPUT_DIR}")
+add_dependencies(wcmps_tests wcmps)
+
+# Deliberately broken plugins for the loader's refusal tests; they are never installed.
+file(GLOB test_plugin_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*.cpp)
+foreach(src ${test_plugin_sources})
+  get_filename_component(stem ${src} NAME_WE)
+  add_library(${stem} MODULE ${src})
+  target_link_libraries(${stem} PRIVATE wcmps::core wcmps_warnings)
+  set_target_properties(${stem} PROPERTIES PREFIX "lib"
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+  add_dependencies(wcmps_tests ${stem})
+endforeach()
+# Every built-in plugin must exist before the tests run.
+get_property(builtin_plugins GLOBAL PROPERTY WCMPS_BUILTIN_PLUGINS)
+if(builtin_plugins)
+  add_dependencies(wcmps_tests ${builtin_plugins})
+endif()
+
+doctest_discover_tests(wcmps_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES TIMEOUT 600)

@@ -1,0 +1,328 @@
+// The cell grid's neighbour search against a brute-force O(N^2) search.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "unit/mps/mps_test_support.hpp"
+#include "wcmps/mps/cell_grid.hpp"
+
+using wcmps::Index;
+using wcmps::Real;
+using wcmps::Vec;
+using namespace wcmps::mps;
+
+namespace {
+
+template <int D>
+struct Pair {
+  Index j;
+  Vec<D> d;
+  Real r;
+};
+
+/// Brute force: every j != i, the image of r_j closest to r_i found by trying shifts of -2..2
+/// periods on each periodic axis (no rounding formula), kept when |d| < re.
+template <int D>
+std::vector<Pair<D>> brute_neighbours(const std::vector<Vec<D>>& x, const Vec<D>& xi, Index skip,
+                                      Real re, const Vec<D>& lo, const Vec<D>& hi,
+                                      const std::array<bool, D>& periodic) {
+  std::vector<Pair<D>> out;
+  for (Index j = 0; j < static_cast<Index>(x.size()); ++j) {
+    if (j == skip) continue;
+    Vec<D> d;
+    for (int a = 0; a < D; ++a) {
+      const Real plain = x[static_cast<std::size_t>(j)][a] - xi[a];
+      d[a] = plain;
+      if (!periodic[a]) continue;
+      const Real period = hi[a] - lo[a];
+      for (int k = -2; k <= 2; ++k) {
+        const Real shifted = (x[static_cast<std::size_t>(j)][a] + k * period) - xi[a];
+        if (std::abs(shifted) < std::abs(d[a])) d[a] = shifted;
+      }
+    }
+    const Real r = d.norm();
+    if (r < re) out.push_back({j, d, r});
+  }
+  return out;
+}
+
+template <int D>
+std::vector<Pair<D>> grid_neighbours(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Index i,
+                                     Real re) {
+  std::vector<Pair<D>> out;
+  grid.for_each_neighbour(std::span<const Vec<D>>(x), i, re, [&](Index j, const Vec<D>& d, Real r) {
+    out.push_back({j, d, r});
+  });
+  return out;
+}
+
+template <int D>
+void sort_by_j(std::vector<Pair<D>>& v) {
+  std::sort(v.begin(), v.end(), [](const Pair<D>& a, const Pair<D>& b) { return a.j < b.j; });
+}
+
+/// Compares the grid's neighbours of every particle (and of a few free points) with brute force;
+/// returns the total number of pairs seen.
+template <int D>
+std::size_t compare_with_brute_force(const CellGrid<D>& grid, const std::vector<Vec<D>>& x,
+                                     Real re) {
+  const Real scale = grid.extent().maxCoeff();
+  std::size_t pairs = 0;
+  for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
+    auto got = grid_neighbours(grid, x, i, re);
+    auto want = brute_neighbours<D>(x, x[static_cast<std::size_t>(i)], i, re, grid.lower(),
+                                    grid.upper(), grid.periodic());
+    sort_by_j(got);
+    sort_by_j(want);
+    CAPTURE(i);
+    REQUIRE(got.size() == want.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      REQUIRE(got[k].j == want[k].j);  // also: no j seen twice
+      CHECK((got[k].d - want[k].d).norm() <= 1e-13 * scale);
+      CHECK(std::abs(got[k].r - got[k].d.norm()) <= 1e-15 * scale);
+      CHECK(got[k].r < re);
+    }
+    pairs += got.size();
+  }
+  // Neighbours of free points (no particle excluded).
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<Real> u(0, 1);
+  for (int k = 0; k < 50; ++k) {
+    Vec<D> p;
+    for (int a = 0; a < D; ++a) {
+      p[a] = grid.lower()[a] + (1.2 * u(rng) - 0.1) * grid.extent()[a];
+    }
+    std::vector<Pair<D>> got;
+    grid.for_each_neighbour_of_point(std::span<const Vec<D>>(x), p, re,
+                                     [&](Index j, const Vec<D>& d, Real r) {
+                                       got.push_back({j, d, r});
+                                     });
+    auto want = brute_neighbours<D>(x, p, -1, re, grid.lower(), grid.upper(), grid.periodic());
+    sort_by_j(got);
+    sort_by_j(want);
+    REQUIRE(got.size() == want.size());
+    for (std::size_t q = 0; q < got.size(); ++q) {
+      REQUIRE(got[q].j == want[q].j);
+      CHECK((got[q].d - want[q].d).norm() <= 1e-13 * scale);
+    }
+  }
+  return pairs;
+}
+
+/// Random particles in the box, with a share snapped exactly onto cell borders (the lower and
+/// upper domain edges included) and a few outside the box.
+template <int D>
+std::vector<Vec<D>> random_particles(const CellGrid<D>& grid, int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<Real> u(0, 1);
+  std::vector<Vec<D>> x;
+  for (int k = 0; k < n; ++k) {
+    Vec<D> p;
+    for (int a = 0; a < D; ++a) {
+      const Real t = u(rng);
+      if (k % 4 == 0) {
+        // exactly on a cell border k * width from the lower corner, 0..n_a (both edges)
+        const auto border = static_cast<Index>(t * Real(grid.cells_per_axis()[a] + 1));
+        p[a] = grid.lower()[a] + Real(border) * grid.cell_width()[a];
+      } else if (k % 37 == 1) {
+        p[a] = grid.lower()[a] + (1.3 * t - 0.15) * grid.extent()[a];  // maybe outside
+      } else {
+        p[a] = grid.lower()[a] + t * grid.extent()[a];
+      }
+    }
+    x.push_back(p);
+  }
+  // Corners of the box.
+  x.push_back(grid.lower());
+  x.push_back(grid.upper());
+  return x;
+}
+
+template <int D>
+void check_sort(const CellGrid<D>& grid, const std::vector<Vec<D>>& x) {
+  const auto sorted = grid.sorted_indices();
+  const auto start = grid.cell_start();
+  REQUIRE(static_cast<Index>(start.size()) == grid.num_cells() + 1);
+  REQUIRE(sorted.size() == x.size());
+  CHECK(start.front() == 0);
+  CHECK(start.back() == static_cast<Index>(x.size()));
+  std::vector<int> seen(x.size(), 0);
+  for (Index c = 0; c < grid.num_cells(); ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    REQUIRE(start[cu] <= start[cu + 1]);
+    for (Index s = start[cu]; s < start[cu + 1]; ++s) {
+      const Index i = sorted[static_cast<std::size_t>(s)];
+      ++seen[static_cast<std::size_t>(i)];
+      CHECK(grid.cell_of(i) == c);
+      CHECK(grid.cell_index(x[static_cast<std::size_t>(i)]) == c);
+      if (s > start[cu]) CHECK(sorted[static_cast<std::size_t>(s) - 1] < i);  // stable
+    }
+  }
+  CHECK(std::all_of(seen.begin(), seen.end(), [](int v) { return v == 1; }));
+}
+
+}  // namespace
+
+TEST_CASE("mps cell grid: 2-D random particles, borders and edges, match brute force") {
+  // Extent 1 / cell 0.07: 14 cells of width 0.0714 > re (no pair sits at exactly re).
+  for (const bool periodic_x : {false, true}) {
+    CAPTURE(periodic_x);
+    CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 0.8), 0.07, {periodic_x, false});
+    const auto x = random_particles(grid, 800, 7);
+    grid.build(x);
+    check_sort(grid, x);
+    CHECK(compare_with_brute_force(grid, x, 0.07) > 1000);
+    CHECK(compare_with_brute_force(grid, x, 0.05) > 500);  // radius below the cell size
+  }
+}
+
+TEST_CASE("mps cell grid: 3-D random particles, periodic x and z, match brute force") {
+  CellGrid<3> grid(Vec<3>(-0.5, 0, 1), Vec<3>(0.5, 0.7, 1.6), 0.11, {true, false, true});
+  const auto x = random_particles(grid, 1200, 11);
+  grid.build(x);
+  check_sort(grid, x);
+  CHECK(compare_with_brute_force(grid, x, 0.11) > 2000);
+  CellGrid<3> closed(Vec<3>(-0.5, 0, 1), Vec<3>(0.5, 0.7, 1.6), 0.11);
+  closed.build(x);
+  check_sort(closed, x);
+  CHECK(compare_with_brute_force(closed, x, 0.11) > 2000);
+}
+
+TEST_CASE("mps cell grid: lattice particles exactly on cell borders and domain edges") {
+  // Spacing 0.125 and cell width 0.25 are exact binary fractions: every lattice point with an
+  // even index lies exactly on a cell border, the last ones exactly on the upper edge, and all
+  // distances are exact (the pairs at exactly re = 0.25 are excluded by both searches).
+  SUBCASE("2-D") {
+    const auto x = wcmps::mps::test::make_lattice<2>({17, 17}, 0.125, Vec<2>(0, 0));
+    for (const bool periodic : {false, true}) {
+      CAPTURE(periodic);
+      // Periodic: the points on x = 2 coincide with those on x = 0 (r = 0 neighbours).
+      CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(2, 2), 0.25, {periodic, periodic});
+      grid.build(x);
+      check_sort(grid, x);
+      const auto pairs = compare_with_brute_force(grid, x, 0.25);
+      CHECK(pairs > 17 * 17 * 4);
+      if (!periodic) CHECK(pairs == 2 * (2 * 17 * 16) + 2 * (2 * 16 * 16));  // 4- and diagonal
+    }
+  }
+  SUBCASE("3-D") {
+    const auto x = wcmps::mps::test::make_lattice<3>({9, 9, 9}, 0.25, Vec<3>(0, 0, 0));
+    for (const bool periodic : {false, true}) {
+      CAPTURE(periodic);
+      CellGrid<3> grid(Vec<3>(0, 0, 0), Vec<3>(2, 2, 2), 0.5, {periodic, false, periodic});
+      grid.build(x);
+      check_sort(grid, x);
+      CHECK(compare_with_brute_force(grid, x, 0.5) > 729 * 6);
+      CHECK(compare_with_brute_force(grid, x, 0.3) > 729 * 4);
+    }
+  }
+}
+
+TEST_CASE("mps cell grid: neighbour relation is symmetric and antisymmetric in r_ij") {
+  CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, {true, true});
+  const auto x = random_particles(grid, 500, 3);
+  grid.build(x);
+  for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
+    grid.for_each_neighbour(std::span<const Vec<2>>(x), i, 0.1,
+                            [&](Index j, const Vec<2>& d, Real) {
+                              bool found = false;
+                              grid.for_each_neighbour(std::span<const Vec<2>>(x), j, 0.1,
+                                                      [&](Index k, const Vec<2>& dk, Real) {
+                                                        if (k == i) {
+                                                          found = true;
+                                                          CHECK((d + dk).norm() <= 1e-15);
+                                                        }
+                                                      });
+                              CHECK(found);
+                            });
+  }
+}
+
+TEST_CASE("mps cell grid: wrap and minimum-image displacement") {
+  CellGrid<2> grid(Vec<2>(1, -1), Vec<2>(3, 1), 0.3, {true, false});
+  CHECK(grid.cells_per_axis()[0] == 6);
+  CHECK(grid.cell_width()[0] == doctest::Approx(2.0 / 6));
+  Vec<2> p(0.9, 5.0);
+  grid.wrap(p);
+  CHECK(p[0] == doctest::Approx(2.9));
+  CHECK(p[1] == 5.0);  // non-periodic axis untouched
+  p = Vec<2>(3.0, 0.0);
+  grid.wrap(p);
+  CHECK(p[0] == 1.0);
+  p = Vec<2>(3.0 + 2 * 2.0 + 0.5, 0.0);
+  grid.wrap(p);
+  CHECK(p[0] == doctest::Approx(1.5));
+  p = Vec<2>(1.0 - 1e-17, 0.0);  // rounds onto the upper edge: must stay in [lower, upper)
+  grid.wrap(p);
+  CHECK(p[0] >= 1.0);
+  CHECK(p[0] < 3.0);
+  const Vec<2> d = grid.displacement(Vec<2>(1.05, -0.95), Vec<2>(2.95, 0.95));
+  CHECK(d[0] == doctest::Approx(-0.1));
+  CHECK(d[1] == doctest::Approx(1.9));
+  const Vec<2> far = grid.displacement(Vec<2>(1.05, 0), Vec<2>(2.95 + 4.0, 0));  // 2 periods off
+  CHECK(far[0] == doctest::Approx(-0.1));
+}
+
+TEST_CASE("mps cell grid: outside and non-finite positions do not crash") {
+  CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, {true, false});
+  const Real nan = std::numeric_limits<Real>::quiet_NaN();
+  const Real inf = std::numeric_limits<Real>::infinity();
+  std::vector<Vec<2>> x = {Vec<2>(0.5, 0.5),  Vec<2>(0.55, 0.5),  Vec<2>(nan, 0.5),
+                           Vec<2>(0.5, inf),  Vec<2>(-inf, -inf), Vec<2>(1e300, -1e300),
+                           Vec<2>(0.5, 1.05), Vec<2>(0.52, 1.1)};
+  grid.build(x);
+  check_sort(grid, x);
+  auto count = [&](Index i) {
+    int c = 0;
+    grid.for_each_neighbour(std::span<const Vec<2>>(x), i, 0.1,
+                            [&](Index, const Vec<2>&, Real) { ++c; });
+    return c;
+  };
+  CHECK(count(0) == 1);
+  CHECK(count(1) == 1);
+  CHECK(count(2) == 0);
+  CHECK(count(3) == 0);
+  CHECK(count(4) == 0);
+  CHECK(count(5) == 0);
+  CHECK(count(6) == 1);  // both above the box: clamped into the top row, still neighbours
+  CHECK(count(7) == 1);
+}
+
+TEST_CASE("mps cell grid: invalid construction and radius throw") {
+  using P = CellGrid<2>::Periodicity;
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), -0.1), std::invalid_argument);
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), std::numeric_limits<Real>::quiet_NaN()),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 1), Vec<2>(1, 1), 0.1), std::invalid_argument);
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 2), Vec<2>(1, 1), 0.1), std::invalid_argument);
+  CHECK_THROWS_AS(CellGrid<3>(Vec<3>(0, 0, 0), Vec<3>(1, 1, 1), 1e-4), std::invalid_argument);
+  // A periodic axis needs >= 3 cells: extent 1 with cell size 0.4 gives 2.
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.4, P{true, false}),
+                  std::invalid_argument);
+  CHECK_NOTHROW(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.4, P{false, false}));
+  CHECK_NOTHROW(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 1.0 / 3, P{true, true}));
+  // A box smaller than one cell is one cell along that axis.
+  const CellGrid<2> small(Vec<2>(0, 0), Vec<2>(0.05, 1), 0.1);
+  CHECK(small.cells_per_axis()[0] == 1);
+  CHECK(small.cell_width()[0] == doctest::Approx(0.05));  // one cell: width < cell size is fine
+  const CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), 0.1);
+  CHECK_NOTHROW(grid.require_radius(0.1));
+  CHECK_NOTHROW(grid.require_radius(0.05));
+  CHECK_THROWS_AS(grid.require_radius(0.1000001), std::invalid_argument);
+  CHECK_THROWS_AS(grid.require_radius(0.0), std::invalid_argument);
+  CHECK_THROWS_AS(grid.require_radius(std::numeric_limits<Real>::infinity()),
+                  std::invalid_argument);
+  // Every width is >= the cell size, despite rounding.
+  for (const Real h : {0.1, 0.07, 1.0 / 3, 0.2 + 1e-16}) {
+    const CellGrid<3> g(Vec<3>(0, 0, 0), Vec<3>(1, 0.7, 0.3), h);
+    for (int a = 0; a < 3; ++a) {
+      if (g.cells_per_axis()[a] > 1) CHECK(g.cell_width()[a] >= h);
+    }
+  }
+}
