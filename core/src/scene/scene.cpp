@@ -52,6 +52,9 @@ std::map<std::string, ParameterTable> make_tables() {
       .choice("viscous_operator", {"target_viscosity", "harmonic_mean", "stress_divergence"}, "harmonic_mean",
               "divergence of the shear stress: I target_viscosity (Eq. SS1), II harmonic_mean (Eq. SS2), "
               "III stress_divergence (Eq. SS3)")
+      .real("artificial_viscosity", "-", 0.0, Range::closed(0, 1),
+            "alpha_av of the optional artificial viscosity nu_av = alpha_av c0 dl on approaching pairs (not in the "
+            "paper; 0: off)")
       .integer("sort_interval", 10, Range::closed(1, 1e9), "steps between reorderings of particles by cell")
       .object("eos", false, "equation of state (Tait)");
   t["eos"]
@@ -262,7 +265,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   ParameterValues num = scene_table("numerics").validate(top.json("numerics"), "numerics", src, D);
   ParameterValues eos = scene_table("eos").validate(num.json("eos"), "numerics.eos", src, D);
   s.numerics = {num.string("kernel"), num.real("re_over_spacing"), num.real("alpha"), num.string("viscous_operator"),
-                num.integer("sort_interval"),
+                num.integer("sort_interval"), num.real("artificial_viscosity"),
                 {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")}};
   resolved["numerics"] = num.resolved();
   resolved["numerics"]["eos"] = eos.resolved();

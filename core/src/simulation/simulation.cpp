@@ -4,6 +4,7 @@
 #include "wcmps/base/errors.hpp"
 #include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/mps/operators.hpp"
+#include "wcmps/stepping/artificial_viscosity.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -183,6 +184,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
     const Real H = std::max(hi - lo + dl, dl);
     eos_.sound_speed = 10.0 * std::sqrt(2.0 * g * H);
   }
+  nu_av_ = scene.numerics.artificial_viscosity * eos_.sound_speed * dl;
   scene_.resolved["numerics"]["eos"]["sound_speed"] = eos_.sound_speed;
   scene_.resolved["numerics"]["n0"] = context_.n0;
   scene_.resolved["numerics"]["lambda"] = context_.lambda;
@@ -304,6 +306,7 @@ TimeStepLimit Simulation<D>::time_step_limit() const {
     max_speed2 = std::max(max_speed2, u[ui].squaredNorm());
     if (eta[ui] > 0) min_ratio = std::min(min_ratio, rho[ui] / eta[ui]);
   }
+  if (nu_av_ > 0) min_ratio = std::min(min_ratio, 1.0 / nu_av_);  // the artificial viscosity's own limit
   return wcmps::time_step_limit(scene_.time.cfl, scene_.spacing, D, eos_.sound_speed, std::sqrt(max_speed2), min_ratio,
                                 scene_.time.dt_max);
 }
@@ -333,6 +336,8 @@ void Simulation<D>::step(Real dt_cap) {
   const ViscousInput<D> vin{grid_, x, u, particles_.template field<Real>("viscosity"), wall_mask_, kernel_,
                             context_.n0, context_.lambda};
   viscous_term<D>(viscous_operator_, vin, viscous_force_, stress_);
+  if (nu_av_ > 0)
+    add_artificial_viscosity<D>(grid_, x, u, rho, phase_mask_, kernel_, context_.n0, context_.lambda, nu_av_, viscous_force_);
   mps::pressure_gradient<D>(grid_, x, kernel_, context_.n0, p, rho, pressure_gradient_, phase_mask_);
 
   last_dt_ = time_step_limit();

@@ -52,6 +52,7 @@ struct NumericsSpec {
   Real alpha = 0;                // relaxation factor of Algorithm 1
   std::string viscous_operator;  // "target_viscosity" (I) | "harmonic_mean" (II) | "stress_divergence" (III)
   Index sort_interval = 0;       // steps between reorderings of particles by cell
+  Real artificial_viscosity = 0; // alpha_av (0: off)
   EosSpec eos;
 };
 

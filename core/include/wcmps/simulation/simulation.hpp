@@ -115,6 +115,7 @@ class Simulation {
   Index steps_ = 0;
   TimeStepLimit last_dt_;
   Real max_mach_ = 0;
+  Real nu_av_ = 0;  // artificial kinematic viscosity alpha_av c0 dl [m^2/s]
   Index wall_crossings_ = 0;
 };
 
