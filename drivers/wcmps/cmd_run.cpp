@@ -74,6 +74,13 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
                s.time, s.stopped_by, s.wall_seconds,
                static_cast<double>(s.steps) * static_cast<double>(sim.particles().size()) / std::max(s.wall_seconds, 1e-9),
                s.max_mach);
+  std::string split;
+  const StepTimers& t = sim.timers();
+  for (int k = 0; k < static_cast<int>(StepPhase::count); ++k) {
+    const auto phase = static_cast<StepPhase>(k);
+    split += fmt::format(" {} {:.1f}%", step_phase_name(phase), 100.0 * t.seconds(phase) / std::max(t.total(), 1e-12));
+  }
+  spdlog::info("time per step phase:{}", split);
   if (s.max_mach > 0.1) spdlog::warn("the Mach number reached {:.3f} > 0.1: raise numerics.eos.sound_speed", s.max_mach);
   spdlog::info("results in {}", std::filesystem::absolute(out.dir()).string());
   return exit_ok;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -68,10 +69,18 @@ std::map<std::string, ParameterTable> make_tables() {
                    "extra particle fields to write besides id, phase, velocity, pressure, number_density "
                    "(\"all\": every field the active models provide)")
       .string_list("formats", std::vector<std::string>{"vtu"}, "particle output formats: vtu, csv")
-      .real("progress_interval_s", "s", 5.0, Range::positive(), "wall-clock seconds between progress lines");
+      .real("progress_interval_s", "s", 5.0, Range::positive(), "wall-clock seconds between progress lines")
+      .object("front", false, "measure the flow front of a phase into front.csv: {phase, axis, link_over_spacing}");
+  t["front"]
+      .string("phase", std::nullopt, "the phase whose front is tracked")
+      .choice("axis", {"x", "y", "z"}, "x", "direction of the front")
+      .real("link_over_spacing", "-", 1.5, Range::closed(1.0, 3.0),
+            "particles closer than this many spacings belong to one body (the front is that of the largest body)");
   t["guards"]
       .optional_real("max_pressure", "Pa", Range::positive(), "stop when |p| exceeds this (unset: no bound)")
-      .real("dt_min", "s", 1e-12, Range::positive(), "stop when the time step falls below this (time-step collapse)");
+      .real("dt_min", "s", 1e-12, Range::positive(), "stop when the time step falls below this (time-step collapse)")
+      .choice("wall_crossing", {"push_back", "stop"}, "push_back",
+              "a particle that reaches into a wall: push it back to the wall surface (counted in diagnostics) or stop the run");
   t["phase"]
       .string("name", std::nullopt, "phase name (used by bodies and in the output)")
       .choice("kind", {"fluid", "granular"}, "fluid", "fluid or granular phase")
@@ -141,7 +150,22 @@ Json read_json_file(const fs::path& path) {
     const auto pos = what.find("parse error");
     throw InputError(fmt::format("{}: malformed JSON: {}", path.string(), pos == std::string::npos ? what : what.substr(pos)));
   } catch (const Json::out_of_range& e) {
-    throw InputError(fmt::format("{}: malformed JSON: {}", path.string(), e.what()));
+    // A number too large for a double (1e400): locate the token for the message.
+    std::string what = e.what();
+    std::string where;
+    const auto q1 = what.find('\''), q2 = what.rfind('\'');
+    if (q1 != std::string::npos && q2 > q1) {
+      const std::string text = ss.str();
+      const auto pos = text.find(what.substr(q1 + 1, q2 - q1 - 1));
+      if (pos != std::string::npos) {
+        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
+        const auto nl = text.rfind('\n', pos);
+        const auto column = pos - (nl == std::string::npos ? 0 : nl + 1) + 1;
+        where = fmt::format(" at line {}, column {}", line, column);
+      }
+    }
+    throw InputError(fmt::format("{}: malformed JSON{}: {} (the value does not fit a double)", path.string(), where,
+                                 what.substr(what.find(']') + 2)));
   }
 }
 
@@ -272,16 +296,26 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
 
   ParameterValues out = scene_table("output").validate(top.json("output"), "output", src, D);
   s.output = {out.optional_real("interval"), out.string_list("fields"), out.string_list("formats"),
-              out.real("progress_interval_s")};
+              out.real("progress_interval_s"), std::nullopt};
   for (std::size_t i = 0; i < s.output.formats.size(); ++i) {
     const auto& f = s.output.formats[i];
     if (f != "vtu" && f != "csv")
       throw InputError(fmt::format("{}: output.formats[{}]: expected one of: vtu, csv, found \"{}\"", src, i, f));
   }
   resolved["output"] = out.resolved();
+  if (!out.json("front").empty()) {
+    ParameterValues fr = scene_table("front").validate(out.json("front"), "output.front", src, D);
+    const std::string axis = fr.string("axis");
+    FrontSpec f{fr.string("phase"), axis == "x" ? 0 : axis == "y" ? 1 : 2, fr.real("link_over_spacing")};
+    if (f.axis >= D) throw InputError(fmt::format("{}: output.front.axis: '{}' does not exist in {}-D", src, axis, D));
+    s.output.front = f;
+    resolved["output"]["front"] = fr.resolved();
+  } else {
+    resolved["output"].erase("front");
+  }
 
   ParameterValues guards = scene_table("guards").validate(top.json("guards"), "guards", src, D);
-  s.guards = {guards.optional_real("max_pressure"), guards.real("dt_min")};
+  s.guards = {guards.optional_real("max_pressure"), guards.real("dt_min"), guards.string("wall_crossing") == "stop"};
   resolved["guards"] = guards.resolved();
 
   // Phases.
@@ -300,6 +334,13 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     r["rheology"] = spec.rheology.parameters.resolved();
     resolved["phases"].push_back(r);
     s.phases.push_back(std::move(spec));
+  }
+
+  if (s.output.front) {
+    bool found = false;
+    for (std::size_t k = 0; k < s.phases.size(); ++k)
+      if (s.phases[k].name == s.output.front->phase) s.output.front->phase_index = static_cast<int>(k), found = true;
+    if (!found) throw InputError(fmt::format("{}: output.front.phase: no phase named \"{}\"", src, s.output.front->phase));
   }
 
   // Bodies.

@@ -2,6 +2,7 @@
 #include "wcmps/simulation/run.hpp"
 
 #include "wcmps/base/errors.hpp"
+#include "wcmps/simulation/front_tracker.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -33,6 +34,12 @@ void record_diagnostics(const Simulation<D>& sim, output::RunOutput& out, Real w
   row.insert(row.end(), {d.kinetic_energy, d.potential_energy, d.max_speed, d.max_speed / sim.sound_speed(),
                          d.max_density_error, d.wall_crossings, wall});
   out.table("diagnostics.csv", diagnostics_columns(sim.scene())).add_row(std::move(row));
+  if (const auto& f = sim.scene().output.front) {
+    const FrontMeasure m = measure_front<D>(sim.particles(), f->phase_index, f->axis, f->link_over_spacing * sim.scene().spacing,
+                                            sim.context().domain_min, sim.context().domain_max);
+    out.table("front.csv", {"t", "front", "max_height", "bulk_particles"})
+        .add_row({sim.time(), m.front, m.max_height, static_cast<Index>(m.bulk_size)});
+  }
   out.flush_tables();
 }
 
@@ -75,6 +82,9 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       fail(fmt::format("time-step collapse at step {}, t = {} s: the {} limit gives dt = {} s < guards.dt_min = {} s",
                        sim.steps(), sim.time(), limit.limiter, limit.dt, scene.guards.dt_min));
     sim.step(t_end - sim.time());
+    if (scene.guards.stop_on_wall_crossing && sim.last_step_crossings() > 0)
+      fail(fmt::format("{} particle(s) reached into a wall at step {}, t = {} s (guards.wall_crossing = stop)",
+                       sim.last_step_crossings(), sim.steps(), sim.time()));
     if (auto fault = sim.check_guards())
       fail(fmt::format("{} at step {}, t = {} s: particle id {}: {}", fault->cause, sim.steps(), sim.time(),
                        fault->particle_id, fault->detail));

@@ -115,7 +115,9 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   const auto& fields = scene.output.fields;
   const bool all = std::find(fields.begin(), fields.end(), "all") != fields.end();
   auto wants = [&](const std::string& f) { return all || std::find(fields.begin(), fields.end(), f) != fields.end(); };
-  need_strain_rate_ = required.count("strain_rate") > 0 || wants("strain_rate");
+  // "all" writes what the models compute anyway; a field named explicitly is computed for the output.
+  const bool named_strain_rate = std::find(fields.begin(), fields.end(), "strain_rate") != fields.end();
+  need_strain_rate_ = required.count("strain_rate") > 0 || named_strain_rate;
   std::vector<std::string> known_fields{"viscosity", "strain_rate", "effective_pressure", "yield_stress"};
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (fields[i] == "all") continue;
@@ -313,13 +315,16 @@ TimeStepLimit Simulation<D>::time_step_limit() const {
 
 template <int D>
 void Simulation<D>::step(Real dt_cap) {
+  auto clock = StepTimers::Clock::now();
   // Prescribed motion of moving boundaries, then the neighbour grid at r^t.
   {
     const StepContext<D> ctx = step_context(time_, last_dt_.dt);
     for (std::size_t b = 0; b < boundaries_.size(); ++b) boundaries_[b]->move(ctx, ghost_members_[b]);
   }
+  clock = timers_.lap(StepPhase::boundaries, clock);
   if (steps_ % scene_.numerics.sort_interval == 0) reorder();
   else grid_.build(particles_.position());
+  clock = timers_.lap(StepPhase::neighbours, clock);
 
   auto& x = particles_.position();
   auto& u = particles_.velocity();
@@ -330,7 +335,9 @@ void Simulation<D>::step(Real dt_cap) {
 
   // Algorithm 1, first loop: ghosts, strain rate, effective pressure, yield stress, viscosity.
   update_ghosts(time_);
+  clock = timers_.lap(StepPhase::boundaries, clock);
   compute_viscosity();
+  clock = timers_.lap(StepPhase::viscosity, clock);
 
   // Second loop: viscous force (Eq. SS1-3), pressure force at t (Eq. p_grad); predictor.
   const ViscousInput<D> vin{grid_, x, u, particles_.template field<Real>("viscosity"), wall_mask_, kernel_,
@@ -338,7 +345,9 @@ void Simulation<D>::step(Real dt_cap) {
   viscous_term<D>(viscous_operator_, vin, viscous_force_, stress_);
   if (nu_av_ > 0)
     add_artificial_viscosity<D>(grid_, x, u, rho, phase_mask_, kernel_, context_.n0, context_.lambda, nu_av_, viscous_force_);
+  clock = timers_.lap(StepPhase::viscous_term, clock);
   mps::pressure_gradient<D>(grid_, x, kernel_, context_.n0, p, rho, pressure_gradient_, phase_mask_);
+  clock = timers_.lap(StepPhase::pressure_gradient, clock);
 
   last_dt_ = time_step_limit();
   if (dt_cap < last_dt_.dt) last_dt_ = {dt_cap, "t_end"};
@@ -354,21 +363,27 @@ void Simulation<D>::step(Real dt_cap) {
     u[ui] += dt * (g + viscous_force_[ui] / rho[ui] - (1 - alpha) * pressure_gradient_[ui]);
     x[ui] += dt * u[ui];
   }
+  clock = timers_.lap(StepPhase::update, clock);
 
   // Third loop: n* at the predicted positions and the new pressure (Eq. EOS).
   grid_.build(particles_.position());
+  clock = timers_.lap(StepPhase::neighbours, clock);
   mps::number_density<D>(grid_, x, kernel_, n_star, phase_mask_);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < N; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (phase_mask_[ui]) p[ui] = eos_.pressure(rho[ui], n_star[ui]);
   }
+  clock = timers_.lap(StepPhase::number_density_eos, clock);
   update_ghosts(time_ + dt);
+  clock = timers_.lap(StepPhase::boundaries, clock);
 
   // Fourth loop: correction u' = -alpha dt/rho grad p^{t+dt}; r^{t+dt} = r^t + dt u^{t+dt}.
   mps::pressure_gradient<D>(grid_, x, kernel_, context_.n0, p, rho, pressure_gradient_, phase_mask_);
+  clock = timers_.lap(StepPhase::pressure_gradient, clock);
   Index crossings = 0;
-#pragma omp parallel for schedule(static) reduction(+ : crossings)
+  Real vmax2 = 0;
+#pragma omp parallel for schedule(static) reduction(+ : crossings) reduction(max : vmax2)
   for (Index i = 0; i < N; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!phase_mask_[ui]) continue;
@@ -378,11 +393,14 @@ void Simulation<D>::step(Real dt_cap) {
       if (!b->constrain(context_, xi, u[ui])) ++crossings;
     grid_.wrap(xi);
     x[ui] = xi;
+    vmax2 = std::max(vmax2, u[ui].squaredNorm());
   }
   wall_crossings_ += crossings;
+  last_step_crossings_ = crossings;
   time_ += dt;
   ++steps_;
-  max_mach_ = std::max(max_mach_, diagnostics().max_speed / eos_.sound_speed);
+  max_mach_ = std::max(max_mach_, std::sqrt(vmax2) / eos_.sound_speed);
+  timers_.lap(StepPhase::update, clock);
 }
 
 template <int D>

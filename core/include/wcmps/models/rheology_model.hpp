@@ -11,7 +11,7 @@ namespace wcmps {
 /// A block of particles of one phase: inputs the core gathered, outputs the model fills.
 struct RheologyBlock {
   std::size_t count = 0;
-  const Real* strain_rate_norm = nullptr;    // ||E'|| [1/s]  (Eq. srt, PAPER_NOTES erratum 6)
+  const Real* strain_rate_norm = nullptr;    // ||E'|| [1/s] (Eq. srt, erratum 6); zeros unless "strain_rate" is required
   const Real* effective_pressure = nullptr;  // p' [Pa]; null unless the model requires "effective_pressure"
   Real* viscosity = nullptr;                 // out: eta [Pa s]
   Real* yield_stress = nullptr;              // out: tau_y [Pa]; may be null (not asked for)
@@ -22,7 +22,8 @@ class RheologyModel {
   virtual ~RheologyModel() = default;
   /// Fills viscosity (and yield_stress where asked) for every particle of the block.
   virtual void evaluate(const RheologyBlock& block) const noexcept = 0;
-  /// Particle fields the model needs as input, beyond the strain-rate norm ("effective_pressure").
+  /// Particle fields the model needs as input: "strain_rate" (the norm ||E'|| is computed only when
+  /// some model asks for it) and "effective_pressure".
   virtual std::vector<std::string> required_fields() const { return {}; }
   /// Fields the model can write besides viscosity ("yield_stress").
   virtual std::vector<std::string> provided_fields() const { return {}; }

@@ -56,16 +56,26 @@ struct NumericsSpec {
   EosSpec eos;
 };
 
+/// output.front: track the flow front of a phase into front.csv.
+struct FrontSpec {
+  std::string phase;
+  int axis = 0;
+  Real link_over_spacing = 1.5;
+  int phase_index = 0;
+};
+
 struct OutputSpec {
   std::optional<Real> interval;        // [s]; derived: t_end / 100
   std::vector<std::string> fields;     // extra fields to write ("all": every field the models provide)
   std::vector<std::string> formats;    // "vtu", "csv"
   Real progress_interval = 5;          // wall seconds between progress lines
+  std::optional<FrontSpec> front;
 };
 
 struct GuardSpec {
   std::optional<Real> max_pressure;    // [Pa]
   Real dt_min = 0;                     // [s]: a time step below this is a time-step collapse
+  bool stop_on_wall_crossing = false;  // else particles are pushed back to the wall surface
 };
 
 struct Scene {

@@ -12,6 +12,7 @@
 #include "wcmps/plugin/registry.hpp"
 #include "wcmps/scene/scene.hpp"
 #include "wcmps/simulation/particle_generator.hpp"
+#include "wcmps/simulation/step_timers.hpp"
 #include "wcmps/stepping/equation_of_state.hpp"
 #include "wcmps/stepping/time_step.hpp"
 #include "wcmps/stepping/viscous_term.hpp"
@@ -71,6 +72,11 @@ class Simulation {
   const GenerationReport& generation() const { return generation_; }
   /// Plugins whose models this scene uses.
   std::vector<PluginInfo> plugins_used() const { return plugins_used_; }
+  /// Time spent per phase of the step so far.
+  const StepTimers& timers() const { return timers_; }
+  StepTimers& timers() { return timers_; }
+  /// Particles pushed back out of a wall in the last step.
+  Index last_step_crossings() const { return last_step_crossings_; }
   /// Names of the particle fields written to the output.
   const std::vector<std::string>& output_fields() const { return output_fields_; }
 
@@ -117,6 +123,8 @@ class Simulation {
   Real max_mach_ = 0;
   Real nu_av_ = 0;  // artificial kinematic viscosity alpha_av c0 dl [m^2/s]
   Index wall_crossings_ = 0;
+  Index last_step_crossings_ = 0;
+  StepTimers timers_;
 };
 
 extern template class Simulation<2>;
