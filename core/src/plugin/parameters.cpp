@@ -164,6 +164,12 @@ ParameterTable& ParameterTable::vector(std::string name, std::string unit, int l
   return add(std::move(s));
 }
 
+ParameterTable& ParameterTable::optional_vector(std::string name, std::string unit, int length, Range range,
+                                                std::string doc) {
+  ParameterSpec s{std::move(name), ParameterType::vector, std::move(unit), Json(), range, {}, length, std::move(doc)};
+  return add(std::move(s));
+}
+
 ParameterTable& ParameterTable::string_list(std::string name, std::optional<std::vector<std::string>> def,
                                             std::string doc) {
   ParameterSpec s{std::move(name), ParameterType::string_list, "", std::nullopt, {}, {}, 0, std::move(doc)};

@@ -27,7 +27,7 @@ std::map<std::string, ParameterTable> make_tables() {
       .integer("dimension", std::nullopt, Range::closed(2, 3), "number of space dimensions D (2 or 3)")
       .real("particle_spacing", "m", std::nullopt, Range::positive(), "initial particle spacing dl (lattice step)")
       .object("domain", true, "the box particles must stay in: {min, max}")
-      .vector("gravity", "m/s^2", -1, std::nullopt, Range::any(), "gravity vector g (default: -9.81 along the last axis)")
+      .optional_vector("gravity", "m/s^2", -1, Range::any(), "gravity vector g (unset: -9.81 m/s^2 along the last axis)")
       .object("time", true, "end time, CFL number, time-step bounds")
       .array("phases", true, "the materials: name, kind, density, rheology")
       .array("bodies", true, "regions filled with particles of a phase on the lattice")
@@ -37,8 +37,6 @@ std::map<std::string, ParameterTable> make_tables() {
       .object("output", false, "output interval, fields and formats")
       .object("guards", false, "run-time fault bounds")
       .string_list("plugin_paths", std::vector<std::string>{}, "extra plugin folders, relative to the scene file");
-  // gravity defaults depend on the dimension: filled in by validate_scene.
-  const_cast<ParameterSpec*>(t["scene"].find("gravity"))->default_value = Json();
   t["domain"]
       .vector("min", "m", -1, std::nullopt, Range::any(), "lower corner of the domain")
       .vector("max", "m", -1, std::nullopt, Range::any(), "upper corner of the domain");
@@ -89,11 +87,10 @@ std::map<std::string, ParameterTable> make_tables() {
   t["body"]
       .string("phase", std::nullopt, "name of the phase the body is made of")
       .choice("shape", {"box", "polygon"}, std::nullopt, "box {min, max} or polygon {vertices} (2-D)")
-      .vector("min", "m", -1, std::nullopt, Range::any(), "box: lower corner")
-      .vector("max", "m", -1, std::nullopt, Range::any(), "box: upper corner")
+      .optional_vector("min", "m", -1, Range::any(), "box: lower corner")
+      .optional_vector("max", "m", -1, Range::any(), "box: upper corner")
       .array("vertices", false, "polygon: vertices [[x, y], ...] in order")
-      .vector("velocity", "m/s", -1, std::nullopt, Range::any(), "initial velocity (default: at rest)");
-  for (const char* key : {"min", "max", "velocity"}) const_cast<ParameterSpec*>(t["body"].find(key))->default_value = Json();
+      .optional_vector("velocity", "m/s", -1, Range::any(), "initial velocity (unset: at rest)");
   return t;
 }
 

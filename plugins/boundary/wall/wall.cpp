@@ -1,5 +1,6 @@
 // Solid walls of fixed ghost (dummy) particles (Sec. 3.3.3): a tank (the walls around an
-// interior box, top open by default) or a solid box. Ghosts sit on the particle lattice outside
+// interior box, top open by default), a solid box, or (2-D) a straight segment with the flow on
+// its left (from start to end). Ghosts sit on the particle lattice outside
 // the flow, enough layers to fill r_e; their pressure is extrapolated hydrostatically from the
 // flow and their velocity mirrors (no-slip) or copies (free-slip) the tangential flow velocity
 // with zero normal component. Phase particles are never allowed inside the wall.
@@ -21,15 +22,35 @@ template <int D>
 class Wall final : public BoundaryModel<D> {
  public:
   Wall(const ParameterValues& p, const SceneContext<D>& scene) {
-    tank_ = p.string("shape") == "tank";
+    const std::string shape = p.string("shape");
+    tank_ = shape == "tank";
+    segment_ = shape == "segment";
     slip_ = p.string("slip") == "free_slip" ? WallSlip::free_slip : WallSlip::no_slip;
     open_top_ = p.boolean("open_top");
     clamp_ = scene.clamp_negative_pressure;
-    const auto lo = p.vector("min"), hi = p.vector("max");
-    for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
-    for (int a = 0; a < D; ++a)
-      if (!(max_[a] > min_[a]))
-        throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", p.path(), min_[a], max_[a], a));
+    const auto require = [&](const char* key) {
+      if (p.json(key).is_null())
+        throw InputError(fmt::format("{}.{}: missing required key for shape \"{}\": expected an array of {} real numbers [m]",
+                                     p.path(), key, shape, D));
+      return p.vector(key);
+    };
+    if (segment_) {
+      if (D != 2) throw InputError(fmt::format("{}.shape: segment walls are 2-D; use a box or a tank in 3-D", p.path()));
+      const auto a = require("start"), b = require("end");
+      for (int k = 0; k < D; ++k) start_[k] = a[static_cast<std::size_t>(k)], end_[k] = b[static_cast<std::size_t>(k)];
+      length_ = (end_ - start_).norm();
+      if (!(length_ > 0)) throw InputError(fmt::format("{}: start and end of a segment must differ", p.path()));
+      tangent_ = (end_ - start_) / length_;
+      inward_ = Vec<D>::Zero();
+      inward_[0] = -tangent_[1];  // the left normal: the flow side
+      inward_[1] = tangent_[0];
+    } else {
+      const auto lo = require("min"), hi = require("max");
+      for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
+      for (int a = 0; a < D; ++a)
+        if (!(max_[a] > min_[a]))
+          throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", p.path(), min_[a], max_[a], a));
+    }
     const Index layers = p.integer("layers");
     layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
     thickness_ = static_cast<Real>(layers_) * scene.spacing;
@@ -38,6 +59,20 @@ class Wall final : public BoundaryModel<D> {
   GhostLayer<D> generate(const SceneContext<D>& scene) const override {
     GhostLayer<D> out;
     const Real dl = scene.spacing;
+    if (segment_) {
+      // Lattice points behind the segment (right side), within the wall thickness, along the
+      // segment extended by the thickness at both ends so that corners with other walls close.
+      Vec<D> lo = start_.cwiseMin(end_) - Vec<D>::Constant(2 * thickness_);
+      Vec<D> hi = start_.cwiseMax(end_) + Vec<D>::Constant(2 * thickness_);
+      for (const Vec<D>& x : lattice_points_in_box<D>(lo, hi, dl)) {
+        const Real depth = -(x - start_).dot(inward_);
+        const Real along = (x - start_).dot(tangent_);
+        if (!(depth > 0 && depth <= thickness_ && along >= -thickness_ && along <= length_ + thickness_)) continue;
+        out.position.push_back(x);
+        out.normal.push_back(inward_);
+      }
+      return out;
+    }
     if (tank_) {
       Vec<D> lo = min_ - Vec<D>::Constant(thickness_), hi = max_ + Vec<D>::Constant(thickness_);
       if (open_top_) hi[D - 1] = max_[D - 1];
@@ -70,6 +105,16 @@ class Wall final : public BoundaryModel<D> {
 
   bool constrain(const SceneContext<D>&, Vec<D>& x, Vec<D>& u) const noexcept override {
     bool ok = true;
+    if (segment_) {
+      // Behind the segment (within the wall's band): back onto the line, no velocity into the wall.
+      const Real depth = -(x - start_).dot(inward_);
+      const Real along = (x - start_).dot(tangent_);
+      if (!(depth > 0 && depth <= thickness_ && along >= 0 && along <= length_)) return true;
+      x += depth * inward_;
+      const Real un = u.dot(inward_);
+      if (un < 0) u -= un * inward_;
+      return false;
+    }
     if (tank_) {
       // Keep the particle inside the interior (except through an open top).
       for (int a = 0; a < D; ++a) {
@@ -105,6 +150,9 @@ class Wall final : public BoundaryModel<D> {
   }
 
   bool tank_ = true;
+  bool segment_ = false;
+  Vec<D> start_ = Vec<D>::Zero(), end_ = Vec<D>::Zero(), tangent_ = Vec<D>::Zero(), inward_ = Vec<D>::Zero();
+  Real length_ = 0;
   bool open_top_ = true;
   bool clamp_ = true;
   WallSlip slip_ = WallSlip::no_slip;
@@ -115,14 +163,17 @@ class Wall final : public BoundaryModel<D> {
 
 void register_models(Registry& registry) {
   ParameterTable t;
-  t.choice("shape", {"tank", "box"}, std::nullopt,
-           "tank: walls around the interior box [min, max] (flow inside); box: a solid block [min, max] (flow outside)")
-      .vector("min", "m", -1, std::nullopt, Range::any(), "lower corner (tank: of the interior; box: of the block)")
-      .vector("max", "m", -1, std::nullopt, Range::any(), "upper corner (tank: of the interior; box: of the block)")
+  t.choice("shape", {"tank", "box", "segment"}, std::nullopt,
+           "tank: walls around the interior box [min, max] (flow inside); box: a solid block [min, max] (flow "
+           "outside); segment (2-D): a wall from start to end with the flow on its left")
+      .optional_vector("min", "m", -1, Range::any(), "tank, box: lower corner (tank: of the interior)")
+      .optional_vector("max", "m", -1, Range::any(), "tank, box: upper corner (tank: of the interior)")
+      .optional_vector("start", "m", -1, Range::any(), "segment: first end point")
+      .optional_vector("end", "m", -1, Range::any(), "segment: second end point (the flow is on the left of start -> end)")
       .choice("slip", {"no_slip", "free_slip"}, "no_slip", "tangential condition: mirrored (no-slip) or copied (free-slip)")
       .boolean("open_top", true, "tank: no wall above the interior")
       .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: enough to fill r_e, ceil(r_e / dl))");
-  registry.add_boundary<Wall>("wall", "solid wall of fixed ghost particles (tank or box)", std::move(t));
+  registry.add_boundary<Wall>("wall", "solid wall of fixed ghost particles (tank, box or segment)", std::move(t));
 }
 
 }  // namespace

@@ -91,6 +91,8 @@ class ParameterTable {
   ParameterTable& string(std::string name, std::optional<std::string> def, std::string doc);
   ParameterTable& choice(std::string name, std::vector<std::string> choices, std::optional<std::string> def, std::string doc);
   ParameterTable& vector(std::string name, std::string unit, int length, std::optional<std::vector<Real>> def, Range range, std::string doc);
+  /// A vector that may be left unset (null): its meaning depends on other keys or is derived.
+  ParameterTable& optional_vector(std::string name, std::string unit, int length, Range range, std::string doc);
   ParameterTable& string_list(std::string name, std::optional<std::vector<std::string>> def, std::string doc);
   ParameterTable& object(std::string name, bool required, std::string doc);
   ParameterTable& array(std::string name, bool required, std::string doc);
