@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace wcmps::mps {
 
@@ -58,6 +59,14 @@ void for_each_target(const CellGrid<D>& grid, ActiveMask active, const Body& bod
     if (all || active[static_cast<std::size_t>(i)] != 0) body(static_cast<std::size_t>(i));
   }
 }
+
+/// One neighbour j of a particle as the cell walk gave it: index, r_j - r_i and |r_j - r_i|.
+template <int D>
+struct PairTerm {
+  Index j;
+  Vec<D> d;
+  Real r;
+};
 
 /// A value of the field type T set to zero (T = Real or an Eigen vector).
 template <class T>
@@ -195,16 +204,21 @@ void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel&
   // W, p_hat_i = min(p_i, min_{j: r_ij < r_e} p_j)
   for_each_target(grid, active, [&](std::size_t i) {
     const auto ii = static_cast<Index>(i);
+    // One cell walk finds p_hat and keeps the neighbours, in the walk's order; the sum then runs
+    // over that buffer with the arithmetic a second walk would do: the same bits, one walk.
+    thread_local std::vector<PairTerm<D>> near;
+    near.clear();
     Real p_hat = p[i];
-    grid.for_each_neighbour(x, ii, kernel.re, [&](Index j, const Vec<D>&, Real) {
+    grid.for_each_neighbour(x, ii, kernel.re, [&](Index j, const Vec<D>& d, Real r) {
       const Real pj = p[static_cast<std::size_t>(j)];
       if (pj < p_hat) p_hat = pj;
+      near.push_back({j, d, r});
     });
     Vec<D> sum = Vec<D>::Zero();
-    grid.for_each_neighbour(x, ii, kernel.re, [&](Index j, const Vec<D>& d, Real r) {
-      if (r == 0) return;  // coincident: no direction
-      sum += ((p[static_cast<std::size_t>(j)] - p_hat) * kernel(r) / (r * r)) * d;
-    });
+    for (const PairTerm<D>& nb : near) {
+      if (nb.r == 0) continue;  // coincident: no direction
+      sum += ((p[static_cast<std::size_t>(nb.j)] - p_hat) * kernel(nb.r) / (nb.r * nb.r)) * nb.d;
+    }
     out[i] = (Real(D) / (rho[i] * n0)) * sum;
   });
 }
