@@ -19,14 +19,17 @@ target_compile_definitions(wcmps_tests PRIVATE
   WCMPS_PLUGIN_DIR="${WCMPS_PLUGIN_OUTPUT_DIR}")
 add_dependencies(wcmps_tests wcmps)
 
-# Deliberately broken plugins for the loader's refusal tests; they are never installed.
+# Test plugins (deliberately broken ones for the loader's refusal tests, and good user plugins);
+# they are never installed. Each is built into a folder of its own,
+# WCMPS_TEST_PLUGIN_DIR/<stem>/lib<stem>.so, so that a test can name one plugin's folder as a
+# plugin search folder without also loading the broken ones.
 file(GLOB test_plugin_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*.cpp)
 foreach(src ${test_plugin_sources})
   get_filename_component(stem ${src} NAME_WE)
   add_library(${stem} MODULE ${src})
   target_link_libraries(${stem} PRIVATE wcmps::core wcmps_warnings)
   set_target_properties(${stem} PROPERTIES PREFIX "lib"
-    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins/${stem})
   add_dependencies(wcmps_tests ${stem})
 endforeach()
 # Every built-in plugin must exist before the tests run.

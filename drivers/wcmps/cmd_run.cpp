@@ -67,7 +67,6 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
 
   RunOptions options;
   options.progress = true;
-  if (o.t_end) options.t_end = *o.t_end;
   if (o.max_steps) options.max_steps = static_cast<Index>(*o.max_steps);
   const RunSummary s = run_simulation<D>(sim, out, options);
   spdlog::info("done: {} steps to t = {:.6g} s ({}) in {:.1f} s wall, {:.3g} particle-steps/s; max Mach {:.3f}", s.steps,
@@ -94,7 +93,10 @@ int run_command(const Options& o) {
   output::RunOutput::check_target(o.output, o.overwrite);
   Registry registry;
   PluginLoader loader(registry);
-  const Scene scene = load_scene(o.scene, o.overrides, registry, loader);
+  // --t-end is the override time.t_end=T: validated, recorded and used like any other.
+  std::vector<std::string> overrides = o.overrides;
+  if (o.t_end) overrides.push_back(fmt::format("time.t_end={}", *o.t_end));
+  const Scene scene = load_scene(o.scene, overrides, registry, loader);
   return scene.dimension == 2 ? run_scene<2>(o, scene, registry) : run_scene<3>(o, scene, registry);
 }
 

@@ -55,7 +55,15 @@ PluginInfo PluginLoader::load_file(const fs::path& file) {
 
   PluginInfo info{d->name, d->version, path};
   registry_.set_current_plugin(info);
-  d->register_models(registry_);
+  try {
+    d->register_models(registry_);
+  } catch (const std::exception& e) {
+    registry_.set_current_plugin({});
+    throw InputError(fmt::format("plugin {}: registering its models failed: {}", path, e.what()));
+  } catch (...) {
+    registry_.set_current_plugin({});
+    throw InputError(fmt::format("plugin {}: registering its models failed (unknown exception)", path));
+  }
   registry_.set_current_plugin({});
   loaded_.push_back(info);
   spdlog::debug("loaded plugin {} {} from {}", info.name, info.version, info.path);

@@ -222,12 +222,16 @@ Json check_value(const ParameterSpec& s, const Json& v, const std::string& path,
   switch (s.type) {
     case ParameterType::real: check_number(v); return v;
     case ParameterType::integer: {
-      if (!v.is_number_integer()) {
-        // Accept 3.0 for 3, nothing fractional.
-        if (!v.is_number_float() || std::floor(v.get<Real>()) != v.get<Real>()) wrong();
-      }
       check_number(v);
-      return Json(static_cast<Index>(v.get<Real>()));
+      if (v.is_number_unsigned()) {
+        if (v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<Index>::max())) wrong();
+        return Json(static_cast<Index>(v.get<std::uint64_t>()));
+      }
+      if (v.is_number_integer()) return Json(v.get<Index>());
+      // Accept 3.0 for 3; nothing fractional and nothing beyond a 64-bit integer.
+      const Real r = v.get<Real>();
+      if (std::floor(r) != r || r < -9223372036854775808.0 || r >= 9223372036854775808.0) wrong();
+      return Json(static_cast<Index>(r));
     }
     case ParameterType::boolean: if (!v.is_boolean()) wrong(); return v;
     case ParameterType::string: if (!v.is_string()) wrong(); return v;
@@ -268,6 +272,7 @@ ParameterValues ParameterTable::validate(const Json& object, const std::string& 
   // Unknown keys first: a typo must be reported as a typo, not as a missing required key.
   std::vector<std::string> known = names();
   known.insert(known.end(), ignored.begin(), ignored.end());
+  std::sort(known.begin(), known.end());
   for (auto it = object.begin(); it != object.end(); ++it) {
     if (std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
     const std::string guess = closest_match(it.key(), known);

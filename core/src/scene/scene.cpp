@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -115,13 +116,34 @@ ModelChoice read_model(const Json& obj, const std::string& path, const std::stri
                                  kind_name(kind), show_value(*it)));
   const std::string name = it->get<std::string>();
   const ModelEntry& entry = registry.find(kind, name, fmt::format("{}: {}", src, child(path, "model")));
-  Json params = obj;
-  params.erase("model");
-  ParameterValues values = entry.parameters.validate(params, path, src, dim);
+  ParameterValues values = entry.parameters.validate(obj, path, src, dim, {"model"});
   Json resolved = Json::object();
   resolved["model"] = name;
-  for (auto& [k, v] : values.resolved().items()) resolved[k] = v;
+  for (auto& [k, v] : values.resolved().items())
+    if (k != "model") resolved[k] = v;
   return ModelChoice{name, ParameterValues(std::move(resolved), path)};
+}
+
+// Where a number token stands in JSON text: outside string literals, not part of a longer number.
+std::size_t find_number_token(const std::string& text, const std::string& token) {
+  auto number_char = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-'; };
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      continue;
+    }
+    if (text.compare(i, token.size(), token) == 0 && (i == 0 || !number_char(text[i - 1])) &&
+        (i + token.size() >= text.size() || !number_char(text[i + token.size()])))
+      return i;
+  }
+  return std::string::npos;
 }
 
 std::vector<Real> vec_or(const ParameterValues& v, const std::string& key, std::vector<Real> fallback) {
@@ -153,7 +175,7 @@ Json read_json_file(const fs::path& path) {
     const auto q1 = what.find('\''), q2 = what.rfind('\'');
     if (q1 != std::string::npos && q2 > q1) {
       const std::string text = ss.str();
-      const auto pos = text.find(what.substr(q1 + 1, q2 - q1 - 1));
+      const auto pos = find_number_token(text, what.substr(q1 + 1, q2 - q1 - 1));
       if (pos != std::string::npos) {
         const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
         const auto nl = text.rfind('\n', pos);
@@ -386,6 +408,18 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
         body.vertices.push_back(v[k].get<std::vector<Real>>());
       }
     }
+    // The body must lie inside the domain (particles outside it would be faults at step 0).
+    std::vector<std::vector<Real>> corners;
+    if (body.shape == "box") corners = {body.min, body.max};
+    else corners = body.vertices;
+    for (const auto& c : corners)
+      for (int k = 0; k < D; ++k)
+        if (c[static_cast<std::size_t>(k)] < s.domain_min[static_cast<std::size_t>(k)] ||
+            c[static_cast<std::size_t>(k)] > s.domain_max[static_cast<std::size_t>(k)])
+          throw InputError(fmt::format("{}: {}: expected the body inside the domain, min ({}) max ({}) [m], found a "
+                                       "corner at ({})",
+                                       src, p, fmt::join(s.domain_min, ", "), fmt::join(s.domain_max, ", "),
+                                       fmt::join(c, ", ")));
     Json r = b.resolved();
     r["velocity"] = body.velocity;
     resolved["bodies"].push_back(r);

@@ -1,0 +1,58 @@
+// The dam-break scene (configs/dam_break.json) at a coarser spacing: it runs to
+// T = t sqrt(2 g / L) = 3 without a fault and writes front.csv, whose front starts at the column's
+// edge and advances along the floor.
+#include "wcmps/output/run_output.hpp"
+#include "wcmps/scene/scene_loader.hpp"
+#include "wcmps/simulation/run.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace wcmps;
+
+TEST_CASE("dam break scene runs to T = 3 and writes front.csv") {
+  Registry registry;
+  PluginLoader loader(registry);
+  // dl = L/20 instead of L/40: four times fewer particles, same geometry and physics.
+  const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json", {"particle_spacing=0.005"},
+                                 registry, loader);
+  const fs::path out_dir = fs::temp_directory_path() / fs::path("wcmps_dam_break_" + std::to_string(::getpid()));
+  fs::remove_all(out_dir);
+  {
+    Simulation<2> sim(scene, registry);
+    output::RunOutput out(out_dir, false, scene.output.formats);
+    RunOptions options;
+    options.progress = false;
+    const RunSummary s = run_simulation<2>(sim, out, options);
+    const Real L = 0.1, g = 9.81;
+    CHECK(s.time * std::sqrt(2 * g / L) == doctest::Approx(3.0).epsilon(1e-3));
+    CHECK(s.stopped_by == "t_end");
+  }
+  std::ifstream in(out_dir / "front.csv");
+  REQUIRE(in);
+  std::string header;
+  std::getline(in, header);
+  CHECK(header == "t,front,max_height,bulk_particles");
+  std::vector<std::pair<Real, Real>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream ss(line);
+    std::string t, x;
+    std::getline(ss, t, ',');
+    std::getline(ss, x, ',');
+    rows.emplace_back(std::stod(t), std::stod(x));
+  }
+  REQUIRE(rows.size() >= 20);
+  // At t = 0 the front is the last lattice column of the body: L - dl/2.
+  CHECK(rows.front().second == doctest::Approx(0.1 - 0.0025).epsilon(1e-9));
+  // The surge moves right: by T = 3 it has travelled well beyond the column (Martin & Moyce's
+  // experiments give about 3 L at T = 3; a bound of 2 L only checks that the flow happened).
+  CHECK(rows.back().second > 2 * 0.1);
+  // And never beyond the tank's right wall at x = 0.5.
+  for (const auto& [t, x] : rows) CHECK(x <= 0.5 + 1e-12);
+  fs::remove_all(out_dir);
+}
