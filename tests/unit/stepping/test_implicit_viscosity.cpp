@@ -1,0 +1,111 @@
+// The implicit viscous operator (Eq. SS2 by backward Euler): the assembled matrix is symmetric
+// and positive definite on random particle sets, and conjugate gradients solve it to the asked
+// tolerance (checked against a dense Cholesky solve of the same matrix).
+#include "wcmps/mps/lattice_constants.hpp"
+#include "wcmps/stepping/implicit_viscosity.hpp"
+
+#include <doctest/doctest.h>
+
+#include <Eigen/Dense>
+
+#include <random>
+
+using namespace wcmps;
+
+namespace {
+struct RandomSet {
+  std::vector<Vec<2>> x, u;
+  std::vector<Real> eta, rho;
+  std::vector<std::uint8_t> wall;
+};
+
+RandomSet random_set(std::size_t n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<Real> pos(0.0, 1.0), vel(-1.0, 1.0), visc(0.01, 100.0);
+  RandomSet s;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x.emplace_back(pos(gen), pos(gen));
+    s.u.emplace_back(vel(gen), vel(gen));
+    s.eta.push_back(visc(gen));  // four decades of viscosity, as at a yield surface
+    s.rho.push_back(1000.0);
+    s.wall.push_back(s.x.back()[1] < 0.1 ? 1 : 0);  // a band of wall particles at the bottom
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("implicit viscosity: the matrix is symmetric positive definite and CG solves it") {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    RandomSet s = random_set(400, seed);
+    const mps::Kernel kernel{mps::KernelType::spiky, 0.155};
+    const auto lc = mps::lattice_constants<2>(kernel, 0.05);
+    mps::CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), kernel.re);
+    grid.build(s.x);
+    const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
+    ImplicitViscousOperator<2> op;
+    const Real dt = 1e-3;
+    op.assemble(in, s.rho, dt);
+    const std::size_t m = op.rows();
+    REQUIRE(m > 300);
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+    for (std::size_t r = 0; r < m; ++r)
+      for (std::size_t c = 0; c < m; ++c) A(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = op.entry(r, c);
+    // Symmetric exactly: c_ij is computed from the same pair in both rows.
+    CHECK((A - A.transpose()).cwiseAbs().maxCoeff() == 0.0);
+    // Positive definite: the Cholesky factorisation exists (and the matrix is diagonally dominant).
+    Eigen::LLT<Eigen::MatrixXd> llt(A);
+    CHECK(llt.info() == Eigen::Success);
+    for (std::size_t r = 0; r < m; ++r) {
+      const auto ri = static_cast<Eigen::Index>(r);
+      CHECK(A(ri, ri) >= A.row(ri).cwiseAbs().sum() - A(ri, ri));
+    }
+    // Solve with CG and compare with the dense solution of the same system.
+    std::vector<Vec<2>> b = s.u, u(s.u.size(), Vec<2>::Zero());
+    ImplicitSolverSettings settings;
+    settings.relative_tolerance = 1e-12;
+    settings.max_iterations = 2000;
+    const ImplicitSolveReport rep = op.solve(b, u, settings);
+    CHECK(rep.converged);
+    CHECK(rep.relative_residual <= 1e-12);
+    // The right-hand side built independently of the operator: rho_i b_i / dt plus, for each
+    // wall neighbour j, c_ij u_j with eta_j = eta_i (so eta_i eta_j / (eta_i + eta_j) = eta_i / 2).
+    Eigen::MatrixXd rhs(static_cast<Eigen::Index>(m), 2);
+    Eigen::MatrixXd sol(static_cast<Eigen::Index>(m), 2);
+    const Real k = 4.0 * 2 / (lc.lambda * lc.n0);
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const Index r = op.row_of(i);
+      if (r < 0) continue;
+      Vec<2> row = s.rho[i] / dt * b[i];
+      for (std::size_t j = 0; j < s.x.size(); ++j) {
+        const Real dist = (s.x[j] - s.x[i]).norm();
+        if (j != i && s.wall[j] && dist < kernel.re) row += k * (s.eta[i] / 2) * kernel(dist) * s.u[j];
+      }
+      rhs.row(r) = row.transpose();
+      sol.row(r) = u[i].transpose();
+    }
+    const Eigen::MatrixXd dense = llt.solve(rhs);
+    CHECK((dense - sol).cwiseAbs().maxCoeff() <= 1e-9 * sol.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST_CASE("implicit viscosity: a uniform velocity with walls moving alike is a fixed point") {
+  // With every particle (walls included) at velocity U, sum_j c_ij (u_j - u_i) = 0, so the
+  // solution of rho u / dt - sum c (u_j - u_i) = rho U / dt is u = U, whatever the viscosities.
+  RandomSet s = random_set(300, 7);
+  for (auto& v : s.u) v = Vec<2>(0.3, -0.2);
+  const mps::Kernel kernel{mps::KernelType::spiky, 0.155};
+  const auto lc = mps::lattice_constants<2>(kernel, 0.05);
+  mps::CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), kernel.re);
+  grid.build(s.x);
+  const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
+  ImplicitViscousOperator<2> op;
+  op.assemble(in, s.rho, 1.0);  // a huge dt: the viscous part dominates
+  std::vector<Vec<2>> u(s.u.size(), Vec<2>::Zero());
+  ImplicitSolverSettings settings;
+  settings.relative_tolerance = 1e-13;
+  settings.max_iterations = 5000;
+  const ImplicitSolveReport rep = op.solve(s.u, u, settings);
+  CHECK(rep.converged);
+  for (std::size_t i = 0; i < u.size(); ++i)
+    if (!s.wall[i]) CHECK((u[i] - Vec<2>(0.3, -0.2)).norm() <= 1e-9);
+}
