@@ -44,7 +44,8 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
   spdlog::info("n0 = {:.6g}, lambda = {:.6g} m^2, c0 = {:.6g} m/s{}", sim.context().n0, sim.context().lambda,
                sim.sound_speed(), scene.numerics.eos.sound_speed ? "" : " (derived: 10 sqrt(2 g H))");
   const TimeStepLimit dt0 = sim.time_step_limit();
-  spdlog::info("initial time step {:.4g} s, set by the {} limit", dt0.dt, dt0.limiter);
+  spdlog::info("viscosity integrated {}; initial time step {:.4g} s, set by the {} limit",
+               sim.implicit_viscosity() ? "implicitly (backward Euler, CG)" : "explicitly", dt0.dt, dt0.limiter);
 
   Json resolved = sim.scene().resolved;
   Json run = Json::object();

@@ -55,8 +55,17 @@ std::map<std::string, ParameterTable> make_tables() {
       .real("artificial_viscosity", "-", 0.0, Range::closed(0, 1),
             "alpha_av of the optional artificial viscosity nu_av = alpha_av c0 dl on approaching pairs (not in the "
             "paper; 0: off)")
+      .choice("viscous_integration", {"auto", "explicit", "implicit"}, "auto",
+              "viscous part of the predictor: explicit (the paper), implicit (backward Euler, operator II), or auto: "
+              "implicit where the viscous time-step limit would bind")
+      .object("implicit", false, "settings of the implicit viscous solve")
       .integer("sort_interval", 10, Range::closed(1, 1e9), "steps between reorderings of particles by cell")
       .object("eos", false, "equation of state (Tait)");
+  t["implicit"]
+      .real("tolerance", "-", 1e-8, Range::open_closed(0, 1e-2), "relative residual at which conjugate gradients stop")
+      .integer("max_iterations", 1000, Range::closed(1, 1e7), "iteration limit; not converging is a run-time fault")
+      .integer("picard_iterations", 0, Range::closed(0, 100),
+               "extra solves with the viscosity re-evaluated from the predicted velocity (0: lagged from the last step)");
   t["eos"]
       .real("gamma", "-", 7.0, Range::closed(1, 20), "Tait exponent gamma")
       .optional_real("sound_speed", "m/s", Range::positive(),
@@ -307,11 +316,20 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
 
   ParameterValues num = scene_table("numerics").validate(top.json("numerics"), "numerics", src, D);
   ParameterValues eos = scene_table("eos").validate(num.json("eos"), "numerics.eos", src, D);
+  ParameterValues imp = scene_table("implicit").validate(num.json("implicit"), "numerics.implicit", src, D);
   s.numerics = {num.string("kernel"), num.real("re_over_spacing"), num.real("alpha"), num.string("viscous_operator"),
                 num.integer("sort_interval"), num.real("artificial_viscosity"),
-                {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")}};
+                {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")},
+                "auto", {}};
   resolved["numerics"] = num.resolved();
   resolved["numerics"]["eos"] = eos.resolved();
+  resolved["numerics"]["implicit"] = imp.resolved();
+  s.numerics.viscous_integration = num.string("viscous_integration");
+  s.numerics.implicit = {imp.real("tolerance"), imp.integer("max_iterations"), imp.integer("picard_iterations")};
+  if (s.numerics.viscous_integration == "implicit" && s.numerics.viscous_operator != "harmonic_mean")
+    throw InputError(fmt::format("{}: numerics.viscous_integration: implicit needs viscous_operator \"harmonic_mean\" "
+                                 "(operator II); operators I and III are explicit only, found \"{}\"",
+                                 src, s.numerics.viscous_operator));
 
   ParameterValues out = scene_table("output").validate(top.json("output"), "output", src, D);
   s.output = {out.optional_real("interval"), out.string_list("fields"), out.string_list("formats"),

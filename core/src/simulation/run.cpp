@@ -20,19 +20,21 @@ std::vector<std::string> diagnostics_columns(const Scene& scene) {
   std::vector<std::string> c{"t", "step", "dt", "dt_limiter"};
   for (const auto& ph : scene.phases) c.push_back("count_" + ph.name);
   for (const char* k : {"kinetic_energy", "potential_energy", "max_speed", "mach", "max_density_error", "wall_crossings",
-                        "wall_seconds"})
+                        "cg_iterations_per_solve", "cg_max_residual", "wall_seconds"})
     c.emplace_back(k);
   return c;
 }
 
 template <int D>
-void record_diagnostics(const Simulation<D>& sim, output::RunOutput& out, Real wall) {
+void record_diagnostics(Simulation<D>& sim, output::RunOutput& out, Real wall) {
   const Diagnostics d = sim.diagnostics();
+  const auto solver = sim.take_solver_stats();
+  const Real per_solve = solver.solves ? static_cast<Real>(solver.iterations) / static_cast<Real>(solver.solves) : 0.0;
   std::vector<output::CsvValue> row{sim.time(), sim.steps(), sim.last_time_step().dt,
                                     sim.last_time_step().limiter.empty() ? std::string("-") : sim.last_time_step().limiter};
   for (auto c : d.count_per_phase) row.emplace_back(static_cast<Index>(c));
   row.insert(row.end(), {d.kinetic_energy, d.potential_energy, d.max_speed, d.max_speed / sim.sound_speed(),
-                         d.max_density_error, d.wall_crossings, wall});
+                         d.max_density_error, d.wall_crossings, per_solve, solver.max_residual, wall});
   out.table("diagnostics.csv", diagnostics_columns(sim.scene())).add_row(std::move(row));
   if (const auto& f = sim.scene().output.front) {
     const FrontMeasure m = measure_front<D>(sim.particles(), f->phase_index, f->axis, f->link_over_spacing * sim.scene().spacing,
@@ -82,6 +84,11 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       fail(fmt::format("time-step collapse at step {}, t = {} s: the {} limit gives dt = {} s < guards.dt_min = {} s",
                        sim.steps(), sim.time(), limit.limiter, limit.dt, scene.guards.dt_min));
     sim.step(t_end - sim.time());
+    if (sim.implicit_viscosity() && !sim.last_solve().converged)
+      fail(fmt::format("implicit viscous solve did not converge at step {}, t = {} s: relative residual {:.3e} after {} "
+                       "iterations (numerics.implicit.tolerance = {}, max_iterations = {})",
+                       sim.steps(), sim.time(), sim.last_solve().relative_residual, sim.last_solve().iterations,
+                       scene.numerics.implicit.tolerance, scene.numerics.implicit.max_iterations));
     if (scene.guards.stop_on_wall_crossing && sim.last_step_crossings() > 0)
       fail(fmt::format("{} particle(s) reached into a wall at step {}, t = {} s (guards.wall_crossing = stop)",
                        sim.last_step_crossings(), sim.steps(), sim.time()));

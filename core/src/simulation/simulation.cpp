@@ -187,6 +187,20 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
     eos_.sound_speed = 10.0 * std::sqrt(2.0 * g * H);
   }
   nu_av_ = scene.numerics.artificial_viscosity * eos_.sound_speed * dl;
+
+  // Explicit or implicit viscosity: "auto" is implicit where the viscous limit would bind, i.e.
+  // where the largest viscosity a model can give makes rho dl^2 / (2 D eta) < dl / c0.
+  const std::string& integration = scene.numerics.viscous_integration;
+  if (integration == "implicit") {
+    implicit_ = true;
+  } else if (integration == "auto") {
+    Real min_ratio = std::numeric_limits<Real>::infinity();
+    for (std::size_t k = 0; k < rheology_.size(); ++k)
+      min_ratio = std::min(min_ratio, scene.phases[k].density / rheology_[k]->viscosity_bound());
+    const Real viscous = min_ratio * dl * dl / (2.0 * D), acoustic = dl / eos_.sound_speed;
+    implicit_ = viscous < acoustic && viscous_operator_ == ViscousOperator::harmonic_mean;
+  }
+  scene_.resolved["numerics"]["viscous_integration_used"] = implicit_ ? "implicit" : "explicit";
   scene_.resolved["numerics"]["eos"]["sound_speed"] = eos_.sound_speed;
   scene_.resolved["numerics"]["n0"] = context_.n0;
   scene_.resolved["numerics"]["lambda"] = context_.lambda;
@@ -308,6 +322,7 @@ TimeStepLimit Simulation<D>::time_step_limit() const {
     max_speed2 = std::max(max_speed2, u[ui].squaredNorm());
     if (eta[ui] > 0) min_ratio = std::min(min_ratio, rho[ui] / eta[ui]);
   }
+  if (implicit_) min_ratio = std::numeric_limits<Real>::infinity();  // backward Euler: no viscous limit
   if (nu_av_ > 0) min_ratio = std::min(min_ratio, 1.0 / nu_av_);  // the artificial viscosity's own limit
   return wcmps::time_step_limit(scene_.time.cfl, scene_.spacing, D, eos_.sound_speed, std::sqrt(max_speed2), min_ratio,
                                 scene_.time.dt_max);
@@ -342,7 +357,8 @@ void Simulation<D>::step(Real dt_cap) {
   // Second loop: viscous force (Eq. SS1-3), pressure force at t (Eq. p_grad); predictor.
   const ViscousInput<D> vin{grid_, x, u, particles_.template field<Real>("viscosity"), wall_mask_, kernel_,
                             context_.n0, context_.lambda};
-  viscous_term<D>(viscous_operator_, vin, viscous_force_, stress_);
+  if (implicit_) std::fill(viscous_force_.begin(), viscous_force_.end(), Vec<D>::Zero());
+  else viscous_term<D>(viscous_operator_, vin, viscous_force_, stress_);
   if (nu_av_ > 0)
     add_artificial_viscosity<D>(grid_, x, u, rho, phase_mask_, kernel_, context_.n0, context_.lambda, nu_av_, viscous_force_);
   clock = timers_.lap(StepPhase::viscous_term, clock);
@@ -354,13 +370,36 @@ void Simulation<D>::step(Real dt_cap) {
   const Real dt = last_dt_.dt;
   const Real alpha = scene_.numerics.alpha;
   const Vec<D> g = context_.gravity;
+  if (implicit_) {
+    // Backward Euler for the viscous part (operator II): solve
+    // rho u* / dt - sum_j c_ij (u*_j - u*_i) = rho b / dt, b = u^t + dt (g + f_av/rho - (1 - alpha) grad p^t),
+    // warm-started from u^t; the viscosity is lagged (Picard), re-evaluated picard_iterations times.
+    implicit_rhs_.resize(particles_.size());
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < N; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      implicit_rhs_[ui] = phase_mask_[ui] ? Vec<D>(u[ui] + dt * (g + viscous_force_[ui] / rho[ui] - (1 - alpha) * pressure_gradient_[ui]))
+                                          : u[ui];
+    }
+    const ImplicitSolverSettings settings{scene_.numerics.implicit.tolerance, scene_.numerics.implicit.max_iterations};
+    for (Index k = 0; k <= scene_.numerics.implicit.picard_iterations; ++k) {
+      if (k > 0) compute_viscosity();  // from the predicted velocity
+      implicit_operator_.assemble(vin, rho, dt);
+      last_solve_ = implicit_operator_.solve(implicit_rhs_, u, settings);
+      solver_stats_.iterations += last_solve_.iterations;
+      ++solver_stats_.solves;
+      solver_stats_.max_residual = std::max(solver_stats_.max_residual, last_solve_.relative_residual);
+      if (!last_solve_.converged) break;
+    }
+    clock = timers_.lap(StepPhase::viscous_term, clock);
+  }
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < N; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     old_position_[ui] = x[ui];
     if (!phase_mask_[ui]) continue;
     // u* = u^t + dt/rho (f + div tau - (1 - alpha) grad p^t), f = rho g; r* = r^t + dt u*.
-    u[ui] += dt * (g + viscous_force_[ui] / rho[ui] - (1 - alpha) * pressure_gradient_[ui]);
+    if (!implicit_) u[ui] += dt * (g + viscous_force_[ui] / rho[ui] - (1 - alpha) * pressure_gradient_[ui]);
     x[ui] += dt * u[ui];
   }
   clock = timers_.lap(StepPhase::update, clock);
@@ -401,6 +440,13 @@ void Simulation<D>::step(Real dt_cap) {
   ++steps_;
   max_mach_ = std::max(max_mach_, std::sqrt(vmax2) / eos_.sound_speed);
   timers_.lap(StepPhase::update, clock);
+}
+
+template <int D>
+typename Simulation<D>::SolverStats Simulation<D>::take_solver_stats() {
+  const SolverStats out = solver_stats_;
+  solver_stats_ = {};
+  return out;
 }
 
 template <int D>

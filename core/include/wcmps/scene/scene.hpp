@@ -46,6 +46,12 @@ struct EosSpec {
   bool clamp_negative_pressure = true;
 };
 
+struct ImplicitSpec {
+  Real tolerance = 1e-8;
+  Index max_iterations = 1000;
+  Index picard_iterations = 0;
+};
+
 struct NumericsSpec {
   std::string kernel;            // "spiky" | "koshizuka"
   Real re_over_spacing = 0;      // r_e / dl
@@ -54,6 +60,8 @@ struct NumericsSpec {
   Index sort_interval = 0;       // steps between reorderings of particles by cell
   Real artificial_viscosity = 0; // alpha_av (0: off)
   EosSpec eos;
+  std::string viscous_integration = "auto";  // "auto" | "explicit" | "implicit"
+  ImplicitSpec implicit;
 };
 
 /// output.front: track the flow front of a phase into front.csv.

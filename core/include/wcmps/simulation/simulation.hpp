@@ -14,6 +14,7 @@
 #include "wcmps/simulation/particle_generator.hpp"
 #include "wcmps/simulation/step_timers.hpp"
 #include "wcmps/stepping/equation_of_state.hpp"
+#include "wcmps/stepping/implicit_viscosity.hpp"
 #include "wcmps/stepping/time_step.hpp"
 #include "wcmps/stepping/viscous_term.hpp"
 
@@ -77,6 +78,13 @@ class Simulation {
   StepTimers& timers() { return timers_; }
   /// Particles pushed back out of a wall in the last step.
   Index last_step_crossings() const { return last_step_crossings_; }
+  /// Whether the viscous part of the predictor is implicit (numerics.viscous_integration).
+  bool implicit_viscosity() const { return implicit_; }
+  /// The last implicit solve (iterations, residual, converged); empty report when explicit.
+  const ImplicitSolveReport& last_solve() const { return last_solve_; }
+  /// CG iterations and solves since the last call, and the largest residual: for diagnostics.csv.
+  struct SolverStats { Index iterations = 0; Index solves = 0; Real max_residual = 0; };
+  SolverStats take_solver_stats();
   /// Names of the particle fields written to the output.
   const std::vector<std::string>& output_fields() const { return output_fields_; }
 
@@ -125,6 +133,11 @@ class Simulation {
   Index wall_crossings_ = 0;
   Index last_step_crossings_ = 0;
   StepTimers timers_;
+  bool implicit_ = false;
+  ImplicitViscousOperator<D> implicit_operator_;
+  ImplicitSolveReport last_solve_;
+  SolverStats solver_stats_;
+  std::vector<Vec<D>> implicit_rhs_;
 };
 
 extern template class Simulation<2>;
