@@ -11,14 +11,15 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 printf '| integration | steps | wall [s] | RMSE u/u0 | CG iterations per step |\n|---|---:|---:|---:|---:|\n'
 for mode in explicit implicit; do
-  start=$(date +%s.%N)
+  start=$(date +%s%N)
   "$build/bin/wcmps" run configs/poiseuille_newtonian.json -o "$work/$mode" --quiet --threads "$threads" \
     --set numerics.viscous_integration=$mode --set output.interval=0.1
-  end=$(date +%s.%N)
+  end=$(date +%s%N)
   last=$(tail -n 1 "$work/$mode/diagnostics.csv")
   steps=$(echo "$last" | cut -d, -f2)
   cg=$(echo "$last" | awk -F, '{print $(NF-2)}')
   snap=$(ls "$work/$mode"/snapshots/*.csv | tail -n 1)
   err=$(python3 scripts/poiseuille_error.py "$snap" --force 80 --viscosity 10 --half-width 0.5)
-  printf '| %s | %s | %.2f | %s | %s |\n' "$mode" "$steps" "$(echo "$end - $start" | bc -l)" "$err" "$cg"
+  ms=$(( (end - start) / 1000000 ))
+  printf '| %s | %s | %d.%03d | %s | %s |\n' "$mode" "$steps" $((ms / 1000)) $((ms % 1000)) "$err" "$cg"
 done
