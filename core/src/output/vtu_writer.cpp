@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "wcmps/output/atomic_file.hpp"
+#include "wcmps/output/xml_escape.hpp"
 
 namespace wcmps::output {
 namespace {
@@ -31,21 +32,6 @@ const char* vtk_type_name(ScalarType type) {
     case ScalarType::UInt8: return "UInt8";
   }
   return "";
-}
-
-std::string xml_escape(const std::string& text) {
-  std::string escaped;
-  for (const char c : text) {
-    switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
-      default: escaped += c;
-    }
-  }
-  return escaped;
 }
 
 // One array of the appended block: `count` rows of `source_components` values of `element_size`
