@@ -110,6 +110,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
       periodic[static_cast<std::size_t>(*axis)] = true;
     }
   }
+  for (int a = 0; a < D; ++a) context_.periodic[static_cast<std::size_t>(a)] = periodic[static_cast<std::size_t>(a)];
 
   // What this scene computes: the models' needs plus what the output asks for.
   const auto& fields = scene.output.fields;

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 
 namespace {
@@ -83,12 +84,15 @@ class Wall final : public BoundaryModel<D> {
         out.normal.push_back((c - x).normalized());
       }
     } else {
+      const auto seam = seam_axes(scene);
       for (const Vec<D>& x : lattice_points_in_box<D>(min_, max_, dl)) {
         Real depth = std::numeric_limits<Real>::infinity();
-        for (int a = 0; a < D; ++a) depth = std::min({depth, x[a] - min_[a], max_[a] - x[a]});
+        for (int a = 0; a < D; ++a)
+          if (!seam[a]) depth = std::min({depth, x[a] - min_[a], max_[a] - x[a]});
         if (depth > thickness_) continue;  // deeper than r_e: never a neighbour of the flow
         Vec<D> n = Vec<D>::Zero();
         for (int a = 0; a < D; ++a) {
+          if (seam[a]) continue;  // no face where the periodic images of the box join
           if (x[a] - min_[a] <= depth + 1e-9 * dl) n[a] -= 1;
           if (max_[a] - x[a] <= depth + 1e-9 * dl) n[a] += 1;
         }
@@ -103,7 +107,7 @@ class Wall final : public BoundaryModel<D> {
     extrapolate_ghosts<D>(ctx, ghosts, slip_, Vec<D>::Zero(), clamp_);
   }
 
-  bool constrain(const SceneContext<D>&, Vec<D>& x, Vec<D>& u) const noexcept override {
+  bool constrain(const SceneContext<D>& scene, Vec<D>& x, Vec<D>& u) const noexcept override {
     bool ok = true;
     if (segment_) {
       // Behind the segment (within the wall's band): back onto the line, no velocity into the wall.
@@ -123,12 +127,14 @@ class Wall final : public BoundaryModel<D> {
       }
       return ok;
     }
-    if (!inside_open(x)) return true;
+    const auto seam = seam_axes(scene);
+    if (!inside_open(x, seam)) return true;
     // Push out of the solid box through the nearest face.
     int axis = 0;
     bool upper = false;
     Real best = std::numeric_limits<Real>::infinity();
     for (int a = 0; a < D; ++a) {
+      if (seam[a]) continue;
       if (x[a] - min_[a] < best) { best = x[a] - min_[a]; axis = a; upper = false; }
       if (max_[a] - x[a] < best) { best = max_[a] - x[a]; axis = a; upper = true; }
     }
@@ -143,10 +149,19 @@ class Wall final : public BoundaryModel<D> {
       if (x[a] < lo[a] || x[a] >= hi[a]) return false;
     return true;
   }
-  bool inside_open(const Vec<D>& x) const {
+  bool inside_open(const Vec<D>& x, const std::array<bool, D>& seam) const {
     for (int a = 0; a < D; ++a)
-      if (!(x[a] > min_[a] && x[a] < max_[a])) return false;
+      if (!seam[a] && !(x[a] > min_[a] && x[a] < max_[a])) return false;
     return true;
+  }
+  // Axes along which the box spans the whole period: its faces there are where its periodic
+  // images join, not solid faces.
+  std::array<bool, D> seam_axes(const SceneContext<D>& scene) const {
+    std::array<bool, D> seam{};
+    const Real eps = 1e-9 * scene.spacing;
+    for (int a = 0; a < D; ++a)
+      seam[a] = scene.periodic[a] && min_[a] <= scene.domain_min[a] + eps && max_[a] >= scene.domain_max[a] - eps;
+    return seam;
   }
 
   bool tank_ = true;

@@ -3,6 +3,7 @@
 // this context; they are called once per block of particles, never once per particle.
 #include "wcmps/base/real.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ struct SceneContext {
   Vec<D> domain_max = Vec<D>::Zero();
   std::vector<PhaseInfo> phases;
   bool clamp_negative_pressure = true;  // numerics.eos.clamp_negative_pressure
+  /// Axes made periodic by a boundary model (set before any ghost is generated).
+  std::array<bool, D> periodic{};
 };
 
 /// The state of one time step as a model may use it: particles, neighbour grid, kernel, time.
