@@ -15,3 +15,11 @@ get_property(wcmps_bench_builtin_plugins GLOBAL PROPERTY WCMPS_BUILTIN_PLUGINS)
 if(wcmps_bench_builtin_plugins)
   add_dependencies(wcmps_bench ${wcmps_bench_builtin_plugins})
 endif()
+
+# Jacobi against incomplete-Cholesky preconditioning of the implicit viscous system.
+add_executable(wcmps_preconditioner_bench preconditioner_bench.cpp)
+target_link_libraries(wcmps_preconditioner_bench PRIVATE wcmps::core wcmps_warnings)
+set_target_properties(wcmps_preconditioner_bench PROPERTIES BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
+if(wcmps_bench_builtin_plugins)
+  add_dependencies(wcmps_preconditioner_bench ${wcmps_bench_builtin_plugins})
+endif()

@@ -111,6 +111,28 @@ Real ImplicitViscousOperator<D>::entry(std::size_t row, std::size_t col) const {
 }
 
 template <int D>
+Eigen::SparseMatrix<Real> ImplicitViscousOperator<D>::matrix() const {
+  std::vector<Eigen::Triplet<Real>> t;
+  t.reserve(col_.size() + diagonal_.size());
+  for (std::size_t r = 0; r < diagonal_.size(); ++r) {
+    t.emplace_back(static_cast<int>(r), static_cast<int>(r), diagonal_[r]);
+    for (auto k = row_start_[r]; k < row_start_[r + 1]; ++k)
+      t.emplace_back(static_cast<int>(r), static_cast<int>(col_[static_cast<std::size_t>(k)]), value_[static_cast<std::size_t>(k)]);
+  }
+  Eigen::SparseMatrix<Real> a(static_cast<Eigen::Index>(diagonal_.size()), static_cast<Eigen::Index>(diagonal_.size()));
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
+template <int D>
+Eigen::VectorXd ImplicitViscousOperator<D>::right_hand_side(std::span<const Vec<D>> b, int axis) const {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(diagonal_.size()));
+  for (std::size_t k = 0; k < diagonal_.size(); ++k)
+    out[static_cast<Eigen::Index>(k)] = scale_[k] * b[static_cast<std::size_t>(particle_of_row_[k])][axis] + wall_term_[k][axis];
+  return out;
+}
+
+template <int D>
 ImplicitSolveReport ImplicitViscousOperator<D>::solve(std::span<const Vec<D>> b, std::span<Vec<D>> u,
                                                       const ImplicitSolverSettings& s) {
   const std::size_t n = diagonal_.size();

@@ -132,3 +132,42 @@ TEST_CASE("implicit viscosity: a solve that cannot converge is reported, never a
   CHECK(sim.last_solve().iterations == 1);
   CHECK(sim.last_solve().relative_residual > 1e-14);
 }
+
+TEST_CASE("implicit viscosity: agrees with explicit on the dam break, closer as dt shrinks") {
+  // Water (eta = 1e-3): both integrations step at the same acoustic limit, so they differ only by
+  // how the (small) viscous term is integrated. Compared by particle id after t = 0.02 s, at the
+  // scene's CFL number and at half of it.
+  Registry registry;
+  PluginLoader loader(registry);
+  std::vector<Real> diffs;
+  for (const char* cfl : {"time.cfl=0.2", "time.cfl=0.1"}) {
+    std::map<Index, Vec<2>> u[2];
+    Real umax = 0;
+    for (int m = 0; m < 2; ++m) {
+      const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json",
+                                     {"particle_spacing=0.005", "time.t_end=0.02", cfl,
+                                      m ? "numerics.viscous_integration=implicit" : "numerics.viscous_integration=explicit"},
+                                     registry, loader);
+      Simulation<2> sim(scene, registry);
+      REQUIRE(sim.implicit_viscosity() == (m == 1));
+      while (sim.time() < 0.02 - 1e-12) {
+        sim.step(0.02 - sim.time());
+        REQUIRE_FALSE(sim.check_guards().has_value());
+      }
+      const auto& ps = sim.particles();
+      for (std::size_t i = 0; i < ps.size(); ++i)
+        if (!ps.is_wall(i)) {
+          u[m][ps.id()[i]] = ps.velocity()[i];
+          umax = std::max(umax, ps.velocity()[i].norm());
+        }
+    }
+    Real worst = 0;
+    for (const auto& [id, v] : u[0]) worst = std::max(worst, (u[1].at(id) - v).norm());
+    diffs.push_back(worst / umax);
+    MESSAGE(std::string(cfl) << ": max velocity difference / max speed = " << diffs.back());
+  }
+  // Measured 8.9e-7 and 4.9e-7: the viscous term of water is tiny, and the difference is first
+  // order in dt.
+  CHECK(diffs[0] < 1e-5);
+  CHECK(diffs[1] < 0.75 * diffs[0]);
+}

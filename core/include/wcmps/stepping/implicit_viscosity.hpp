@@ -9,6 +9,8 @@
 // All reductions run over fixed blocks in a fixed order, so results do not depend on threads.
 #include "wcmps/stepping/viscous_term.hpp"
 
+#include <Eigen/Sparse>
+
 #include <span>
 #include <vector>
 
@@ -37,6 +39,10 @@ class ImplicitViscousOperator {
   ImplicitSolveReport solve(std::span<const Vec<D>> b, std::span<Vec<D>> u, const ImplicitSolverSettings& s);
 
   std::size_t rows() const { return particle_of_row_.size(); }
+  /// The assembled matrix as an Eigen sparse matrix (for comparing solvers and preconditioners).
+  Eigen::SparseMatrix<Real> matrix() const;
+  /// The right-hand side of component `axis` in compact rows: rho_i b_i / dt + wall terms.
+  Eigen::VectorXd right_hand_side(std::span<const Vec<D>> b, int axis) const;
   /// Entry (row, col) of A in compact indices (0 if absent), for tests.
   Real entry(std::size_t row, std::size_t col) const;
   /// Compact row of particle i, or -1 for a wall particle.
