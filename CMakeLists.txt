@@ -22,7 +22,7 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# Every target of the project compiles with the same warnings; no -ffast-math anywhere
+# Every target of the project compiles with the same warnings; no fast-math flags anywhere
 # (std::isfinite must keep working for the run-time NaN guards).
 add_library(wcmps_warnings INTERFACE)
 target_compile_options(wcmps_warnings INTERFACE -Wall -Wextra -Wpedantic
