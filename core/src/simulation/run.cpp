@@ -50,7 +50,7 @@ void record_diagnostics(Simulation<D>& sim, output::RunOutput& out, Real wall) {
 template <int D>
 RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunOptions& options) {
   const Scene& scene = sim.scene();
-  const Real t_end = options.t_end.value_or(scene.time.t_end);
+  const Real t_end = scene.time.t_end;
   const Real interval = scene.output.interval.value_or(scene.time.t_end / 100);
   const Real eps = 1e-12 * std::max<Real>(1, t_end);
   const auto start = Clock::now();
@@ -79,11 +79,12 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       summary.stopped_by = "max_steps";
       break;
     }
-    const TimeStepLimit limit = sim.time_step_limit();
-    if (limit.dt < scene.guards.dt_min)
-      fail(fmt::format("time-step collapse at step {}, t = {} s: the {} limit gives dt = {} s < guards.dt_min = {} s",
-                       sim.steps(), sim.time(), limit.limiter, limit.dt, scene.guards.dt_min));
     sim.step(t_end - sim.time());
+    // The step's own limit (computed once, inside the step); a step cut to reach t_end is no collapse.
+    const TimeStepLimit& limit = sim.last_time_step();
+    if (limit.limiter != "t_end" && limit.dt < scene.guards.dt_min)
+      fail(fmt::format("time-step collapse at step {}, t = {} s: the {} limit gave dt = {} s < guards.dt_min = {} s",
+                       sim.steps(), sim.time(), limit.limiter, limit.dt, scene.guards.dt_min));
     if (sim.implicit_viscosity() && !sim.last_solve().converged)
       fail(fmt::format("implicit viscous solve did not converge at step {}, t = {} s: relative residual {:.3e} after {} "
                        "iterations (numerics.implicit.tolerance = {}, max_iterations = {})",

@@ -28,8 +28,6 @@ Vec<D> deterministic_sum(std::size_t n, F&& f) {
   return total;
 }
 
-inline Real pair_viscosity(Real a, Real b) { return a + b > 0 ? a * b / (a + b) : Real(0); }
-
 }  // namespace
 
 template <int D>

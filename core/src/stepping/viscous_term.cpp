@@ -15,8 +15,6 @@ ViscousOperator viscous_operator_from_name(const std::string& name) {
 
 namespace {
 
-inline Real harmonic(Real a, Real b) noexcept { return a + b > 0 ? a * b / (a + b) : Real(0); }
-
 // Eq. (SS2): 4D/(lambda n0) sum_j eta_i eta_j / (eta_i + eta_j) (u_j - u_i) W_ij.
 template <int D>
 void harmonic_mean_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
@@ -31,7 +29,7 @@ void harmonic_mean_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
       in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>&, Real r) {
         const auto uj = static_cast<std::size_t>(j);
         const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
-        sum += harmonic(eta_i, eta_j) * (in.velocity[uj] - in.velocity[ui]) * in.kernel(r);
+        sum += pair_viscosity(eta_i, eta_j) * (in.velocity[uj] - in.velocity[ui]) * in.kernel(r);
       });
     }
     out[ui] = c * sum;
@@ -88,7 +86,7 @@ void stress_divergence_term(const ViscousInput<D>& in, std::span<Vec<D>> out, st
       const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
       const Vec<D> du = in.velocity[uj] - in.velocity[ui];
       // 2 eta_ij with eta_ij = 2 eta_i eta_j / (eta_i + eta_j): the pair viscosity of Eq. SS2.
-      const Real eta_ij = 2.0 * harmonic(eta_i, eta_j);
+      const Real eta_ij = 2.0 * pair_viscosity(eta_i, eta_j);
       t += eta_ij * in.kernel(r) / (r * r) * (du * d.transpose() + d * du.transpose());
     });
     tau[ui] = c * t;

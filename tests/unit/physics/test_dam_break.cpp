@@ -81,14 +81,17 @@ TEST_CASE("physics: dam break is bitwise identical on 1 and 2 threads") {
     for (int k = 0; k < steps; ++k) sim->step(inf);
     return phase_state(*sim);
   };
-  SUBCASE("as shipped") {
-    const Json scene = config("dam_break.json");
+  auto same_on_1_and_2_threads = [&](const Json& scene) {
     const PhaseState<2> a = run(1, scene), c = run(2, scene);
     REQUIRE(a.id == c.id);
     CHECK(bitwise_equal(a.x, c.x));
     CHECK(bitwise_equal(a.u, c.u));
     CHECK(bitwise_equal(a.p, c.p));
     CHECK(bitwise_equal(a.n, c.n));
+  };
+  SUBCASE("as shipped") {
+    const Json scene = config("dam_break.json");
+    same_on_1_and_2_threads(scene);
   }
   SUBCASE("with artificial viscosity and operator III") {
     // The other code paths of the step: add_artificial_viscosity and the two-pass stress
@@ -97,12 +100,7 @@ TEST_CASE("physics: dam break is bitwise identical on 1 and 2 threads") {
     const Json scene = with_overrides(config("dam_break.json"),
                                       {"particle_spacing=0.005", "numerics.artificial_viscosity=0.1",
                                        "numerics.viscous_operator=stress_divergence"});
-    const PhaseState<2> a = run(1, scene), c = run(2, scene);
-    REQUIRE(a.id == c.id);
-    CHECK(bitwise_equal(a.x, c.x));
-    CHECK(bitwise_equal(a.u, c.u));
-    CHECK(bitwise_equal(a.p, c.p));
-    CHECK(bitwise_equal(a.n, c.n));
+    same_on_1_and_2_threads(scene);
   }
 }
 

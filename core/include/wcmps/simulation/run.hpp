@@ -10,7 +10,6 @@
 namespace wcmps {
 
 struct RunOptions {
-  std::optional<Real> t_end;        // overrides time.t_end
   std::optional<Index> max_steps;   // stop after this many steps
   bool progress = true;             // progress lines on the console
 };

@@ -15,6 +15,12 @@
 
 namespace wcmps {
 
+/// Half the harmonic-mean interaction viscosity of Eq. (SS2): eta_i eta_j / (eta_i + eta_j)
+/// (0 when both are 0). The pair viscosity of the paper is twice this.
+inline Real pair_viscosity(Real eta_i, Real eta_j) noexcept {
+  return eta_i + eta_j > 0 ? eta_i * eta_j / (eta_i + eta_j) : Real(0);
+}
+
 enum class ViscousOperator { target_viscosity, harmonic_mean, stress_divergence };
 /// From the scene's name; throws std::invalid_argument for an unknown one.
 ViscousOperator viscous_operator_from_name(const std::string& name);
