@@ -109,7 +109,7 @@ TEST_CASE("driver bad scene: a missing scene file") {
 
 TEST_CASE("driver bad scene: an unknown rheology model lists the known models") {
   expect_bad_run(bad_scene("unknown_rheology.json"), {},
-                 {"phases[0].rheology.model: unknown rheology model 'bingham'", "known rheology models: newtonian"});
+                 {"phases[0].rheology.model: unknown rheology model 'carreau_yasuda'", "known rheology models: ", "newtonian"});
   // A near miss gets a did-you-mean.
   expect_bad_run(test_scene("tiny_tank.json"), {"--set", "phases[0].rheology.model=newtonain"},
                  {"unknown rheology model 'newtonain' (did you mean 'newtonian'?)"});

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -299,6 +300,31 @@ void strain_rate_norm(FieldIn<Mat<D>> e, FieldOut<Real> out, ActiveMask active) 
     const auto i = static_cast<std::size_t>(k);
     if (all || active[i] != 0) out[i] = strain_rate_norm<D>(e[i]);
   }
+}
+
+template <int D>
+void volume_fraction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                     std::span<const std::uint8_t> granular, std::span<const std::uint8_t> wall,
+                     FieldOut<Real> out, ActiveMask active) {
+  const Index count = check_common("volume_fraction", grid, x, kernel, active);
+  check_positive("volume_fraction", "n0", n0);
+  check_size("volume_fraction", "the granular flags", granular.size(), count);
+  check_size("volume_fraction", "the wall flags", wall.size(), count);
+  check_size("volume_fraction", "the output", out.size(), count);
+  // Eq. (vf): phi_p,i = (n_i / n0) sum_{j granular} W_ij / sum_{j not wall} W_ij, in [0, 1]
+  for_each_target(grid, active, [&](std::size_t i) {
+    Real n = 0, w_granular = 0, w_material = 0;
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>&, Real r) {
+      const Real w = kernel(r);
+      const auto uj = static_cast<std::size_t>(j);
+      n += w;
+      if (wall[uj]) return;
+      w_material += w;
+      if (granular[uj]) w_granular += w;
+    });
+    const Real ratio = w_material > 0 ? w_granular / w_material : (granular[i] ? 1.0 : 0.0);
+    out[i] = std::clamp(n / n0 * ratio, Real(0), Real(1));
+  });
 }
 
 template <int D>

@@ -78,7 +78,24 @@ std::map<std::string, ParameterTable> make_tables() {
                    "(\"all\": every field the active models provide)")
       .string_list("formats", std::vector<std::string>{"vtu"}, "particle output formats: vtu, csv")
       .real("progress_interval_s", "s", 5.0, Range::positive(), "wall-clock seconds between progress lines")
-      .object("front", false, "measure the flow front of a phase into front.csv: {phase, axis, link_over_spacing}");
+      .object("front", false, "measure the flow front of a phase into front.csv: {phase, axis, link_over_spacing}")
+      .object("profile", false,
+              "at the end of the run, write the velocity profile of a phase across a channel into profile.csv: "
+              "{phase, along, across, bin, reference}");
+  t["profile"]
+      .string("phase", std::nullopt, "the phase whose velocity is binned")
+      .choice("along", {"x", "y", "z"}, "x", "the flow direction (the velocity component averaged)")
+      .choice("across", {"x", "y", "z"}, "y", "the axis across the channel (the bins)")
+      .optional_real("bin", "m", Range::positive(), "bin width (unset: one particle spacing)")
+      .object("reference", false,
+              "analytic Bingham Poiseuille profile to compare with (PAPER_NOTES erratum 5): {force, eta_0, "
+              "yield_stress, half_width, centre}; profile_summary.json then holds the RMSE of u/u0");
+  t["profile_reference"]
+      .real("force", "N/m^3", std::nullopt, Range::positive(), "driving force per unit volume f_p")
+      .real("eta_0", "Pa s", std::nullopt, Range::positive(), "plastic viscosity eta_0")
+      .real("yield_stress", "Pa", 0.0, Range::non_negative(), "yield stress tau_y (0: Newtonian)")
+      .real("half_width", "m", std::nullopt, Range::positive(), "channel half-width h (walls at centre +- h)")
+      .real("centre", "m", 0.0, Range::any(), "the centre line, along the across axis");
   t["front"]
       .string("phase", std::nullopt, "the phase whose front is tracked")
       .choice("axis", {"x", "y", "z"}, "x", "direction of the front")
@@ -92,7 +109,15 @@ std::map<std::string, ParameterTable> make_tables() {
   t["phase"]
       .string("name", std::nullopt, "phase name (used by bodies and in the output)")
       .choice("kind", {"fluid", "granular"}, "fluid", "fluid or granular phase")
-      .real("density", "kg/m^3", std::nullopt, Range::positive(), "density rho (bulk density rho_b for granular)")
+      .optional_real("density", "kg/m^3", Range::positive(),
+                     "density rho_f (fluid); for a granular phase the bulk density rho_b, or leave it unset and give "
+                     "grain_density and phi0")
+      .optional_real("grain_density", "kg/m^3", Range::positive(), "granular: density of the grains rho_g")
+      .optional_real("phi0", "-", Range::open_closed(0, 1), "granular: initial (uniform) grain volume fraction phi_0")
+      .string("pore_fluid", "",
+              "granular: name of the fluid phase that fills the pores (rho_b = phi0 rho_g + (1 - phi0) rho_f); "
+              "empty: dry, rho_b = phi0 rho_g")
+      .string("colour", "", "colour of the phase in plots (e.g. \"#c8a165\"; empty: the plotting default)")
       .object("rheology", true, "rheology model {model, ...parameters}");
   t["body"]
       .string("phase", std::nullopt, "name of the phase the body is made of")
@@ -100,7 +125,15 @@ std::map<std::string, ParameterTable> make_tables() {
       .optional_vector("min", "m", -1, Range::any(), "box: lower corner")
       .optional_vector("max", "m", -1, Range::any(), "box: upper corner")
       .array("vertices", false, "polygon: vertices [[x, y], ...] in order")
-      .optional_vector("velocity", "m/s", -1, Range::any(), "initial velocity (unset: at rest)");
+      .optional_vector("velocity", "m/s", -1, Range::any(), "initial velocity (unset: at rest)")
+      .object("velocity_profile", false,
+              "shape the initial velocity across the body: {shape: parabolic, axis, centre, half_width}; the "
+              "velocity at distance d from the centre is velocity (1 - (d / half_width)^2)");
+  t["velocity_profile"]
+      .choice("shape", {"parabolic"}, "parabolic", "the profile's shape (parabolic: the Newtonian Poiseuille profile)")
+      .choice("axis", {"x", "y", "z"}, std::nullopt, "the axis across which the velocity varies")
+      .real("centre", "m", std::nullopt, Range::any(), "where the profile peaks, along axis")
+      .real("half_width", "m", std::nullopt, Range::positive(), "distance from the centre where the velocity is 0");
   return t;
 }
 
@@ -333,7 +366,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
 
   ParameterValues out = scene_table("output").validate(top.json("output"), "output", src, D);
   s.output = {out.optional_real("interval"), out.string_list("fields"), out.string_list("formats"),
-              out.real("progress_interval_s"), std::nullopt};
+              out.real("progress_interval_s"), std::nullopt, std::nullopt};
   for (std::size_t i = 0; i < s.output.formats.size(); ++i) {
     const auto& f = s.output.formats[i];
     if (f != "vtu" && f != "csv")
@@ -350,6 +383,39 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   } else {
     resolved["output"].erase("front");
   }
+  if (!out.json("profile").empty()) {
+    ParameterValues pr = scene_table("profile").validate(out.json("profile"), "output.profile", src, D);
+    auto axis_of = [](const std::string& a) { return a == "x" ? 0 : a == "y" ? 1 : 2; };
+    ProfileOutputSpec prof;
+    prof.phase = pr.string("phase");
+    prof.along = axis_of(pr.string("along"));
+    prof.across = axis_of(pr.string("across"));
+    prof.bin = pr.optional_real("bin");
+    for (const char* key : {"along", "across"})
+      if (axis_of(pr.string(key)) >= D)
+        throw InputError(fmt::format("{}: output.profile.{}: '{}' does not exist in {}-D", src, key, pr.string(key), D));
+    if (prof.along == prof.across)
+      throw InputError(fmt::format("{}: output.profile: along and across must be different axes, found '{}' twice", src,
+                                   pr.string("along")));
+    Json r = pr.resolved();
+    if (!pr.json("reference").empty()) {
+      ParameterValues ref = scene_table("profile_reference").validate(pr.json("reference"), "output.profile.reference", src, D);
+      prof.reference = BinghamPoiseuille{ref.real("force"), ref.real("eta_0"), ref.real("yield_stress"),
+                                         ref.real("half_width"), ref.real("centre")};
+      if (prof.reference->yield_stress >= prof.reference->force * prof.reference->half_width)
+        throw InputError(fmt::format("{}: output.profile.reference.yield_stress: expected tau_y < f_p h = {} (else "
+                                     "nothing flows), found {}",
+                                     src, prof.reference->force * prof.reference->half_width,
+                                     prof.reference->yield_stress));
+      r["reference"] = ref.resolved();
+    } else {
+      r.erase("reference");
+    }
+    s.output.profile = prof;
+    resolved["output"]["profile"] = r;
+  } else {
+    resolved["output"].erase("profile");
+  }
 
   ParameterValues guards = scene_table("guards").validate(top.json("guards"), "guards", src, D);
   s.guards = {guards.optional_real("max_pressure"), guards.real("dt_min"), guards.string("wall_crossing") == "stop"};
@@ -362,17 +428,75 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   for (std::size_t i = 0; i < phases.size(); ++i) {
     const std::string p = item("phases", i);
     ParameterValues ph = scene_table("phase").validate(phases[i], p, src, D);
-    PhaseSpec spec{ph.string("name"), ph.string("kind"), ph.real("density"),
-                   read_model(ph.json("rheology"), child(p, "rheology"), src, ModelKind::rheology, registry, D)};
+    PhaseSpec spec;
+    spec.name = ph.string("name");
+    spec.kind = ph.string("kind");
+    spec.colour = ph.string("colour");
+    spec.grain_density = ph.optional_real("grain_density").value_or(0);
+    spec.phi0 = ph.optional_real("phi0").value_or(0);
+    spec.pore_fluid = ph.string("pore_fluid");
+    spec.density = ph.optional_real("density").value_or(0);
+    spec.rheology = read_model(ph.json("rheology"), child(p, "rheology"), src, ModelKind::rheology, registry, D);
     for (const auto& other : s.phases)
       if (other.name == spec.name)
         throw InputError(fmt::format("{}: {}.name: phase name \"{}\" is used twice", src, p, spec.name));
+    if (spec.kind == "fluid") {
+      if (!ph.optional_real("density"))
+        throw InputError(fmt::format("{}: {}.density: missing required key: expected a real number in (0, inf) [kg/m^3] "
+                                     "(the fluid's density)",
+                                     src, p));
+      for (const char* key : {"grain_density", "phi0"})
+        if (ph.optional_real(key))
+          throw InputError(fmt::format("{}: {}.{}: only a granular phase has a {}; this phase's kind is \"fluid\"", src,
+                                       p, key, key));
+      if (!spec.pore_fluid.empty())
+        throw InputError(fmt::format("{}: {}.pore_fluid: only a granular phase has a pore fluid; this phase's kind is "
+                                     "\"fluid\"",
+                                     src, p));
+    } else if (ph.optional_real("density") && (spec.grain_density > 0 || spec.phi0 > 0)) {
+      throw InputError(fmt::format("{}: {}: give either density (the bulk density rho_b) or grain_density and phi0 "
+                                   "(rho_b is then derived), not both",
+                                   src, p));
+    } else if (!ph.optional_real("density") && !(spec.grain_density > 0 && spec.phi0 > 0)) {
+      throw InputError(fmt::format("{}: {}: a granular phase needs grain_density and phi0 (or its bulk density "
+                                   "`density`); found {}",
+                                   src, p, spec.grain_density > 0 ? "no phi0" : "no grain_density"));
+    }
     Json r = ph.resolved();
     r["rheology"] = spec.rheology.parameters.resolved();
     resolved["phases"].push_back(r);
     s.phases.push_back(std::move(spec));
   }
+  // Pore fluids, then the granular bulk densities rho_b = phi0 rho_g + (1 - phi0) rho_f (Sec. 3.2).
+  for (std::size_t i = 0; i < s.phases.size(); ++i) {
+    PhaseSpec& ph = s.phases[i];
+    if (!ph.pore_fluid.empty()) {
+      const PhaseSpec* fluid = nullptr;
+      std::vector<std::string> fluids;
+      for (const auto& other : s.phases)
+        if (other.kind == "fluid") {
+          fluids.push_back(other.name);
+          if (other.name == ph.pore_fluid) fluid = &other;
+        }
+      if (!fluid) {
+        const std::string guess = closest_match(ph.pore_fluid, fluids);
+        throw InputError(fmt::format("{}: {}.pore_fluid: no fluid phase named \"{}\"{}; fluid phases: {}", src,
+                                     item("phases", i), ph.pore_fluid,
+                                     guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess),
+                                     fluids.empty() ? std::string("none") : join(fluids)));
+      }
+      ph.pore_fluid_density = fluid->density;
+    }
+    if (ph.kind == "granular" && ph.density == 0) ph.density = ph.phi0 * ph.grain_density + (1 - ph.phi0) * ph.pore_fluid_density;
+    resolved["phases"][i]["density"] = ph.density;
+  }
 
+  if (s.output.profile) {
+    bool found = false;
+    for (std::size_t k = 0; k < s.phases.size(); ++k)
+      if (s.phases[k].name == s.output.profile->phase) s.output.profile->phase_index = static_cast<int>(k), found = true;
+    if (!found) throw InputError(fmt::format("{}: output.profile.phase: no phase named \"{}\"", src, s.output.profile->phase));
+  }
   if (s.output.front) {
     bool found = false;
     for (std::size_t k = 0; k < s.phases.size(); ++k)
@@ -405,6 +529,16 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
                                    guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess), join(names)));
     }
     body.velocity = vec_or(b, "velocity", std::vector<Real>(D, 0.0));
+    Json profile_resolved;
+    if (!b.json("velocity_profile").empty()) {
+      ParameterValues vp = scene_table("velocity_profile").validate(b.json("velocity_profile"), child(p, "velocity_profile"), src, D);
+      const std::string axis = vp.string("axis");
+      VelocityProfile prof{axis == "x" ? 0 : axis == "y" ? 1 : 2, vp.real("centre"), vp.real("half_width")};
+      if (prof.axis >= D)
+        throw InputError(fmt::format("{}: {}.velocity_profile.axis: '{}' does not exist in {}-D", src, p, axis, D));
+      body.velocity_profile = prof;
+      profile_resolved = vp.resolved();
+    }
     if (body.shape == "box") {
       for (const char* key : {"min", "max"})
         if (b.json(key).is_null())
@@ -440,6 +574,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
                                        fmt::join(c, ", ")));
     Json r = b.resolved();
     r["velocity"] = body.velocity;
+    if (body.velocity_profile) r["velocity_profile"] = profile_resolved;
+    else r.erase("velocity_profile");
     resolved["bodies"].push_back(r);
     s.bodies.push_back(std::move(body));
   }

@@ -108,7 +108,12 @@ GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& c
         continue;
       }
       phase_x.push_back(x);
-      phase_u.push_back(u);
+      if (const auto& vp = body.velocity_profile) {
+        const Real d = (x[vp->axis] - vp->centre) / vp->half_width;
+        phase_u.push_back(u * (1 - d * d));  // parabolic profile across vp->axis
+      } else {
+        phase_u.push_back(u);
+      }
       phase_of.push_back(body.phase_index);
     }
   }

@@ -2,6 +2,7 @@
 #include "wcmps/simulation/run.hpp"
 
 #include "wcmps/base/errors.hpp"
+#include "wcmps/measure/velocity_profile.hpp"
 #include "wcmps/simulation/front_tracker.hpp"
 
 #include <fmt/format.h>
@@ -43,6 +44,54 @@ void record_diagnostics(Simulation<D>& sim, output::RunOutput& out, Real wall) {
         .add_row({sim.time(), m.front, m.max_height, static_cast<Index>(m.bulk_size)});
   }
   out.flush_tables();
+}
+
+// output.profile: profile.csv (and profile_summary.json with the error against the reference).
+template <int D>
+void write_profile(const Simulation<D>& sim, output::RunOutput& out) {
+  const auto& spec = sim.scene().output.profile;
+  if (!spec) return;
+  const Real width = spec->bin.value_or(sim.scene().spacing);
+  ProfileSpec bins{spec->phase_index, spec->along, spec->across, 0, width, 0};
+  if (spec->reference) {
+    bins.lower = spec->reference->centre - spec->reference->half_width;
+    bins.bins = static_cast<std::size_t>(std::ceil(2 * spec->reference->half_width / width - 1e-9));
+  } else {
+    bins.lower = sim.context().domain_min[spec->across];
+    bins.bins = static_cast<std::size_t>(
+        std::ceil((sim.context().domain_max[spec->across] - bins.lower) / width - 1e-9));
+  }
+  const auto& ps = sim.particles();
+  const bool have_yielded = ps.has_field("yielded");
+  const auto profile = velocity_profile<D>(ps, bins, have_yielded ? &ps.template field<std::uint8_t>("yielded") : nullptr);
+  const char* axes = "xyz";
+  std::vector<std::string> columns{std::string(1, axes[spec->across]), "u", "count"};
+  if (spec->reference) columns.push_back("u_analytic");
+  if (have_yielded) columns.push_back("yielded_fraction");
+  output::CsvTable& table = out.table("profile.csv", columns);
+  for (const ProfileBin& b : profile) {
+    if (b.count == 0) continue;
+    std::vector<output::CsvValue> row{b.position, b.velocity, static_cast<Index>(b.count)};
+    if (spec->reference) row.emplace_back(spec->reference->velocity(b.position));
+    if (have_yielded) row.emplace_back(b.yielded_fraction);
+    table.add_row(std::move(row));
+  }
+  out.flush_tables();
+  if (!spec->reference) return;
+  const ProfileError e = profile_error(profile, *spec->reference, width, have_yielded);
+  Json summary{{"t", sim.time()},
+               {"rmse_u_over_u0", e.rmse},
+               {"u0", e.reference_velocity},
+               {"y0", spec->reference->plug_half_width()},
+               {"bins", e.bins},
+               {"bin_width", width}};
+  if (e.plug_half_width) summary["plug_half_width"] = *e.plug_half_width;
+  out.write_json("profile_summary.json", summary);
+  spdlog::info("velocity profile: RMSE of u/u0 = {:.4g} over {} bins (u0 = {:.5g}){}", e.rmse, e.bins,
+               e.reference_velocity,
+               e.plug_half_width ? fmt::format("; plug half-width {:.4g} (analytic y0 = {:.4g})", *e.plug_half_width,
+                                               spec->reference->plug_half_width())
+                                 : std::string());
 }
 
 }  // namespace
@@ -119,6 +168,7 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
     out.write_particles(output_index++, sim.time(), sim.point_cloud());
     record_diagnostics(sim, out, wall());
   }
+  write_profile(sim, out);
   summary.steps = sim.steps();
   summary.time = sim.time();
   summary.wall_seconds = wall();

@@ -68,7 +68,8 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   context_.gravity = to_vec<D>(scene.gravity);
   context_.domain_min = to_vec<D>(scene.domain_min);
   context_.domain_max = to_vec<D>(scene.domain_max);
-  for (const auto& ph : scene.phases) context_.phases.push_back({ph.name, ph.kind, ph.density});
+  for (const auto& ph : scene.phases)
+    context_.phases.push_back({ph.name, ph.kind, ph.density, ph.grain_density, ph.phi0, ph.pore_fluid_density});
   context_.clamp_negative_pressure = scene.numerics.eos.clamp_negative_pressure;
   const Vec<D> extent = context_.domain_max - context_.domain_min;
   if (extent.minCoeff() < 3 * kernel_.re)
@@ -118,8 +119,12 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   auto wants = [&](const std::string& f) { return all || std::find(fields.begin(), fields.end(), f) != fields.end(); };
   // "all" writes what the models compute anyway; a field named explicitly is computed for the output.
   const bool named_strain_rate = std::find(fields.begin(), fields.end(), "strain_rate") != fields.end();
-  need_strain_rate_ = required.count("strain_rate") > 0 || named_strain_rate;
-  std::vector<std::string> known_fields{"viscosity", "strain_rate", "effective_pressure", "yield_stress"};
+  const bool named_volume_fraction = std::find(fields.begin(), fields.end(), "volume_fraction") != fields.end();
+  const bool named_yielded = std::find(fields.begin(), fields.end(), "yielded") != fields.end();
+  need_strain_rate_ = required.count("strain_rate") > 0 || named_strain_rate || named_yielded;
+  need_volume_fraction_ = required.count("volume_fraction") > 0 || named_volume_fraction;
+  std::vector<std::string> known_fields{"viscosity", "strain_rate", "effective_pressure", "yield_stress",
+                                        "volume_fraction", "yielded"};
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (fields[i] == "all") continue;
     if (std::find(known_fields.begin(), known_fields.end(), fields[i]) == known_fields.end()) {
@@ -131,12 +136,17 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   }
   if (wants("yield_stress") && !all && !need_yield_stress_)
     throw InputError(fmt::format("{}: output.fields: \"yield_stress\" is asked for but no phase's rheology provides it", src));
+  if (named_yielded && !need_yield_stress_)
+    throw InputError(fmt::format("{}: output.fields: \"yielded\" (||tau|| > tau_y) is asked for but no phase's rheology provides a yield stress", src));
+  // The yielded flag is cheap once strain rate and yield stress exist: "all" includes it then.
+  need_yielded_ = need_yield_stress_ && need_strain_rate_ && wants("yielded");
   if (wants("effective_pressure") && !all && !effective_pressure_)
     throw InputError(fmt::format("{}: output.fields: \"effective_pressure\" is asked for but the scene has no effective_pressure model", src));
   if (wants("viscosity")) output_fields_.push_back("viscosity");
   if (need_strain_rate_ && wants("strain_rate")) output_fields_.push_back("strain_rate");
   if (effective_pressure_ && wants("effective_pressure")) output_fields_.push_back("effective_pressure");
   if (need_yield_stress_ && wants("yield_stress")) output_fields_.push_back("yield_stress");
+  if (need_volume_fraction_ && wants("volume_fraction")) output_fields_.push_back("volume_fraction");
 
   // Particles.
   generation_ = generate_particles<D>(scene, context_, boundaries_, particles_);
@@ -157,6 +167,8 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   if (need_strain_rate_) particles_.template add_field<Real>("strain_rate");
   if (effective_pressure_) particles_.template add_field<Real>("effective_pressure");
   if (need_yield_stress_) particles_.template add_field<Real>("yield_stress");
+  if (need_volume_fraction_) particles_.template add_field<Real>("volume_fraction");
+  if (need_yielded_) particles_.template add_field<std::uint8_t>("yielded");
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const Vec<D>& x = particles_.position()[i];
     if (particles_.is_wall(i)) continue;
@@ -232,6 +244,7 @@ void Simulation<D>::rebuild_index_lists() {
   ghost_members_.assign(boundaries_.size(), {});
   phase_mask_.assign(n, 0);
   wall_mask_.assign(n, 0);
+  granular_mask_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const auto owner = static_cast<std::size_t>(particles_.phase()[i]);
     if (particles_.is_wall(i)) {
@@ -239,6 +252,7 @@ void Simulation<D>::rebuild_index_lists() {
       ghost_members_[owner].push_back(static_cast<Index>(i));
     } else {
       phase_mask_[i] = 1;
+      granular_mask_[i] = context_.phases[owner].granular() ? 1 : 0;
       phase_members_[owner].push_back(static_cast<Index>(i));
     }
   }
@@ -274,10 +288,15 @@ void Simulation<D>::compute_viscosity() {
     mps::strain_rate<D>(grid_, particles_.position(), kernel_, context_.n0, particles_.velocity(), strain_tensor_, phase_mask_);
     mps::strain_rate_norm<D>(strain_tensor_, *strain, phase_mask_);
   }
+  // Volume fraction (Eq. vf) before the effective pressure that may use it.
+  if (need_volume_fraction_)
+    mps::volume_fraction<D>(grid_, particles_.position(), kernel_, context_.n0, granular_mask_, wall_mask_,
+                            particles_.template field<Real>("volume_fraction"), phase_mask_);
   std::vector<Real>* p_eff = effective_pressure_ ? &particles_.template field<Real>("effective_pressure") : nullptr;
   if (p_eff) effective_pressure_->evaluate(step_context(time_, last_dt_.dt), *p_eff);
   std::vector<Real>& eta = particles_.template field<Real>("viscosity");
   std::vector<Real>* tau_y = need_yield_stress_ ? &particles_.template field<Real>("yield_stress") : nullptr;
+  std::vector<std::uint8_t>* yielded = need_yielded_ ? &particles_.template field<std::uint8_t>("yielded") : nullptr;
 
   // Rheology per phase, per block of particles: gather inputs contiguously, one call per block.
   for (std::size_t k = 0; k < phase_members_.size(); ++k) {
@@ -304,6 +323,8 @@ void Simulation<D>::compute_viscosity() {
         const auto i = static_cast<std::size_t>(members[m]);
         eta[i] = block_eta_[m];
         if (tau_y) (*tau_y)[i] = block_tau_[m];
+        // Yielded where ||tau|| = 2 eta ||E'|| exceeds tau_y (Eq. H-B's condition).
+        if (yielded) (*yielded)[i] = 2 * block_eta_[m] * block_in_[m] > block_tau_[m] ? 1 : 0;
       }
     }
   }
@@ -548,6 +569,7 @@ output::PointCloud Simulation<D>::point_cloud() const {
   cloud.fields.push_back(make_field("pressure", particles_.pressure()));
   cloud.fields.push_back(make_field("number_density", particles_.number_density()));
   for (const auto& f : output_fields_) cloud.fields.push_back(make_field(f, particles_.template field<Real>(f)));
+  if (need_yielded_) cloud.fields.push_back(make_field("yielded", particles_.template field<std::uint8_t>("yielded")));
   return cloud;
 }
 

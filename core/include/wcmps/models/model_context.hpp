@@ -20,6 +20,11 @@ struct PhaseInfo {
   std::string name;
   std::string kind;   // "fluid" or "granular"
   Real density = 0;   // rho_f for a fluid phase, bulk rho_b for a granular phase [kg/m^3]
+  // Granular phases (Sec. 3.2): rho_b = phi0 rho_g + (1 - phi0) rho_f.
+  Real grain_density = 0;       // rho_g [kg/m^3]; 0 when the scene gives only the bulk density
+  Real phi0 = 0;                // initial (uniform) grain volume fraction; 0 when not given
+  Real pore_fluid_density = 0;  // rho_f of the fluid in the pores [kg/m^3]; 0 for a dry material
+  bool granular() const { return kind == "granular"; }
 };
 
 /// Constants fixed when the scene is built (spacing, kernel, lattice constants, gravity, phases).

@@ -115,6 +115,16 @@ template <int D>
 void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Vec<D>> f,
               FieldOut<Vec<D>> out, ActiveMask active = {});
 
+/// Eq. (vf): the particle volume fraction phi_p,i = (n_i / n0) sum_{j in granular} W_ij /
+/// sum_{j not wall} W_ij, clamped to [0, 1]. Ghost walls count in n_i (they complete the
+/// neighbourhood) but not in the phase ratio (a wall is neither grains nor fluid). granular and
+/// wall hold one flag per particle. A particle without non-wall neighbours takes its own phase
+/// in the ratio (1 if granular, else 0).
+template <int D>
+void volume_fraction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                     std::span<const std::uint8_t> granular, std::span<const std::uint8_t> wall,
+                     FieldOut<Real> out, ActiveMask active = {});
+
 #define WCMPS_MPS_OPERATORS_INSTANTIATE(PREFIX, D)                                                 \
   PREFIX void number_density<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&,                \
                                 FieldOut<Real>, ActiveMask);                                       \
@@ -139,7 +149,10 @@ void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, 
   PREFIX void smoothed<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldIn<Real>,       \
                           FieldOut<Real>, ActiveMask);                                             \
   PREFIX void smoothed<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldIn<Vec<D>>,     \
-                          FieldOut<Vec<D>>, ActiveMask);
+                          FieldOut<Vec<D>>, ActiveMask);                                           \
+  PREFIX void volume_fraction<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real,         \
+                                 std::span<const std::uint8_t>, std::span<const std::uint8_t>,     \
+                                 FieldOut<Real>, ActiveMask);
 
 WCMPS_MPS_OPERATORS_INSTANTIATE(extern template, 2)
 WCMPS_MPS_OPERATORS_INSTANTIATE(extern template, 3)

@@ -1,6 +1,7 @@
 #pragma once
 // The scene: everything one simulation needs, read from one JSON file, validated strictly, with
 // every default filled in. Dimension-free: vectors are std::vector<Real> of length D.
+#include "wcmps/measure/bingham_poiseuille.hpp"
 #include "wcmps/plugin/parameters.hpp"
 
 #include <filesystem>
@@ -21,8 +22,20 @@ struct ModelChoice {
 struct PhaseSpec {
   std::string name;
   std::string kind;   // "fluid" | "granular"
-  Real density = 0;   // [kg/m^3]
+  Real density = 0;   // rho_f, or the bulk rho_b of a granular phase (given or derived) [kg/m^3]
+  Real grain_density = 0;       // rho_g (granular; 0 when not given) [kg/m^3]
+  Real phi0 = 0;                // initial grain volume fraction (granular; 0 when not given)
+  std::string pore_fluid;       // fluid phase in the pores (granular; empty: dry)
+  Real pore_fluid_density = 0;  // its density rho_f (0: dry) [kg/m^3]
+  std::string colour;           // for plots; empty: default
   ModelChoice rheology;
+};
+
+/// A body's initial velocity shaped across one axis: u = velocity (1 - ((x_axis - centre) / half_width)^2).
+struct VelocityProfile {
+  int axis = 1;
+  Real centre = 0;      // [m]
+  Real half_width = 1;  // [m]
 };
 
 struct BodySpec {
@@ -32,6 +45,7 @@ struct BodySpec {
   std::vector<Real> min, max;                  // box
   std::vector<std::vector<Real>> vertices;     // polygon (2-D)
   std::vector<Real> velocity;                  // initial velocity [m/s]
+  std::optional<VelocityProfile> velocity_profile;  // unset: uniform
 };
 
 struct TimeSpec {
@@ -72,12 +86,23 @@ struct FrontSpec {
   int phase_index = 0;
 };
 
+/// output.profile: the velocity profile of a phase across a channel, written at the end of the run.
+struct ProfileOutputSpec {
+  std::string phase;
+  int along = 0;
+  int across = 1;
+  std::optional<Real> bin;                    // [m]; unset: the particle spacing
+  std::optional<BinghamPoiseuille> reference; // analytic profile to compare with
+  int phase_index = 0;
+};
+
 struct OutputSpec {
   std::optional<Real> interval;        // [s]; derived: t_end / 100
   std::vector<std::string> fields;     // extra fields to write ("all": every field the models provide)
   std::vector<std::string> formats;    // "vtu", "csv"
   Real progress_interval = 5;          // wall seconds between progress lines
   std::optional<FrontSpec> front;
+  std::optional<ProfileOutputSpec> profile;
 };
 
 struct GuardSpec {

@@ -111,6 +111,8 @@ class Simulation {
   // Which optional fields this scene computes (only what some model or the output needs).
   bool need_strain_rate_ = false;
   bool need_yield_stress_ = false;
+  bool need_volume_fraction_ = false;
+  bool need_yielded_ = false;
   std::vector<std::string> output_fields_;
 
   // Index lists rebuilt after every reordering.
@@ -118,6 +120,7 @@ class Simulation {
   std::vector<std::vector<Index>> ghost_members_;   // per boundary
   std::vector<std::uint8_t> phase_mask_;            // 1 for phase particles
   std::vector<std::uint8_t> wall_mask_;             // 1 for ghosts
+  std::vector<std::uint8_t> granular_mask_;         // 1 for particles of a granular phase
 
   // Scratch of one step (recomputed every step, never permuted).
   std::vector<Mat<D>> strain_tensor_, stress_;
