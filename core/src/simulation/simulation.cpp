@@ -47,6 +47,19 @@ void note_plugin(std::vector<PluginInfo>& used, const PluginInfo& p) {
 
 constexpr std::size_t rheology_block = 1024;  // particles per rheology call
 
+// Builds a model; an InputError from the model's constructor (cross-key rules its table cannot
+// state) gets the scene file's name in front, like the table's own errors.
+template <class Factory, class... Args>
+auto build_model(const Factory& factory, const std::string& src, const Args&... args) {
+  try {
+    return factory(args...);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(src, 0) == 0) throw;
+    throw InputError(fmt::format("{}: {}", src, what));
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -81,7 +94,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   for (std::size_t k = 0; k < scene.phases.size(); ++k) {
     const auto& ph = scene.phases[k];
     const ModelEntry& e = registry.find(ModelKind::rheology, ph.rheology.model);
-    rheology_.push_back(rheology_factory<D>(e)(ph.rheology.parameters, context_));
+    rheology_.push_back(build_model(rheology_factory<D>(e), src, ph.rheology.parameters, context_));
     note_plugin(plugins_used_, e.plugin);
     for (const auto& f : rheology_.back()->required_fields()) required.insert(f);
     for (const auto& f : rheology_.back()->provided_fields())
@@ -89,7 +102,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   }
   if (scene.effective_pressure) {
     const ModelEntry& e = registry.find(ModelKind::effective_pressure, scene.effective_pressure->model);
-    effective_pressure_ = effective_pressure_factory<D>(e)(scene.effective_pressure->parameters, context_);
+    effective_pressure_ = build_model(effective_pressure_factory<D>(e), src, scene.effective_pressure->parameters, context_);
     note_plugin(plugins_used_, e.plugin);
     for (const auto& f : effective_pressure_->required_fields()) required.insert(f);
   }
@@ -100,7 +113,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   typename mps::CellGrid<D>::Periodicity periodic{};
   for (std::size_t b = 0; b < scene.boundaries.size(); ++b) {
     const ModelEntry& e = registry.find(ModelKind::boundary, scene.boundaries[b].model);
-    boundaries_.push_back(boundary_factory<D>(e)(scene.boundaries[b].parameters, context_));
+    boundaries_.push_back(build_model(boundary_factory<D>(e), src, scene.boundaries[b].parameters, context_));
     note_plugin(plugins_used_, e.plugin);
     if (auto axis = boundaries_.back()->periodic_axis()) {
       const Real cells = extent[*axis] / dl;

@@ -65,14 +65,24 @@ Json tiny_scene() {
 
 void write_json(const fs::path& path, const Json& j) { wcmps::testing::write_text_file(path, j.dump(2)); }
 
+// The built-in plugins, in the order of their files' names (the loader's order within a folder).
+const std::vector<std::string> builtin_plugin_names{"effective_pressure", "mu_i", "newtonian", "periodic", "viscoplastic", "wall"};
+
+// A plugin found in an earlier search folder, then the built-in ones.
+std::vector<std::string> with_first(const std::string& name) {
+  std::vector<std::string> v{name};
+  v.insert(v.end(), builtin_plugin_names.begin(), builtin_plugin_names.end());
+  return v;
+}
+
 }  // namespace
 
-TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and register newtonian and wall") {
+TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and register every built-in model") {
   Registry registry;
   PluginLoader loader(registry);
   const std::vector<PluginInfo> infos = loader.load_directory(WCMPS_PLUGIN_DIR);
-  // In file-name order: libwcmps_newtonian, libwcmps_periodic, libwcmps_wall.
-  CHECK(names_of(infos) == std::vector<std::string>{"newtonian", "periodic", "wall"});
+  // In file-name order: libwcmps_effective_pressure, libwcmps_mu_i, libwcmps_newtonian, ...
+  CHECK(names_of(infos) == builtin_plugin_names);
   REQUIRE(loader.loaded().size() == infos.size());
   for (std::size_t i = 0; i < infos.size(); ++i) {
     CHECK(loader.loaded()[i].path == infos[i].path);
@@ -81,9 +91,10 @@ TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and re
     CHECK(infos[i].path == canonical_string(builtin_plugin(infos[i].name)));
   }
   CHECK(registry.shadowed().empty());
-  CHECK(registry.names(ModelKind::rheology) == std::vector<std::string>{"newtonian"});
+  CHECK(registry.names(ModelKind::rheology) == std::vector<std::string>{"bingham", "herschel_bulkley", "mu_i", "newtonian"});
   CHECK(registry.names(ModelKind::boundary) == std::vector<std::string>{"periodic", "wall"});
-  CHECK(registry.names(ModelKind::effective_pressure).empty());
+  CHECK(registry.names(ModelKind::effective_pressure) ==
+        std::vector<std::string>{"smoothed_dynamic", "static", "submerged_dynamic", "submerged_static"});
 
   const ModelEntry& newtonian = registry.find(ModelKind::rheology, "newtonian");
   CHECK(newtonian.kind == ModelKind::rheology);
@@ -287,7 +298,10 @@ TEST_CASE("plugin loader: loading the same file twice is a no-op, whatever the p
 
   // Then the whole built-in folder: newtonian is not loaded a second time.
   loader.load_directory(WCMPS_PLUGIN_DIR);
-  CHECK(names_of(loader.loaded()) == std::vector<std::string>{"newtonian", "periodic", "wall"});
+  std::vector<std::string> expected{"newtonian"};
+  for (const auto& name : builtin_plugin_names)
+    if (name != "newtonian") expected.push_back(name);
+  CHECK(names_of(loader.loaded()) == expected);
   CHECK(registry.shadowed().empty());
 }
 
@@ -386,7 +400,7 @@ TEST_CASE("registry: the first registration of a model name wins and later ones 
     CHECK(r.find(ModelKind::boundary, "wall").plugin.name == "wall");
     CHECK(r.shadowed() ==
           std::vector<std::string>{"rheology/newtonian (" + canonical_string(builtin_plugin("newtonian")) + ")"});
-    CHECK(names_of(loader.loaded()) == std::vector<std::string>{"shadow_rheology", "newtonian", "periodic", "wall"});
+    CHECK(names_of(loader.loaded()) == with_first("shadow_rheology"));
   }
 }
 
@@ -415,11 +429,12 @@ TEST_CASE("plugin loader: a user plugin named by a scene's plugin_paths relative
   CHECK(loader.loaded().front().name == "user_rheology");
   CHECK(loader.loaded().front().version == "2.3.4");
   CHECK(loader.loaded().front().path == user_path);
-  CHECK(names_of(loader.loaded()) == std::vector<std::string>{"user_rheology", "newtonian", "periodic", "wall"});
+  CHECK(names_of(loader.loaded()) == with_first("user_rheology"));
   REQUIRE(s.plugin_paths.size() == 1);
   CHECK(s.plugin_paths[0].is_absolute());
   CHECK(fs::equivalent(s.plugin_paths[0], test_plugin_dir("user_rheology_plugin")));
-  CHECK(registry.names(ModelKind::rheology) == std::vector<std::string>{"newtonian", "user_constant"});
+  CHECK(registry.names(ModelKind::rheology) ==
+        std::vector<std::string>{"bingham", "herschel_bulkley", "mu_i", "newtonian", "user_constant"});
   CHECK(registry.find(ModelKind::rheology, "user_constant").plugin.path == user_path);
 
   // The plugin's own table validated the phase's rheology and filled its defaults.

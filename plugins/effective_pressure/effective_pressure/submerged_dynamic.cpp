@@ -1,0 +1,78 @@
+// Dynamic effective pressure of a submerged granular material (Sec. 3.2.1, Eq. ep; PAPER_NOTES
+// "Submerged dynamic effective pressure"): the pore pressure is removed from the smoothed EOS
+// pressure, p'_i = (<p>_i - p_s) Delta rho_i / rho_i, p_s = p_j - rho_b g dl / 2 the pressure at
+// the grain-fluid interface above i (j: the surface particle of Eq. h_i, rho_b its bulk density),
+// Delta rho_i = phi_g,i (rho_g - rho_f), rho_i = rho_b of i; clamped at 0, and 0 where no surface
+// particle lies within reach above i.
+#include "support.hpp"
+
+namespace wcmps::effective_pressure {
+
+namespace {
+
+template <int D>
+class SubmergedDynamic final : public EffectivePressureModel<D> {
+ public:
+  SubmergedDynamic(const ParameterValues& p, const SceneContext<D>& scene)
+      : granular_(granular_phases(scene.phases)),
+        normalisation_(read_normalisation(p)),
+        surface_(p, scene, "submerged_dynamic") {
+    require_submerged<D>(p, scene, "submerged_dynamic");
+    const Real g = surface_.g(scene);
+    for (const PhaseInfo& ph : scene.phases) {
+      // Delta rho_i / rho_i = phi_p,i * phi0 (rho_g - rho_f) / rho_b per phase.
+      ratio_.push_back(ph.granular() && ph.density > 0 ? ph.phi0 * (ph.grain_density - ph.pore_fluid_density) / ph.density : 0);
+      half_cell_.push_back(ph.density * g * scene.spacing / 2);  // rho_b g dl / 2
+    }
+  }
+
+  void evaluate(const StepContext<D>& ctx, std::span<Real> out) const noexcept override {
+    const auto& ps = ctx.particles;
+    if (out.size() != ps.size() || !surface_.compute(ctx, granular_)) return fail(ps, granular_, out);
+    smoothed_.resize(ps.size());
+    if (!smoothed_pressure<D>(ctx, surface_.target(), normalisation_, smoothed_)) return fail(ps, granular_, out);
+    const auto target = surface_.target();
+    const auto surface = surface_.surface();
+    const auto phi = surface_.phi();
+    const auto& p = ps.pressure();
+    const auto n = static_cast<Index>(ps.size());
+#pragma omp parallel for schedule(static)
+    for (Index ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      if (!target[i]) continue;
+      const Index j = surface[i];
+      if (j < 0) {
+        out[i] = 0;  // no granular surface within reach above i
+        continue;
+      }
+      const auto uj = static_cast<std::size_t>(j);
+      // Eq. (ep): p_s = p_j - rho_b g dl / 2, p'_i = (<p>_i - p_s) Delta rho_i / rho_i
+      const Real p_s = p[uj] - half_cell_[static_cast<std::size_t>(ps.phase()[uj])];
+      const Real value = (smoothed_[i] - p_s) * phi[i] * ratio_[static_cast<std::size_t>(ps.phase()[i])];
+      out[i] = value < 0 ? Real(0) : value;  // p' >= 0; NaN stays NaN
+    }
+  }
+
+  std::vector<std::string> required_fields() const override { return {volume_fraction_field}; }
+
+ private:
+  std::vector<std::uint8_t> granular_;
+  Normalisation normalisation_;
+  std::vector<Real> ratio_, half_cell_;
+  mutable SurfaceDepth<D> surface_;
+  mutable std::vector<Real> smoothed_;
+};
+
+}  // namespace
+
+void register_submerged_dynamic(Registry& registry) {
+  ParameterTable t;
+  add_normalisation_parameter(t);
+  registry.add_effective_pressure<SubmergedDynamic>(
+      "submerged_dynamic",
+      "submerged dynamic p' = (<p> - p_s) phi_g (rho_g - rho_f) / rho_b, pore pressure removed (needs grain_density, "
+      "phi0, pore_fluid)",
+      std::move(t));
+}
+
+}  // namespace wcmps::effective_pressure

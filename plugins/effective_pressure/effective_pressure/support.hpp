@@ -1,0 +1,199 @@
+#pragma once
+// What the effective-pressure models of this plugin share (Sec. 3.2.1): which particles are
+// granular, the candidates of the granular surface (phi_p > 0.5), the surface finder built from
+// the scene, the checks of the submerged models, the smoothed pressure <p> (erratum 4), and the
+// NaN written when the core broke its side of the contract (so that the guards stop the run).
+#include "wcmps/base/errors.hpp"
+#include "wcmps/models/effective_pressure_model.hpp"
+#include "wcmps/mps/cell_grid.hpp"
+#include "wcmps/mps/granular_surface.hpp"
+#include "wcmps/mps/operators.hpp"
+#include "wcmps/particles/particle_set.hpp"
+#include "wcmps/plugin/registry.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace wcmps::effective_pressure {
+
+/// The registration function of each model (one per file).
+void register_static(Registry& registry);
+void register_smoothed_dynamic(Registry& registry);
+void register_submerged_static(Registry& registry);
+void register_submerged_dynamic(Registry& registry);
+
+/// The field the core computes for the models that ask for it: phi_p of Eq. (vf), in [0, 1].
+inline constexpr const char* volume_fraction_field = "volume_fraction";
+/// A particle defines the granular surface where phi_p > 0.5 (Eq. h_i).
+inline constexpr Real surface_volume_fraction = 0.5;
+
+/// How <p>_i is normalised (erratum 4): by the kernel sum sum_{j!=i} W_ij (a constant pressure
+/// is reproduced exactly, also where the neighbourhood is cut by a free surface) or by n0 (the
+/// paper's MPS weighted average; smaller near a free surface).
+enum class Normalisation { kernel_sum, n0 };
+
+inline void add_normalisation_parameter(ParameterTable& t) {
+  t.choice("normalisation", {"kernel_sum", "n0"}, "kernel_sum",
+           "erratum 4: <p>_i = sum_j p_j W_ij / sum_j W_ij (kernel_sum) or / n0 (n0); j != i, ghosts included");
+}
+inline Normalisation read_normalisation(const ParameterValues& p) {
+  return p.string("normalisation") == "n0" ? Normalisation::n0 : Normalisation::kernel_sum;
+}
+
+/// Per phase: 1 if the phase is granular.
+inline std::vector<std::uint8_t> granular_phases(const std::vector<PhaseInfo>& phases) {
+  std::vector<std::uint8_t> out;
+  for (const PhaseInfo& ph : phases) out.push_back(ph.granular() ? 1 : 0);
+  return out;
+}
+
+/// The phase index of particle i if it is a phase particle of a granular phase, else -1.
+template <int D>
+std::int32_t granular_phase_of(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular,
+                               std::size_t i) noexcept {
+  if (ps.is_wall(i)) return -1;
+  const std::int32_t k = ps.phase()[i];
+  if (k < 0 || static_cast<std::size_t>(k) >= granular.size() || !granular[static_cast<std::size_t>(k)]) return -1;
+  return k;
+}
+
+/// target[i] = 1 for the granular phase particles; candidate[i] = 1 for those with phi_p > 0.5
+/// (candidate only when phi is given).
+template <int D>
+void granular_masks(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular,
+                    std::span<const Real> phi, std::vector<std::uint8_t>& target,
+                    std::vector<std::uint8_t>* candidate) {
+  const std::size_t n = ps.size();
+  target.assign(n, 0);
+  if (candidate) candidate->assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (granular_phase_of(ps, granular, i) < 0) continue;
+    target[i] = 1;
+    if (candidate && phi[i] > surface_volume_fraction) (*candidate)[i] = 1;
+  }
+}
+
+/// The volume-fraction field, or an empty span when the core did not provide it (contract broken).
+template <int D>
+std::span<const Real> volume_fraction(const ParticleSet<D>& ps) noexcept {
+  if (!ps.has_field(volume_fraction_field)) return {};
+  try {
+    const std::vector<Real>& phi = ps.template field<Real>(volume_fraction_field);
+    if (phi.size() != ps.size()) return {};
+    return phi;
+  } catch (const std::exception&) {  // a field of that name but another type
+    return {};
+  }
+}
+
+/// Writes NaN for every granular particle: the models' inputs were not as the contract promises;
+/// the NaN reaches the viscosity and the velocities, where the solver's guards report it.
+template <int D>
+void fail(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular, std::span<Real> out) noexcept {
+  const std::size_t n = std::min(out.size(), ps.size());
+  for (std::size_t i = 0; i < n; ++i)
+    if (granular_phase_of(ps, granular, i) >= 0) out[i] = std::numeric_limits<Real>::quiet_NaN();
+}
+
+/// The surface finder for this scene; a gravity not along an axis is an InputError naming it.
+template <int D>
+mps::GranularSurface<D> make_surface_finder(const ParameterValues& p, const SceneContext<D>& scene,
+                                            const std::string& model) {
+  try {
+    return mps::GranularSurface<D>(scene.gravity, scene.spacing, scene.periodic, scene.domain_min, scene.domain_max);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: model \"{}\" needs the depth below the granular surface: {}", p.path(), model,
+                                 e.what()));
+  }
+}
+
+/// The submerged models need rho_g and phi0 of every granular phase and the pore fluid rho_f.
+template <int D>
+void require_submerged(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model) {
+  for (const PhaseInfo& ph : scene.phases) {
+    if (!ph.granular()) continue;
+    const auto missing = [&](const char* key, const char* what) {
+      return InputError(fmt::format("{}: model \"{}\" needs {} of every granular phase; phase \"{}\" has no {} "
+                                    "(give grain_density and phi0 instead of the bulk density)",
+                                    p.path(), model, what, ph.name, key));
+    };
+    if (!(ph.grain_density > 0)) throw missing("grain_density", "the grain density rho_g");
+    if (!(ph.phi0 > 0)) throw missing("phi0", "the initial grain volume fraction phi0");
+    if (!(ph.pore_fluid_density > 0))
+      throw InputError(fmt::format("{}: model \"{}\" is a submerged model and needs a pore fluid: phase \"{}\" has "
+                                   "no pore_fluid (name the fluid phase that fills its pores, or use a dry model: "
+                                   "static or smoothed_dynamic)",
+                                   p.path(), model, ph.name));
+  }
+}
+
+/// out[i] = <p>_i for target[i] != 0 (erratum 4): sum over the neighbours j != i within r_e,
+/// ghost walls included (their pressure is the extrapolated one). Returns false, writing nothing,
+/// when a precondition of the operator fails (the core's grid or fields do not match).
+template <int D>
+bool smoothed_pressure(const StepContext<D>& ctx, std::span<const std::uint8_t> target, Normalisation norm,
+                       std::span<Real> out) noexcept {
+  try {
+    const auto& ps = ctx.particles;
+    if (norm == Normalisation::kernel_sum) {
+      mps::smoothed<D>(ctx.grid, ps.position(), ctx.kernel, ps.pressure(), out, target);
+    } else {
+      mps::weighted_average<D>(ctx.grid, ps.position(), ctx.kernel, ctx.scene.n0, ps.pressure(), out, target);
+    }
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+/// h_i and the surface particle j of every granular particle (Eq. h_i), with the scratch of one
+/// evaluation; the static and submerged models hold one each (mutable: evaluate is const).
+template <int D>
+class SurfaceDepth {
+ public:
+  SurfaceDepth(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model)
+      : finder_(make_surface_finder<D>(p, scene, model)) {}
+
+  /// Finds h_i and j for the granular particles (target()); false, computing nothing, when the
+  /// core did not provide the volume fraction.
+  bool compute(const StepContext<D>& ctx, const std::vector<std::uint8_t>& granular) noexcept {
+    const auto& ps = ctx.particles;
+    phi_ = volume_fraction(ps);
+    if (phi_.size() != ps.size()) return false;
+    granular_masks(ps, granular, phi_, target_, &candidate_);
+    depth_.resize(ps.size());
+    surface_.resize(ps.size());
+    try {
+      finder_.find(ps.position(), target_, candidate_, depth_, surface_);
+    } catch (const std::exception&) {
+      return false;
+    }
+    return true;
+  }
+
+  /// Valid after compute() returned true: one entry per particle, set for the targets.
+  std::span<const std::uint8_t> target() const noexcept { return target_; }
+  std::span<const Real> phi() const noexcept { return phi_; }
+  std::span<const Real> depth() const noexcept { return depth_; }
+  std::span<const Index> surface() const noexcept { return surface_; }
+  const mps::GranularSurface<D>& finder() const noexcept { return finder_; }
+  /// g = |gravity| (gravity lies along the finder's vertical axis).
+  Real g(const SceneContext<D>& scene) const noexcept { return std::abs(scene.gravity[finder_.vertical_axis()]); }
+
+ private:
+  mps::GranularSurface<D> finder_;
+  std::span<const Real> phi_;
+  std::vector<std::uint8_t> target_, candidate_;
+  std::vector<Real> depth_;
+  std::vector<Index> surface_;
+};
+
+}  // namespace wcmps::effective_pressure
