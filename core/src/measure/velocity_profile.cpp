@@ -1,6 +1,7 @@
 // Velocity profile across a channel and its error against an analytic profile (velocity_profile.hpp).
 #include "wcmps/measure/velocity_profile.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wcmps {
@@ -35,16 +36,29 @@ ProfileError profile_error(const std::vector<ProfileBin>& profile, const Bingham
   ProfileError e;
   e.reference_velocity = exact.plug_velocity();
   Real sq = 0;
-  std::size_t plug_bins = 0;
+  std::size_t unyielded_bins = 0;
   for (const ProfileBin& b : profile) {
     if (b.count == 0) continue;
     const Real d = (b.velocity - exact.velocity(b.position)) / e.reference_velocity;
     sq += d * d;
     ++e.bins;
-    if (b.yielded_fraction < 0.5) ++plug_bins;
+    if (b.yielded_fraction < 0.5) ++unyielded_bins;
   }
   e.rmse = e.bins ? std::sqrt(sq / static_cast<Real>(e.bins)) : 0;
-  if (have_yielded) e.plug_half_width = 0.5 * static_cast<Real>(plug_bins) * bin_width;
+  if (have_yielded) e.unyielded_half_width = 0.5 * static_cast<Real>(unyielded_bins) * bin_width;
+  // Kinematic plug: interior bins (both neighbours non-empty) sheared less than plug_shear_fraction
+  // of the largest shear rate.
+  std::vector<Real> shear(profile.size(), -1);
+  Real max_shear = 0;
+  for (std::size_t k = 1; k + 1 < profile.size(); ++k) {
+    if (profile[k - 1].count == 0 || profile[k].count == 0 || profile[k + 1].count == 0) continue;
+    shear[k] = std::abs(profile[k + 1].velocity - profile[k - 1].velocity) / (2 * bin_width);
+    max_shear = std::max(max_shear, shear[k]);
+  }
+  std::size_t plug_bins = 0;
+  for (Real g : shear)
+    if (g >= 0 && g < plug_shear_fraction * max_shear) ++plug_bins;
+  e.plug_half_width = 0.5 * static_cast<Real>(plug_bins) * bin_width;
   return e;
 }
 

@@ -85,13 +85,15 @@ void write_profile(const Simulation<D>& sim, output::RunOutput& out) {
                {"y0", spec->reference->plug_half_width()},
                {"bins", e.bins},
                {"bin_width", width}};
-  if (e.plug_half_width) summary["plug_half_width"] = *e.plug_half_width;
+  summary["plug_half_width"] = e.plug_half_width;
+  if (e.unyielded_half_width) summary["unyielded_half_width"] = *e.unyielded_half_width;
   out.write_json("profile_summary.json", summary);
-  spdlog::info("velocity profile: RMSE of u/u0 = {:.4g} over {} bins (u0 = {:.5g}){}", e.rmse, e.bins,
-               e.reference_velocity,
-               e.plug_half_width ? fmt::format("; plug half-width {:.4g} (analytic y0 = {:.4g})", *e.plug_half_width,
-                                               spec->reference->plug_half_width())
-                                 : std::string());
+  spdlog::info("velocity profile: RMSE of u/u0 = {:.4g} over {} bins (u0 = {:.5g}); plug half-width {:.4g}{} "
+               "(analytic y0 = {:.4g})",
+               e.rmse, e.bins, e.reference_velocity, e.plug_half_width,
+               e.unyielded_half_width ? fmt::format(", unyielded half-width {:.4g}", *e.unyielded_half_width)
+                                      : std::string(),
+               spec->reference->plug_half_width());
 }
 
 }  // namespace

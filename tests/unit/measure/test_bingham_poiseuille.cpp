@@ -56,9 +56,13 @@ TEST_CASE("measure: the binned profile of the exact field has zero error and the
   const ProfileError e = profile_error(profile, b, dl, true);
   CHECK(e.rmse < 1e-14);
   CHECK(e.bins == static_cast<std::size_t>(rows));
-  REQUIRE(e.plug_half_width.has_value());
+  REQUIRE(e.unyielded_half_width.has_value());
   // 24 rows have |y| <= 0.15 (centres at +-0.00625 ... +-0.14375): half-width 12 dl = 0.15.
-  CHECK(*e.plug_half_width == doctest::Approx(0.15));
+  CHECK(*e.unyielded_half_width == doctest::Approx(0.15));
+  // The kinematic measure agrees: the bin at 0.14375 is sheared by 5e-4 / (2 dl) = 0.02 1/s, below
+  // 1 % of the wall's 8.9 1/s; the one at 0.15625 by 0.19 1/s, above.
+  CHECK(e.plug_half_width == doctest::Approx(0.15));
+  CHECK_FALSE(profile_error(profile, b, dl, false).unyielded_half_width.has_value());
   // A uniform error of 1 % of u0 is measured as RMSE 0.01.
   for (std::size_t i = 0; i < ps.size(); ++i) ps.velocity()[i][0] += 0.01 * b.plug_velocity();
   CHECK(profile_error(velocity_profile<2>(ps, spec, &yielded), b, dl, true).rmse == doctest::Approx(0.01));

@@ -37,10 +37,17 @@ struct ProfileError {
   Real rmse = 0;                          // RMS over the non-empty bins of (u - u_exact) / u0
   Real reference_velocity = 0;            // u0: the analytic plug (centre-line) velocity
   std::size_t bins = 0;                   // non-empty bins compared
-  std::optional<Real> plug_half_width;    // half the width of the bins with yielded_fraction < 1/2
+  Real plug_half_width = 0;               // kinematic: half the width of the unsheared bins (see below)
+  std::optional<Real> unyielded_half_width;  // half the width of the bins with yielded_fraction < 1/2
 };
 
-/// Compares with the Bingham solution; the plug width only when yielded fractions were measured.
+/// A bin is unsheared where its shear rate |du/dy| (central difference of the bin means) is below
+/// this fraction of the profile's largest: the plug of the kinematic measure. For the Bingham
+/// solution the shear rate grows as f_p (|y| - y0) / eta_0 beyond the yield line, so the measure
+/// places the yield line within plug_shear_fraction (h - y0) of y0.
+inline constexpr Real plug_shear_fraction = 0.01;
+
+/// Compares with the Bingham solution; the unyielded width only when yielded fractions were measured.
 ProfileError profile_error(const std::vector<ProfileBin>& profile, const BinghamPoiseuille& exact, Real bin_width,
                            bool have_yielded);
 
