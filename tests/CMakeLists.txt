@@ -41,3 +41,10 @@ endif()
 doctest_discover_tests(wcmps_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES TIMEOUT 600)
+
+# The validation report script (scripts/report.py, system python3 with matplotlib) on a synthetic
+# run folder; exit 77 (matplotlib missing) is a skip, not a pass.
+add_test(NAME "report script: plots and table from a synthetic collapse run"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_report.sh)
+set_tests_properties("report script: plots and table from a synthetic collapse run" PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

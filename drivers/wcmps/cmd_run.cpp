@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 
 namespace wcmps::cli {
 
@@ -50,6 +51,7 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
   Json resolved = sim.scene().resolved;
   Json run = Json::object();
   run["command_line"] = o.argv;
+  run["scene"] = std::filesystem::absolute(sim.scene().source).string();
   run["version"] = version();
   run["git_revision"] = git_revision();
   run["compiler"] = compiler_description();

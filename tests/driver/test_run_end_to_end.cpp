@@ -449,3 +449,34 @@ TEST_CASE("driver: an output folder that cannot be created exits 4 with an I/O f
   WCMPS_CHECK_CONTAINS(r.err, "wcmps: I/O failure: ");
   WCMPS_CHECK_CONTAINS(r.err, "/dev/null/out");
 }
+
+TEST_CASE("driver end to end: a granular scene writes the granular fields to VTU and CSV") {
+  // The submerged bed: bingham with Drucker-Prager, submerged_dynamic, water and beads.
+  const Run run({"--quiet", "--max-steps", "2", "--set", "output.interval=1e-9"},
+                fs::path(WCMPS_SOURCE_DIR) / "configs" / "submerged_bed.json");
+  REQUIRE(run.result.exit_code == 0);
+  const std::vector<std::string> fields{"viscosity", "strain_rate", "effective_pressure", "yield_stress",
+                                        "volume_fraction", "yielded"};
+  const Csv csv = read_csv(run.out / "snapshots" / "snapshot_000002.csv");
+  const auto vtu = wcmps::testing::read_vtu(run.out / "particles" / "particles_000002.vtu");
+  for (const auto& f : fields) {
+    CAPTURE(f);
+    CHECK(std::find(csv.header.begin(), csv.header.end(), f) != csv.header.end());
+    CHECK(vtu.point_arrays.count(f) == 1);
+  }
+  CHECK(vtu.point_arrays.at("yielded").type == "UInt8");
+  // Deep in the bed at rest: grains nearly fully packed, unyielded, with a positive p' and tau_y.
+  std::size_t deep = 0;
+  for (const auto& row : csv.rows) {
+    if (row[csv.column("phase")] != "beads" || number(row[csv.column("y")]) > 0.05) continue;
+    ++deep;
+    CHECK(number(row[csv.column("volume_fraction")]) > 0.9);
+    CHECK(number(row[csv.column("yield_stress")]) >= 0.0);
+    CHECK(number(row[csv.column("yielded")]) == 0.0);
+  }
+  CHECK(deep == 200);  // 20 columns x 10 rows below y = 0.05 m
+  // The water is fluid: volume fraction 0 away from the bed, never yielded-flag-bearing NaNs.
+  for (const auto& row : csv.rows)
+    if (row[csv.column("phase")] == "water" && number(row[csv.column("y")]) > 0.13)
+      CHECK(number(row[csv.column("volume_fraction")]) == 0.0);
+}

@@ -35,7 +35,8 @@ RunOutput::RunOutput(fs::path dir, bool overwrite, std::vector<std::string> form
   if (overwrite) {
     // Only what a run writes is removed; anything else the user keeps there stays.
     for (const char* sub : {"particles", "snapshots", "profiles"}) fs::remove_all(dir_ / sub, ec);
-    for (const char* f : {"particles.pvd", "diagnostics.csv", "resolved_scene.json", "front.csv", "deposit.csv"})
+    for (const char* f : {"particles.pvd", "diagnostics.csv", "resolved_scene.json", "front.csv", "deposit.csv",
+                          "profile.csv", "profile_summary.json"})
       fs::remove(dir_ / f, ec);
   }
   if (vtu_) {

@@ -100,7 +100,13 @@ std::map<std::string, ParameterTable> make_tables() {
       .string("phase", std::nullopt, "the phase whose front is tracked")
       .choice("axis", {"x", "y", "z"}, "x", "direction of the front")
       .real("link_over_spacing", "-", 1.5, Range::closed(1.0, 3.0),
-            "particles closer than this many spacings belong to one body (the front is that of the largest body)");
+            "particles closer than this many spacings belong to one body (the front is that of the largest body)")
+      .optional_real("origin", "m", Range::any(), "the back of the column along axis (unset: from the initial body)")
+      .optional_real("base", "m", Range::any(), "the bed along the last axis (unset: from the initial body)")
+      .optional_real("l0", "m", Range::positive(), "initial column length l0 (unset: from the initial body)")
+      .optional_real("h0", "m", Range::positive(), "initial column height h0 (unset: from the initial body)")
+      .real("stop_fraction", "-", 0.01, Range::open_closed(0, 1),
+            "the flow has stopped once the phase's kinetic energy stays below this share of its peak (deposit.csv)");
   t["guards"]
       .optional_real("max_pressure", "Pa", Range::positive(), "stop when |p| exceeds this (unset: no bound)")
       .real("dt_min", "s", 1e-12, Range::positive(), "stop when the time step falls below this (time-step collapse)")
@@ -376,7 +382,9 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   if (!out.json("front").empty()) {
     ParameterValues fr = scene_table("front").validate(out.json("front"), "output.front", src, D);
     const std::string axis = fr.string("axis");
-    FrontSpec f{fr.string("phase"), axis == "x" ? 0 : axis == "y" ? 1 : 2, fr.real("link_over_spacing")};
+    FrontSpec f{fr.string("phase"), axis == "x" ? 0 : axis == "y" ? 1 : 2, fr.real("link_over_spacing"), 0,
+                fr.optional_real("origin"), fr.optional_real("base"), fr.optional_real("l0"), fr.optional_real("h0"),
+                fr.real("stop_fraction")};
     if (f.axis >= D) throw InputError(fmt::format("{}: output.front.axis: '{}' does not exist in {}-D", src, axis, D));
     s.output.front = f;
     resolved["output"]["front"] = fr.resolved();
@@ -497,6 +505,15 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       if (s.phases[k].name == s.output.profile->phase) s.output.profile->phase_index = static_cast<int>(k), found = true;
     if (!found) throw InputError(fmt::format("{}: output.profile.phase: no phase named \"{}\"", src, s.output.profile->phase));
   }
+  // A scene with a granular phase measures its collapse by default (the first granular phase).
+  if (!s.output.front)
+    for (const auto& ph : s.phases)
+      if (ph.kind == "granular") {
+        ParameterValues fr = scene_table("front").validate(Json{{"phase", ph.name}}, "output.front", src, D);
+        s.output.front = FrontSpec{ph.name, 0, fr.real("link_over_spacing"), 0, {}, {}, {}, {}, fr.real("stop_fraction")};
+        resolved["output"]["front"] = fr.resolved();
+        break;
+      }
   if (s.output.front) {
     bool found = false;
     for (std::size_t k = 0; k < s.phases.size(); ++k)

@@ -3,6 +3,8 @@
 
 #include "wcmps/mps/cell_grid.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace wcmps {
@@ -30,8 +32,12 @@ template <int D>
 FrontMeasure measure_front(const ParticleSet<D>& ps, int phase, int axis, Real link, const Vec<D>& lo, const Vec<D>& hi) {
   // Positions of the phase only, on a grid with cells of the link distance.
   std::vector<Vec<D>> x;
+  std::vector<std::size_t> index;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (!ps.is_wall(i) && ps.phase()[i] == phase) x.push_back(ps.position()[i]);
+    if (!ps.is_wall(i) && ps.phase()[i] == phase) {
+      x.push_back(ps.position()[i]);
+      index.push_back(i);
+    }
   FrontMeasure m;
   if (x.empty()) return m;
   mps::CellGrid<D> grid(lo, hi, link);
@@ -47,6 +53,7 @@ FrontMeasure measure_front(const ParticleSet<D>& ps, int phase, int axis, Real l
   m.max_height = -std::numeric_limits<Real>::infinity();
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (sets.find(static_cast<Index>(i)) != main) continue;
+    m.members.push_back(index[i]);
     m.front = std::max(m.front, x[i][axis]);
     m.max_height = std::max(m.max_height, x[i][D - 1]);
   }

@@ -4,6 +4,7 @@
 #include "wcmps/base/errors.hpp"
 #include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/mps/operators.hpp"
+#include "wcmps/simulation/front_tracker.hpp"
 #include "wcmps/stepping/artificial_viscosity.hpp"
 
 #include <fmt/format.h>
@@ -189,6 +190,28 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
       if (x[a] < context_.domain_min[a] || x[a] > context_.domain_max[a])
         throw InputError(fmt::format("{}: bodies: particle at {} lies outside the domain", src,
                                      fmt::join(std::vector<Real>(x.data(), x.data() + D), ", ")));
+  }
+
+  // The collapse measurements' reference: the initial main body of the front's phase.
+  if (auto& f = scene_.output.front) {
+    const FrontMeasure m = measure_front<D>(particles_, f->phase_index, f->axis, f->link_over_spacing * dl,
+                                            context_.domain_min, context_.domain_max);
+    Real back = std::numeric_limits<Real>::infinity(), bottom = back;
+    for (std::size_t i : m.members) {
+      back = std::min(back, particles_.position()[i][f->axis]);
+      bottom = std::min(bottom, particles_.position()[i][D - 1]);
+    }
+    if (m.members.empty())
+      throw InputError(fmt::format("{}: output.front.phase: phase \"{}\" has no particles to measure", src, f->phase));
+    if (!f->origin) f->origin = back - 0.5 * dl;
+    if (!f->base) f->base = bottom - 0.5 * dl;
+    if (!f->l0) f->l0 = m.front + 0.5 * dl - *f->origin;
+    if (!f->h0) f->h0 = m.max_height + 0.5 * dl - *f->base;
+    auto& r = scene_.resolved["output"]["front"];
+    r["origin"] = *f->origin;
+    r["base"] = *f->base;
+    r["l0"] = *f->l0;
+    r["h0"] = *f->h0;
   }
 
   // Equation of state; c0 derived when unset (PAPER_NOTES: c0 = 10 sqrt(2 g H)).

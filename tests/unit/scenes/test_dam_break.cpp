@@ -37,22 +37,27 @@ TEST_CASE("dam break scene runs to T = 3 and writes front.csv") {
   REQUIRE(in);
   std::string header;
   std::getline(in, header);
-  CHECK(header == "t,front,max_height,bulk_particles");
-  std::vector<std::pair<Real, Real>> rows;
+  CHECK(header == "t,T,front,runout,height,bulk_particles,kinetic_energy");
+  std::vector<std::pair<Real, Real>> rows;  // t, front L measured from the back wall
   for (std::string line; std::getline(in, line);) {
     std::stringstream ss(line);
-    std::string t, x;
+    std::string t, T, x;
     std::getline(ss, t, ',');
+    std::getline(ss, T, ',');
     std::getline(ss, x, ',');
     rows.emplace_back(std::stod(t), std::stod(x));
   }
   REQUIRE(rows.size() >= 20);
-  // At t = 0 the front is the last lattice column of the body: L - dl/2.
-  CHECK(rows.front().second == doctest::Approx(0.1 - 0.0025).epsilon(1e-9));
+  // At t = 0 the front is the column's face: L = l0 = 0.1 m (last lattice column + dl/2).
+  CHECK(rows.front().second == doctest::Approx(0.1).epsilon(1e-9));
   // The surge moves right: by T = 3 it has travelled well beyond the column (Martin & Moyce's
   // experiments give about 3 L at T = 3; a bound of 2 L only checks that the flow happened).
   CHECK(rows.back().second > 2 * 0.1);
   // And never beyond the tank's right wall at x = 0.5.
   for (const auto& [t, x] : rows) CHECK(x <= 0.5 + 1e-12);
+  // The surface profiles at every output, listed in profiles/index.csv, and the deposit.
+  CHECK(fs::is_regular_file(out_dir / "profiles" / "index.csv"));
+  CHECK(fs::is_regular_file(out_dir / "profiles" / "surface_000000.csv"));
+  CHECK(fs::is_regular_file(out_dir / "deposit.csv"));
   fs::remove_all(out_dir);
 }

@@ -79,11 +79,19 @@ struct NumericsSpec {
 };
 
 /// output.front: track the flow front of a phase into front.csv.
+/// output.front: the front, height, surface profile and deposit of a phase's main body (front.csv,
+/// profiles/, deposit.csv). origin, base, l0 and h0 are derived from the initial body when unset
+/// (Simulation's constructor fills them in).
 struct FrontSpec {
   std::string phase;
   int axis = 0;
   Real link_over_spacing = 1.5;
   int phase_index = 0;
+  std::optional<Real> origin;  // back of the column along axis [m]
+  std::optional<Real> base;    // the bed, along the last axis [m]
+  std::optional<Real> l0;      // initial column length [m]
+  std::optional<Real> h0;      // initial column height [m]
+  Real stop_fraction = 0.01;   // the flow has stopped once the phase's kinetic energy stays below this share of its peak
 };
 
 /// output.profile: the velocity profile of a phase across a channel, written at the end of the run.

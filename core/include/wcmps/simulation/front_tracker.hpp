@@ -4,12 +4,15 @@
 // (about 1.5 dl). Isolated particles and splashes that left the bulk do not count.
 #include "wcmps/particles/particle_set.hpp"
 
+#include <vector>
+
 namespace wcmps {
 
 struct FrontMeasure {
   Real front = 0;            // largest coordinate along the axis of the main body [m]
   Real max_height = 0;       // largest coordinate along the last axis of the main body [m]
   std::size_t bulk_size = 0; // particles in the main body
+  std::vector<std::size_t> members;  // their indices in the particle set (current order)
 };
 
 /// Finds the main body (largest connected cluster) of the phase and measures its front.

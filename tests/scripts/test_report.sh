@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# Tests scripts/report.py (the validation report of a collapse run) on the synthetic run folder
+# scripts/report_fixtures/d1_synthetic/ (not a simulation; see its README.txt), and on broken
+# copies of it made in a temporary folder:
+#   - the full fixture: exit 0, the four PNGs are non-empty PNG files, report.md holds the table
+#     (header and every D1 row), the embedded figures, the guessed setup D1, and the fixture's verdicts;
+#   - no deposit.csv, an empty t_stop, a single profile, no resolved_scene.json, S1 with and without
+#     --dry-stop-T: exit 0 with the matching words in report.md;
+#   - a missing OUT, a missing front.csv, a malformed front.csv/deposit.csv/profile, malformed
+#     JSON: non-zero exit and a message naming the file.
+# Usage: tests/scripts/test_report.sh          (PYTHON=... to use another interpreter)
+# Exit 0: all passed; 1: a check failed; 77: /usr/bin/python3 has no matplotlib (skipped; install
+# python3-matplotlib, e.g. scripts/install_deps.sh).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+python="${PYTHON:-/usr/bin/python3}"
+report="$root/scripts/report.py"
+fixture="$root/scripts/report_fixtures/d1_synthetic"
+
+if ! "$python" -c "import matplotlib" 2>/dev/null; then
+  echo "SKIP: $python cannot import matplotlib (apt-get install -y python3-matplotlib)"
+  exit 77
+fi
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+ok() { echo "ok: $*"; }
+
+# expect_ok NAME OUT ARGS...: the report must succeed, into $tmp/NAME.report
+expect_ok() {
+  local name=$1 out=$2; shift 2
+  if "$python" "$report" "$out" -o "$tmp/$name.report" "$@" >"$tmp/$name.log" 2>&1; then
+    ok "$name: exit 0"
+  else
+    fail "$name: exit $? (expected 0): $(cat "$tmp/$name.log")"
+  fi
+}
+# expect_fail NAME OUT PATTERN: non-zero exit with PATTERN (the file's name) in the message
+expect_fail() {
+  local name=$1 out=$2 pattern=$3 rc=0
+  "$python" "$report" "$out" -o "$tmp/$name.report" >"$tmp/$name.log" 2>&1 || rc=$?
+  if [ "$rc" -eq 0 ]; then
+    fail "$name: exit 0 (expected non-zero)"
+  elif ! grep -qF -- "$pattern" "$tmp/$name.log"; then
+    fail "$name: exit $rc, but the message does not name '$pattern': $(cat "$tmp/$name.log")"
+  else
+    ok "$name: exit $rc, message: $(head -n1 "$tmp/$name.log")"
+  fi
+}
+# has NAME TEXT: report.md of run NAME contains TEXT (fixed string)
+has() {
+  if grep -qF -- "$2" "$tmp/$1.report/report.md"; then ok "$1: report.md has '$2'"; else fail "$1: report.md lacks '$2'"; fi
+}
+png_ok() {
+  local f=$1
+  if [ -s "$f" ] && [ "$(head -c 4 "$f" | tail -c 3)" = "PNG" ]; then ok "$(basename "$f") is a non-empty PNG"
+  else fail "$f: missing, empty or not a PNG"; fi
+}
+variant() { rm -rf "$tmp/$1"; cp -r "$fixture" "$tmp/$1"; echo "$tmp/$1"; }
+
+# 1. The whole fixture (the setup is guessed from run.scene = configs/dry_collapse_d1.json).
+expect_ok full "$fixture"
+for f in surface_profiles.png runout.png height.png kinetic_energy.png; do png_ok "$tmp/full.report/$f"; done
+has full "| quantity | reference | source | measured | comparison | verdict |"
+has full "setup: D1 (guessed from the scene file name)"
+has full "| final runout (L - l0)/l0, band of the laws | 0.598 to 1.08 (L_inf = 0.163 to 0.212 m) |"
+for law in "Lube et al. 2005" "Lajeunesse et al. 2005 (1.8 a" "Lajeunesse et al. 2005 (about a)" "DEM, plane strain" "MPM, plane strain"; do
+  has full "| final runout vs $law"
+done
+has full "| final height H/h0 (truncated deposit) |"
+has full "| stop time T_stop [tau_c] vs Lajeunesse | 2.5 to 3 |"
+has full "| stop time T_stop [tau_c] vs acceptance | 2 to 4 |"
+has full "| deposit area / initial area | 0.9 to 1.1 |"
+# The fixture's deposit (L = 0.185 m, H = 0.99 h0, T_stop = 2.8, area ratio 1.02) passes these rows.
+if grep -E '^\| (final runout \(L - l0\)/l0, band|final height|stop time|deposit area)' "$tmp/full.report/report.md" \
+    | grep -q -v '| pass |$'; then fail "full: a band row of the synthetic D1 deposit is not 'pass'"
+else ok "full: the band rows of the synthetic D1 deposit pass"; fi
+for f in surface_profiles.png runout.png height.png kinetic_energy.png; do has full "]($f)"; done
+[ ! -e "$fixture/report" ] && ok "nothing written into the fixture" || fail "a report folder appeared in the fixture"
+
+# 2. Robustness: what a run that stopped early or oddly leaves.
+d=$(variant nodep); rm "$d/deposit.csv"; head -n 25 "$fixture/front.csv" >"$d/front.csv"
+expect_ok nodep "$d"; has nodep "No deposit.csv"; has nodep "(provisional)"; has nodep "n/a (no deposit.csv)"
+png_ok "$tmp/nodep.report/runout.png"
+
+d=$(variant nostop); sed -i '2s/^\([^,]*\),[^,]*,[^,]*,/\1,,,/' "$d/deposit.csv"
+expect_ok nostop "$d"; has nostop "never stopped (t_stop empty"
+
+d=$(variant single); printf 'file,t,T\nsurface_000012.csv,0.473131,6\n' >"$d/profiles/index.csv"
+expect_ok single "$d"; has single "Only one surface profile"; png_ok "$tmp/single.report/surface_profiles.png"
+
+d=$(variant noscene); rm "$d/resolved_scene.json"
+expect_ok noscene "$d"; has noscene "resolved_scene.json\` is missing"; has noscene "generic report without references"
+
+expect_ok s1 "$fixture" --setup S1; has s1 "not compared (no --dry-stop-T)"
+expect_ok s1dry "$fixture" --setup s1 --dry-stop-T 1.2; has s1dry "| >= 2.4 (2 x 1.2) |"
+
+# 3. Errors: non-zero exit, message naming the file.
+expect_fail missing "$tmp/no_such_run" "$tmp/no_such_run"
+d=$(variant nofront); rm "$d/front.csv"; expect_fail nofront "$d" "$d/front.csv"
+d=$(variant badnum); sed -i '5s/^\([^,]*,[^,]*\),[^,]*,/\1,abc,/' "$d/front.csv"; expect_fail badnum "$d" "front.csv:5"
+d=$(variant badcols); sed -i '7s/,[^,]*$//' "$d/front.csv"; expect_fail badcols "$d" "front.csv:7"
+d=$(variant badhead); printf 'x,y\n1,2\n' >"$d/front.csv"; expect_fail badhead "$d" "front.csv"
+d=$(variant baddep); printf 't_end,L\n1,2\n' >"$d/deposit.csv"; expect_fail baddep "$d" "deposit.csv"
+d=$(variant badprof); printf 'x,h\n1,2,3\n' >"$d/profiles/surface_000003.csv"; expect_fail badprof "$d" "surface_000003.csv"
+d=$(variant badjson); echo '{"a":' >"$d/resolved_scene.json"; expect_fail badjson "$d" "resolved_scene.json"
+
+if [ "$failures" -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
+echo "all report.py checks passed"
