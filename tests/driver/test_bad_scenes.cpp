@@ -115,7 +115,7 @@ TEST_CASE("driver bad scene: an unknown rheology model lists the known models") 
                  {"unknown rheology model 'newtonain' (did you mean 'newtonian'?)"});
   expect_bad_run(test_scene("tiny_tank.json"), {"--set", "boundaries[0].model=walls"},
                  {"boundaries[0].model: unknown boundary model 'walls' (did you mean 'wall'?)",
-                  "known boundary models: periodic, wall"});
+                  "known boundary models: gate, periodic, wall"});
 }
 
 TEST_CASE("driver bad scene: a body naming a phase that does not exist") {

@@ -351,7 +351,7 @@ TEST_CASE("driver: plugins with an unknown name exits 2 with the known models an
   const DriverResult r = run_driver({"plugins", "nosuch"});
   CHECK(r.exit_code == 2);
   WCMPS_CHECK_CONTAINS(r.err, "no model named 'nosuch'");
-  WCMPS_CHECK_CONTAINS(r.err, "known models: bingham, herschel_bulkley, mu_i, newtonian, periodic, smoothed_dynamic, "
+  WCMPS_CHECK_CONTAINS(r.err, "known models: bingham, gate, herschel_bulkley, mu_i, newtonian, periodic, smoothed_dynamic, "
                               "static, submerged_dynamic, submerged_static, wall");
   const DriverResult near = run_driver({"plugins", "wal"});
   CHECK(near.exit_code == 2);

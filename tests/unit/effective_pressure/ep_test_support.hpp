@@ -4,6 +4,8 @@
 // fraction of Eq. (vf) computed here by brute force, the effective-pressure plugin loaded through
 // the real PluginLoader / Registry, and a brute-force O(N^2) granular-surface search.
 #include <doctest/doctest.h>
+
+#include "support/thread_count.hpp"
 #include <omp.h>
 
 #include <algorithm>
@@ -40,14 +42,7 @@ inline constexpr int granular_phase = 1;
 /// rho_b = phi0 rho_g + (1 - phi0) rho_f (dry: phi0 rho_g), Sec. 3.2.
 inline Real bulk_density(bool submerged) { return phi0 * rho_g + (submerged ? (1 - phi0) * rho_f : 0.0); }
 
-/// Restores the OpenMP thread count on scope exit.
-struct ThreadCount {
-  int saved = omp_get_max_threads();
-  explicit ThreadCount(int n) { omp_set_num_threads(n); }
-  ~ThreadCount() { omp_set_num_threads(saved); }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-};
+using wcmps::testing::ThreadCount;
 
 /// The two phases: water (fluid) and sand (granular; submerged: pores filled with the water).
 inline std::vector<PhaseInfo> phases(bool submerged) {

@@ -4,6 +4,8 @@
 // from a raw JSON scene, and per-particle views by particle id (particles are reordered by cell
 // every sort_interval steps, so index i is not a stable name for a particle; the id is).
 #include <doctest/doctest.h>
+
+#include "support/thread_count.hpp"
 #include <omp.h>
 
 #include <algorithm>
@@ -98,13 +100,7 @@ inline doctest::Approx rel(double value, double eps) { return doctest::Approx(va
 /// cores under load: the 3200-particle dam-break mass test took 0.8 s on one thread, 0.5 s on
 /// two when the cores were free and 13.5 s on two when they were not (free fall, 1 particle:
 /// 0.5 s on one thread, 7.5 s on two).
-struct ThreadCount {
-  int saved = omp_get_max_threads();
-  explicit ThreadCount(int n) { omp_set_num_threads(n); }
-  ~ThreadCount() { omp_set_num_threads(saved); }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-};
+using wcmps::testing::ThreadCount;
 
 /// Wall-clock seconds since construction (for the run-time figures the tests report).
 struct Stopwatch {

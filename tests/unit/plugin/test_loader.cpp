@@ -66,7 +66,7 @@ Json tiny_scene() {
 void write_json(const fs::path& path, const Json& j) { wcmps::testing::write_text_file(path, j.dump(2)); }
 
 // The built-in plugins, in the order of their files' names (the loader's order within a folder).
-const std::vector<std::string> builtin_plugin_names{"effective_pressure", "mu_i", "newtonian", "periodic", "viscoplastic", "wall"};
+const std::vector<std::string> builtin_plugin_names{"effective_pressure", "gate", "mu_i", "newtonian", "periodic", "viscoplastic", "wall"};
 
 // A plugin found in an earlier search folder, then the built-in ones.
 std::vector<std::string> with_first(const std::string& name) {
@@ -92,7 +92,7 @@ TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and re
   }
   CHECK(registry.shadowed().empty());
   CHECK(registry.names(ModelKind::rheology) == std::vector<std::string>{"bingham", "herschel_bulkley", "mu_i", "newtonian"});
-  CHECK(registry.names(ModelKind::boundary) == std::vector<std::string>{"periodic", "wall"});
+  CHECK(registry.names(ModelKind::boundary) == std::vector<std::string>{"gate", "periodic", "wall"});
   CHECK(registry.names(ModelKind::effective_pressure) ==
         std::vector<std::string>{"smoothed_dynamic", "static", "submerged_dynamic", "submerged_static"});
 
@@ -361,7 +361,7 @@ TEST_CASE("registry: an unknown model name lists the sorted known names and sugg
   loader.load_directory(WCMPS_PLUGIN_DIR);
   const std::string msg = input_error_of([&] { (void)real.find(ModelKind::boundary, "wal"); });
   WCMPS_CHECK_CONTAINS(msg, "(did you mean 'wall'?)");
-  WCMPS_CHECK_CONTAINS(msg, "known boundary models: periodic, wall");
+  WCMPS_CHECK_CONTAINS(msg, "known boundary models: gate, periodic, wall");
 }
 
 TEST_CASE("registry: the first registration of a model name wins and later ones are recorded as shadowed") {

@@ -280,7 +280,7 @@ TEST_CASE("scene: inconsistent sections are refused with the key path") {
   WCMPS_CHECK_CONTAINS(error("phases[0].rheology.model=3"), "tiny.json: phases[0].rheology.model: expected a string naming a rheology model, found 3");
   WCMPS_CHECK_CONTAINS(error("phases[0].rheology.model=newtonain"),
                        "tiny.json: phases[0].rheology.model: unknown rheology model 'newtonain' (did you mean 'newtonian'?); known rheology models: ");
-  WCMPS_CHECK_CONTAINS(error("boundaries[0].model=walls"), "tiny.json: boundaries[0].model: unknown boundary model 'walls' (did you mean 'wall'?); known boundary models: periodic, wall");
+  WCMPS_CHECK_CONTAINS(error("boundaries[0].model=walls"), "tiny.json: boundaries[0].model: unknown boundary model 'walls' (did you mean 'wall'?); known boundary models: gate, periodic, wall");
   WCMPS_CHECK_CONTAINS(error("boundaries[0].slip=freeslip"), "tiny.json: boundaries[0].slip: expected one of: no_slip, free_slip, found \"freeslip\" (did you mean 'free_slip'?)");
   WCMPS_CHECK_CONTAINS(error("effective_pressure={\"model\":\"mu_i\"}"), "tiny.json: effective_pressure.model: unknown effective_pressure model 'mu_i'");
   WCMPS_CHECK_CONTAINS(error("phases[0].rheology.viscosty=1"), "tiny.json: phases[0].rheology.viscosty: unknown key (did you mean 'viscosity'?)");

@@ -1,0 +1,1 @@
+wcmps_add_plugin(wcmps_gate gate.cpp)

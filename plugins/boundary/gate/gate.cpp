@@ -1,0 +1,304 @@
+// A moving gate (Sec. 4.2, Table 1): a plate of ghost (dummy) wall particles that moves with a
+// prescribed velocity, e.g. the vertical plate at x = l0 that holds a granular column and is lifted
+// at v_g from t = 0. The plate is a box [min, max] filled with ghosts on the particle lattice
+// x_k = (k + 1/2) dl (as the wall plugin's solid box); its motion is a rigid translation
+// offset(t), either a constant velocity or a piecewise-linear path of (t, offset) points, from
+// `start_time` on. The ghosts take part in the flow as wall ghosts do: pressure extrapolated
+// hydrostatically from the flow, velocity = plate velocity + the mirrored (no-slip) or copied
+// (free-slip) tangential flow velocity relative to the plate (models/ghost_extrapolation).
+//
+// Positions follow from the time only: ghost g sits at origin_g + offset(t), with origin_g its
+// generated lattice position, kept in a particle field of this boundary ("gate_origin_<b>", b the
+// boundary's index) that moves with the particles through every reordering, so there is no drift.
+// Phase particles are kept out of the plate's current region (pushed to the nearest face, no
+// velocity into the plate relative to the plate's velocity). With `remove_after`, the plate is
+// parked, from that time on, more than 2 r_e beyond the neighbour grid along the vertical axis
+// (the grid counts positions outside it in its edge cells, so nothing breaks) and no longer
+// constrains the flow.
+#include "wcmps/base/errors.hpp"
+#include "wcmps/models/ghost_extrapolation.hpp"
+#include "wcmps/mps/cell_grid.hpp"
+#include "wcmps/mps/kernel.hpp"
+#include "wcmps/particles/particle_set.hpp"
+#include "wcmps/plugin/plugin_api.hpp"
+#include "wcmps/plugin/registry.hpp"
+#include "wcmps/simulation/particle_generator.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace wcmps;
+
+template <int D>
+class Gate final : public BoundaryModel<D> {
+ public:
+  Gate(const ParameterValues& p, const SceneContext<D>& scene) : path_(p.path()) {
+    slip_ = p.string("slip") == "free_slip" ? WallSlip::free_slip : WallSlip::no_slip;
+    clamp_ = scene.clamp_negative_pressure;
+    start_ = p.real("start_time");
+    remove_after_ = p.optional_real("remove_after");
+    const auto require = [&](const char* key) {
+      if (p.json(key).is_null())
+        throw InputError(fmt::format("{}.{}: missing required key for shape \"box\": expected an array of {} real numbers [m]",
+                                     path_, key, D));
+      return p.vector(key);
+    };
+    const auto lo = require("min"), hi = require("max");
+    for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
+    for (int a = 0; a < D; ++a)
+      if (!(max_[a] > min_[a]))
+        throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", path_, min_[a],
+                                     max_[a], a));
+
+    const Json& v = p.json("velocity");
+    const Json& path = p.json("path");
+    if (!v.is_null() && !path.is_null())
+      throw InputError(fmt::format("{}.path: give either velocity (a constant velocity) or path (a piecewise-linear "
+                                   "motion), not both; found velocity {} and path {}",
+                                   path_, show_value(v), show_value(path)));
+    velocity_ = Vec<D>::Zero();
+    if (!v.is_null()) {
+      const auto vel = p.vector("velocity");
+      for (int a = 0; a < D; ++a) velocity_[a] = vel[static_cast<std::size_t>(a)];
+    }
+    if (!path.is_null()) read_path(path);
+
+    const Index layers = p.integer("layers");
+    layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
+    thickness_ = static_cast<Real>(layers_) * scene.spacing;
+    set_state(0);
+  }
+
+  GhostLayer<D> generate(const SceneContext<D>& scene) const override {
+    if (remove_after_) {
+      bool any = false;
+      for (int a = 0; a < D; ++a) any = any || !scene.periodic[static_cast<std::size_t>(a)];
+      if (!any)
+        throw InputError(fmt::format("{}.remove_after: every axis is periodic, so the plate cannot be parked outside "
+                                     "the domain; leave remove_after unset",
+                                     path_));
+    }
+    // The lattice points of the box, as the wall plugin's solid box lays them; points deeper than
+    // the layers (r_e) are never a neighbour of the flow and are left out.
+    GhostLayer<D> out;
+    const Real dl = scene.spacing;
+    for (const Vec<D>& x : lattice_points_in_box<D>(min_, max_, dl)) {
+      Real depth = std::numeric_limits<Real>::infinity();
+      for (int a = 0; a < D; ++a) depth = std::min({depth, x[a] - min_[a], max_[a] - x[a]});
+      if (depth > thickness_) continue;
+      Vec<D> n = Vec<D>::Zero();
+      for (int a = 0; a < D; ++a) {
+        if (x[a] - min_[a] <= depth + 1e-9 * dl) n[a] -= 1;
+        if (max_[a] - x[a] <= depth + 1e-9 * dl) n[a] += 1;
+      }
+      out.position.push_back(x);
+      out.normal.push_back(n.normalized());  // zero in the middle of a plate with an odd layer count
+    }
+    return out;
+  }
+
+  void move(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept override {
+    place(ctx, ghosts);
+  }
+
+  void update_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept override {
+    // The core calls this at t (after move) and at t + dt (before the corrector and constrain):
+    // the plate's region at ctx.time is what constrain() keeps the particles out of.
+    (void)origins(ctx, ghosts);
+    set_state(ctx.time);
+    extrapolate_ghosts<D>(ctx, ghosts, slip_, state_.velocity, clamp_);
+  }
+
+  bool constrain(const SceneContext<D>& scene, Vec<D>& x, Vec<D>& u) const noexcept override {
+    (void)scene;
+    if (state_.removed) return true;
+    const Vec<D>& lo = state_.lo;
+    const Vec<D>& hi = state_.hi;
+    for (int a = 0; a < D; ++a)
+      if (!(x[a] > lo[a] && x[a] < hi[a])) return true;
+    // Inside the plate: out through the nearest face, no velocity into it relative to the plate.
+    int axis = 0;
+    bool upper = false;
+    Real best = std::numeric_limits<Real>::infinity();
+    for (int a = 0; a < D; ++a) {
+      if (x[a] - lo[a] < best) { best = x[a] - lo[a]; axis = a; upper = false; }
+      if (hi[a] - x[a] < best) { best = hi[a] - x[a]; axis = a; upper = true; }
+    }
+    const Real vp = state_.velocity[axis];
+    x[axis] = upper ? hi[axis] : lo[axis];
+    u[axis] = upper ? std::max(u[axis], vp) : std::min(u[axis], vp);
+    return false;
+  }
+
+ private:
+  // The plate at one time: its region, its velocity, whether it has been removed.
+  struct State {
+    Vec<D> lo, hi, velocity;
+    bool removed = false;
+  };
+
+  void read_path(const Json& path) {
+    const std::string key = path_ + ".path";
+    const std::string row_form = D == 2 ? "[t, dx, dy]" : "[t, dx, dy, dz]";
+    if (path.size() < 2)
+      throw InputError(fmt::format("{}: expected at least 2 points {} (t in s from start_time, offsets in m), found {}",
+                                   key, row_form, show_value(path)));
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const Json& row = path[k];
+      bool ok = row.is_array() && row.size() == static_cast<std::size_t>(D + 1);
+      for (std::size_t c = 0; ok && c < row.size(); ++c)
+        ok = row[c].is_number() && std::isfinite(row[c].get<Real>());
+      if (!ok)
+        throw InputError(fmt::format("{}[{}]: expected {} ({} real numbers: t [s] and the plate's offset [m]), found {}",
+                                     key, k, row_form, D + 1, show_value(row)));
+      const Real t = row[0].get<Real>();
+      Vec<D> d;
+      for (int a = 0; a < D; ++a) d[a] = row[static_cast<std::size_t>(a + 1)].get<Real>();
+      if (k == 0 && t < 0)
+        throw InputError(fmt::format("{}[0]: expected a time >= 0 s (measured from start_time), found {}", key, t));
+      if (k == 0 && !d.isZero(0))
+        throw InputError(fmt::format("{}[0]: expected a zero offset at the first point (the plate starts at its "
+                                     "placement [min, max]), found {}",
+                                     key, show_value(row)));
+      if (k > 0 && !(t > path_t_.back()))
+        throw InputError(fmt::format("{}[{}]: expected times that increase strictly, found t = {} s after t = {} s", key,
+                                     k, t, path_t_.back()));
+      path_t_.push_back(t);
+      path_d_.push_back(d);
+    }
+  }
+
+  // The plate's offset from its placement, and its velocity, at time t (before the removal).
+  Vec<D> offset(Real t) const noexcept {
+    const Real tau = t - start_;
+    if (path_t_.empty()) return tau > 0 ? Vec<D>(velocity_ * tau) : Vec<D>::Zero();
+    if (tau <= path_t_.front()) return path_d_.front();
+    if (tau >= path_t_.back()) return path_d_.back();
+    const std::size_t k = segment(tau);
+    const Real s = (tau - path_t_[k]) / (path_t_[k + 1] - path_t_[k]);
+    return path_d_[k] + s * (path_d_[k + 1] - path_d_[k]);
+  }
+  Vec<D> plate_velocity(Real t) const noexcept {
+    const Real tau = t - start_;
+    if (path_t_.empty()) return tau >= 0 ? velocity_ : Vec<D>::Zero();
+    if (tau < path_t_.front() || tau >= path_t_.back()) return Vec<D>::Zero();
+    const std::size_t k = segment(tau);
+    return (path_d_[k + 1] - path_d_[k]) / (path_t_[k + 1] - path_t_[k]);
+  }
+  // The segment k with path_t_[k] <= tau < path_t_[k + 1] (path_t_.front() <= tau < path_t_.back()).
+  std::size_t segment(Real tau) const noexcept {
+    const auto it = std::upper_bound(path_t_.begin(), path_t_.end(), tau);
+    return static_cast<std::size_t>(it - path_t_.begin()) - 1;
+  }
+  bool removed(Real t) const noexcept { return remove_after_ && t >= *remove_after_; }
+
+  // The offset of the parked plate: its offset at remove_after, then along the highest
+  // non-periodic axis until its lower face is 2 r_e beyond the upper end of the grid.
+  Vec<D> parked_offset(const Vec<D>& grid_upper, Real re, const std::array<bool, D>& periodic) const noexcept {
+    Vec<D> off = offset(*remove_after_);
+    int axis = D - 1;
+    while (axis > 0 && periodic[static_cast<std::size_t>(axis)]) --axis;
+    off[axis] = std::max(off[axis], grid_upper[axis] + 2 * re - min_[axis]);
+    return off;
+  }
+
+  void set_state(Real t) const noexcept {
+    state_.removed = removed(t);
+    const Vec<D> off = state_.removed ? offset(*remove_after_) : offset(t);
+    state_.lo = min_ + off;
+    state_.hi = max_ + off;
+    state_.velocity = state_.removed ? Vec<D>::Zero() : plate_velocity(t);
+  }
+
+  // The ghosts' initial positions, a particle field of this boundary that is permuted with the
+  // particles. Registered on the first call (the ghosts are still where generate() laid them, at
+  // offset 0); ghost i's origin is its position then, less the offset at that time.
+  std::vector<Vec<D>>& origins(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept {
+    ParticleSet<D>& ps = ctx.particles;
+    if (ghosts.empty()) return ps.position();  // no ghost of this boundary (never read)
+    const auto b = ps.phase()[static_cast<std::size_t>(ghosts.front())];
+    const std::string name = fmt::format("gate_origin_{}", b);
+    if (ps.has_field(name)) return ps.template field<Vec<D>>(name);
+    auto& origin = ps.template add_field<Vec<D>>(name);
+    const Vec<D> off = offset(ctx.time);
+    for (const Index g : ghosts) {
+      const auto i = static_cast<std::size_t>(g);
+      origin[i] = ps.position()[i] - off;
+    }
+    return origin;
+  }
+
+  // Ghost positions and velocities at ctx.time, from the time only: origin + offset(t).
+  void place(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept {
+    const std::vector<Vec<D>>& origin = origins(ctx, ghosts);
+    set_state(ctx.time);
+    ParticleSet<D>& ps = ctx.particles;
+    auto& x = ps.position();
+    auto& u = ps.velocity();
+    Vec<D> off;
+    if (state_.removed) {
+      std::array<bool, D> periodic{};
+      for (int a = 0; a < D; ++a) periodic[static_cast<std::size_t>(a)] = ctx.grid.periodic()[static_cast<std::size_t>(a)];
+      off = parked_offset(ctx.grid.upper(), ctx.kernel.re, periodic);
+    } else {
+      off = offset(ctx.time);
+    }
+    const Vec<D> vel = state_.velocity;
+    for (const Index g : ghosts) {
+      const auto i = static_cast<std::size_t>(g);
+      x[i] = origin[i] + off;
+      u[i] = vel;
+    }
+  }
+
+  std::string path_;
+  Vec<D> min_ = Vec<D>::Zero(), max_ = Vec<D>::Zero();
+  Vec<D> velocity_ = Vec<D>::Zero();
+  std::vector<Real> path_t_;
+  std::vector<Vec<D>> path_d_;
+  Real start_ = 0;
+  std::optional<Real> remove_after_;
+  WallSlip slip_ = WallSlip::no_slip;
+  bool clamp_ = true;
+  Index layers_ = 0;
+  Real thickness_ = 0;
+  // The plate at the time of the last move/update_ghosts call (serial, before the core's
+  // constrain loop reads it): derived from the time alone, so nothing here needs a checkpoint.
+  mutable State state_;
+};
+
+void register_models(Registry& registry) {
+  ParameterTable t;
+  ParameterSpec path{"path", ParameterType::array, "", Json(), {}, {}, 0,
+                     "piecewise-linear motion [[t, dx, dy(, dz)], ...]: the plate's offset [m] from its placement at "
+                     "time t [s] after start_time; t increasing from >= 0, the first offset zero, constant after the "
+                     "last point (unset: constant velocity)"};
+  t.choice("shape", {"box"}, "box", "box: the plate is the block [min, max] (flow outside)")
+      .optional_vector("min", "m", -1, Range::any(), "lower corner of the plate at its placement")
+      .optional_vector("max", "m", -1, Range::any(), "upper corner of the plate at its placement")
+      .optional_vector("velocity", "m/s", -1, Range::any(),
+                       "constant velocity of the plate from start_time on (unset: at rest, or the path)")
+      .add(std::move(path))
+      .real("start_time", "s", 0.0, Range::non_negative(), "when the motion begins (the plate rests at its placement before)")
+      .optional_real("remove_after", "s", Range::non_negative(),
+                     "from this time on the plate is parked outside the domain and no longer acts on the flow (unset: never)")
+      .choice("slip", {"no_slip", "free_slip"}, "no_slip",
+              "tangential condition relative to the plate: mirrored (no-slip) or copied (free-slip)")
+      .integer("layers", 0, Range::closed(0, 20),
+               "ghost layers kept inside the plate from each face (0: enough to fill r_e, ceil(r_e / dl))");
+  registry.add_boundary<Gate>("gate", "moving plate of ghost particles (constant velocity or piecewise-linear path)",
+                              std::move(t));
+}
+
+}  // namespace
+
+WCMPS_PLUGIN("gate", "1.0.0", register_models)
