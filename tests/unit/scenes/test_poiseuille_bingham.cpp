@@ -42,15 +42,14 @@ TEST_CASE("poiseuille bingham scene: tau_y = 1 at d_p = 0.025 matches the analyt
   const Real y0 = summary["y0"].get<Real>();
   MESSAGE("RMSE of u/u0 = " << rmse << ", plug half-width " << plug << " (y0 = " << y0 << ")");
   CHECK(summary["bins"].get<std::size_t>() == 40);
-  // The paper's 0.008 (at twice this resolution) is the bound; measured 0.0054 here and 0.0041 at
+  // The paper's 0.008 (at twice this resolution) is the bound; measured 0.0061 here, 0.0067 at
   // the paper's d_p = 0.0125 (docs/validation.md).
   CHECK(rmse < 0.008);
-  // The plug (bins sheared less than 1 % of the wall's shear rate) is narrower than y0 = 0.15: the
-  // strain rate of Eq. (srt) averages over r_e = 3.1 d_p, so plug particles within reach of the
-  // sheared layer see it and soften. The issue asks for 1 d_p; wcmps measures 2 d_p at d_p = 0.025
-  // and at 0.0125 (the shift shrinks with d_p). This check holds the measured state, not the goal.
-  CHECK(plug < y0);
-  CHECK(y0 - plug <= 2 * scene.spacing + 1e-12);
+  // The issue's acceptance: the plug half-width (bins sheared less than 1 % of the wall's shear
+  // rate) within one particle spacing of y0 = tau_y / f_p = 0.15. Measured: 0.125, one spacing
+  // narrower (the scene's r_e = 2.1 d_p; with 3.1 d_p it is two spacings narrower).
+  CHECK(plug <= y0);
+  CHECK(y0 - plug <= scene.spacing);
   // profile.csv: one row per bin with the numerical and analytic velocity and the yielded share.
   std::ifstream csv(out_dir / "profile.csv");
   std::string header;
