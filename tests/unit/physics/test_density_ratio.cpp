@@ -29,6 +29,7 @@ Json stratified(Real heavy_density, Real light_density) {
 }  // namespace
 
 TEST_CASE("physics: a 2500 to 1 density ratio runs, the heavy layer stays put and the phases stay apart") {
+  const ThreadCount one_thread(1);  // see physics_support.hpp
   Builtins b;
   auto sim = make_simulation<2>(stratified(2500, 1), b, "density_ratio.json");
   const auto start = phase_state<2>(*sim);

@@ -14,6 +14,7 @@ struct BedError {
 };
 
 BedError settle(const std::string& model) {
+  const ThreadCount one_thread(1);  // see physics_support.hpp
   Builtins b;
   auto sim = make_simulation<2>(with_overrides(config("submerged_bed.json"), {"effective_pressure.model=" + model}), b,
                                 "submerged_bed.json");

@@ -1,6 +1,7 @@
 // The dam-break scene (configs/dam_break.json) at a coarser spacing: it runs to
 // T = t sqrt(2 g / L) = 3 without a fault and writes front.csv, whose front starts at the column's
 // edge and advances along the floor.
+#include "support/thread_count.hpp"
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/scene/scene_loader.hpp"
 #include "wcmps/simulation/run.hpp"
@@ -16,6 +17,7 @@ namespace fs = std::filesystem;
 using namespace wcmps;
 
 TEST_CASE("dam break scene runs to T = 3 and writes front.csv") {
+  const wcmps::testing::ThreadCount one_thread(1);  // see tests/unit/physics/physics_support.hpp
   Registry registry;
   PluginLoader loader(registry);
   // dl = L/20 instead of L/40: four times fewer particles, same geometry and physics.

@@ -2,6 +2,7 @@
 // at half the paper's resolution (d_p = 0.025, 40 particles across) so that it runs in CI: run
 // through the driver's run loop to t = 2, it writes profile.csv and profile_summary.json, and the
 // binned profile matches the analytic Bingham solution.
+#include "support/thread_count.hpp"
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/scene/scene_loader.hpp"
 #include "wcmps/simulation/run.hpp"
@@ -18,6 +19,9 @@ namespace fs = std::filesystem;
 using namespace wcmps;
 
 TEST_CASE("poiseuille bingham scene: tau_y = 1 at d_p = 0.025 matches the analytic profile at t = 2") {
+  // One thread: under ctest -j2 a second OpenMP thread per test oversubscribes the 2 CI cores and
+  // stalls every parallel region of the CG (tests/unit/physics/physics_support.hpp).
+  const wcmps::testing::ThreadCount one_thread(1);
   Registry registry;
   PluginLoader loader(registry);
   const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/poiseuille_bingham.json",

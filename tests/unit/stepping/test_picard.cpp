@@ -10,6 +10,7 @@ namespace {
 
 // Largest |u_picard - u_lagged| / u_max after `steps` steps of the coarse Bingham Poiseuille.
 Real picard_change(const std::vector<std::string>& sets, Index steps) {
+  const ThreadCount one_thread(1);  // see physics_support.hpp
   Builtins b;
   std::vector<std::vector<Vec<2>>> u;
   for (const char* picard : {"0", "1"}) {
