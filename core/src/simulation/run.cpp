@@ -2,8 +2,8 @@
 #include "wcmps/simulation/run.hpp"
 
 #include "wcmps/base/errors.hpp"
-#include "wcmps/measure/surface_profile.hpp"
 #include "wcmps/measure/velocity_profile.hpp"
+#include "wcmps/simulation/collapse_recorder.hpp"
 #include "wcmps/simulation/front_tracker.hpp"
 
 #include <fmt/format.h>
@@ -43,84 +43,6 @@ void record_diagnostics(Simulation<D>& sim, output::RunOutput& out, Real wall) {
   out.table("diagnostics.csv", diagnostics_columns(sim.scene())).add_row(std::move(row));
   out.flush_tables();
 }
-
-// The kinetic energy of one phase, sum 1/2 rho dl^D |u|^2 [J] (per metre of depth in 2-D).
-template <int D>
-Real phase_kinetic_energy(const Simulation<D>& sim, int phase) {
-  const auto& ps = sim.particles();
-  const Real volume = std::pow(sim.scene().spacing, D);
-  Real ke = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (!ps.is_wall(i) && ps.phase()[i] == phase) ke += 0.5 * ps.density()[i] * volume * ps.velocity()[i].squaredNorm();
-  return ke;
-}
-
-// output.front: front.csv, profiles/surface_NNNNNN.csv (+ index.csv) at every output, and at the
-// end deposit.csv (issue "Granular collapse", measurements).
-template <int D>
-class CollapseRecorder {
- public:
-  explicit CollapseRecorder(const Simulation<D>& sim) : spec_(sim.scene().output.front) {
-    if (spec_) time_scale_ = std::sqrt(*spec_->h0 / sim.context().gravity.norm());
-  }
-
-  void record(const Simulation<D>& sim, output::RunOutput& out) {
-    if (!spec_) return;
-    const Real dl = sim.scene().spacing;
-    const FrontMeasure m = measure_front<D>(sim.particles(), spec_->phase_index, spec_->axis, spec_->link_over_spacing * dl,
-                                            sim.context().domain_min, sim.context().domain_max);
-    const Real t = sim.time(), T = t / time_scale_;
-    const Real L = m.front + 0.5 * dl - *spec_->origin, H = m.max_height + 0.5 * dl - *spec_->base;
-    const Real ke = phase_kinetic_energy(sim, spec_->phase_index);
-    out.table("front.csv", {"t", "T", "front", "runout", "height", "bulk_particles", "kinetic_energy"})
-        .add_row({t, T, L, (L - *spec_->l0) / *spec_->l0, H, static_cast<Index>(m.bulk_size), ke});
-    last_profile_ = surface_profile<D>(sim.particles(), m.members, spec_->axis, *spec_->origin, *spec_->base, dl);
-    const std::string file = fmt::format("surface_{:06d}.csv", profiles_written_++);
-    output::CsvTable profile({"x", "h"}, "profiles/" + file);
-    for (const SurfacePoint& p : last_profile_) profile.add_row({p.x, p.h});
-    std::error_code ec;
-    std::filesystem::create_directories(out.dir() / "profiles", ec);
-    if (ec) throw IoError(fmt::format("{}: cannot be created: {}", (out.dir() / "profiles").string(), ec.message()));
-    profile.write(out.dir() / "profiles" / file);
-    out.table("profiles/index.csv", {"file", "t", "T"}).add_row({file, t, T});
-    history_.push_back({t, ke});
-    last_ = {L, H};
-    out.flush_tables();
-  }
-
-  // deposit.csv: the last profile's length, height and area, and when the flow stopped.
-  void finish(const Simulation<D>& sim, output::RunOutput& out) const {
-    if (!spec_ || history_.empty()) return;
-    const Real dl = sim.scene().spacing;
-    std::size_t peak = 0;
-    for (std::size_t k = 0; k < history_.size(); ++k)
-      if (history_[k].second > history_[peak].second) peak = k;
-    // The first output after the peak from which the energy stays below stop_fraction of the peak.
-    std::optional<Real> t_stop;
-    for (std::size_t k = history_.size(); k-- > peak;) {
-      if (history_[k].second >= spec_->stop_fraction * history_[peak].second) break;
-      t_stop = history_[k].first;
-    }
-    const Real area = profile_area(last_profile_, dl), initial = *spec_->l0 * *spec_->h0;
-    const Real nan = std::numeric_limits<Real>::quiet_NaN();
-    out.table("deposit.csv", {"t_end", "t_stop", "T_stop", "L", "runout", "H", "area", "initial_area", "area_ratio"})
-        .add_row({sim.time(), t_stop.value_or(nan), t_stop ? *t_stop / time_scale_ : nan, last_.first,
-                  (last_.first - *spec_->l0) / *spec_->l0, last_.second, area, initial, area / initial});
-    out.flush_tables();
-    spdlog::info("deposit: runout (L - l0)/l0 = {:.4g}, height {:.4g} m, area {:.3f} of the column's; {}",
-                 (last_.first - *spec_->l0) / *spec_->l0, last_.second, area / initial,
-                 t_stop ? fmt::format("stopped at t = {:.4g} s ([T] = {:.3g})", *t_stop, *t_stop / time_scale_)
-                        : std::string("still moving at the end"));
-  }
-
- private:
-  std::optional<FrontSpec> spec_;
-  Real time_scale_ = 1;  // sqrt(h0 / g)
-  std::vector<std::pair<Real, Real>> history_;  // (t, kinetic energy of the phase)
-  std::vector<SurfacePoint> last_profile_;
-  std::pair<Real, Real> last_{0, 0};  // L, H
-  Index profiles_written_ = 0;
-};
 
 // output.profile: profile.csv (and profile_summary.json with the error against the reference).
 template <int D>

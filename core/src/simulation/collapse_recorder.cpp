@@ -1,0 +1,93 @@
+// The collapse measurements of output.front (see collapse_recorder.hpp).
+#include "wcmps/simulation/collapse_recorder.hpp"
+
+#include "wcmps/base/errors.hpp"
+#include "wcmps/simulation/front_tracker.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+namespace wcmps {
+
+namespace {
+
+// The kinetic energy of one phase, sum 1/2 rho dl^D |u|^2 [J] (per metre of depth in 2-D).
+template <int D>
+Real phase_kinetic_energy(const Simulation<D>& sim, int phase) {
+  const auto& ps = sim.particles();
+  const Real volume = std::pow(sim.scene().spacing, D);
+  Real ke = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (!ps.is_wall(i) && ps.phase()[i] == phase) ke += 0.5 * ps.density()[i] * volume * ps.velocity()[i].squaredNorm();
+  return ke;
+}
+
+}  // namespace
+
+template <int D>
+CollapseRecorder<D>::CollapseRecorder(const Simulation<D>& sim) : spec_(sim.scene().output.front) {
+  if (spec_) time_scale_ = std::sqrt(*spec_->h0 / sim.context().gravity.norm());
+}
+
+template <int D>
+void CollapseRecorder<D>::record(const Simulation<D>& sim, output::RunOutput& out) {
+  if (!spec_) return;
+  const Real dl = sim.scene().spacing;
+  const FrontMeasure m = measure_front<D>(sim.particles(), spec_->phase_index, spec_->axis, spec_->link_over_spacing * dl,
+                                          sim.context().domain_min, sim.context().domain_max);
+  const Real t = sim.time(), T = t / time_scale_;
+  const Real L = m.front + 0.5 * dl - *spec_->origin, H = m.max_height + 0.5 * dl - *spec_->base;
+  const Real ke = phase_kinetic_energy(sim, spec_->phase_index);
+  out.table("front.csv", {"t", "T", "front", "runout", "height", "bulk_particles", "kinetic_energy"})
+      .add_row({t, T, L, (L - *spec_->l0) / *spec_->l0, H, static_cast<Index>(m.bulk_size), ke});
+  last_profile_ = surface_profile<D>(sim.particles(), m.members, spec_->axis, *spec_->origin, *spec_->base, dl);
+  const std::string file = fmt::format("surface_{:06d}.csv", profiles_written_++);
+  output::CsvTable profile({"x", "h"}, "profiles/" + file);
+  for (const SurfacePoint& p : last_profile_) profile.add_row({p.x, p.h});
+  std::error_code ec;
+  std::filesystem::create_directories(out.dir() / "profiles", ec);
+  if (ec) throw IoError(fmt::format("{}: cannot be created: {}", (out.dir() / "profiles").string(), ec.message()));
+  profile.write(out.dir() / "profiles" / file);
+  out.table("profiles/index.csv", {"file", "t", "T"}).add_row({file, t, T});
+  history_.push_back({t, ke});
+  last_ = {L, H};
+  out.flush_tables();
+}
+
+template <int D>
+void CollapseRecorder<D>::finish(const Simulation<D>& sim, output::RunOutput& out) const {
+  if (!spec_ || history_.empty()) return;
+  const Real dl = sim.scene().spacing;
+  std::size_t peak = 0;
+  for (std::size_t k = 0; k < history_.size(); ++k)
+    if (history_[k].second > history_[peak].second) peak = k;
+  // The first output after the peak from which the energy stays below stop_fraction of the peak.
+  std::optional<Real> t_stop;
+  for (std::size_t k = history_.size(); k-- > peak;) {
+    if (history_[k].second >= spec_->stop_fraction * history_[peak].second) break;
+    t_stop = history_[k].first;
+  }
+  const Real area = profile_area(last_profile_, dl), initial = *spec_->l0 * *spec_->h0;
+  const Real nan = std::numeric_limits<Real>::quiet_NaN();
+  const Real runout = (last_.first - *spec_->l0) / *spec_->l0;
+  std::vector<output::CsvValue> row;
+  for (Real v : {sim.time(), t_stop.value_or(nan), t_stop ? *t_stop / time_scale_ : nan, last_.first, runout,
+                 last_.second, area, initial, area / initial})
+    row.emplace_back(v);
+  out.table("deposit.csv", {"t_end", "t_stop", "T_stop", "L", "runout", "H", "area", "initial_area", "area_ratio"})
+      .add_row(std::move(row));
+  out.flush_tables();
+  spdlog::info("deposit: runout (L - l0)/l0 = {:.4g}, height {:.4g} m, area {:.3f} of the column's; {}", runout,
+               last_.second, area / initial,
+               t_stop ? fmt::format("stopped at t = {:.4g} s ([T] = {:.3g})", *t_stop, *t_stop / time_scale_)
+                      : std::string("still moving at the end"));
+}
+
+template class CollapseRecorder<2>;
+template class CollapseRecorder<3>;
+
+}  // namespace wcmps
