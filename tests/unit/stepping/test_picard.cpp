@@ -41,7 +41,7 @@ TEST_CASE("implicit viscosity: Picard solves change a Bingham result and leave a
   MESSAGE("relative change by one Picard solve: Bingham " << bingham << ", Newtonian (tau_y = 0) " << newtonian);
   // Newtonian: only the CG tolerance (1e-8 relative residual) separates the two.
   CHECK(newtonian < 1e-6);
-  // Bingham: the re-evaluated viscosity moves the solution by far more than the tolerance.
-  CHECK(bingham > 100 * newtonian);
-  CHECK(bingham > 1e-7);
+  // Bingham: the re-evaluated viscosity moves the solution by far more than the tolerance allows
+  // (measured 2.4e-4; 1e-6 is the Newtonian bound above).
+  CHECK(bingham > 1e-5);
 }
