@@ -29,6 +29,27 @@ namespace {
 constexpr double closed_form_tol = 1e-12;  // see the file comment
 constexpr Real inf = std::numeric_limits<Real>::infinity();
 
+// Over decades of s at p', eta equals the cap where the closed form reaches it and the closed form
+// elsewhere; both regimes must occur at least 3 times (so neither branch goes untested).
+template <class Formula>
+void check_capped_law(const wcmps::RheologyModel& model, Real p_eff, Real cap, const Formula& formula) {
+  int capped = 0, uncapped = 0;
+  for (Real s : decades(-12, 6, 2)) {
+    CAPTURE(s);
+    const long double exact = formula(s);
+    const Real eta = evaluate_one(model, s, p_eff).viscosity;
+    if (exact >= cap) {
+      CHECK(eta == cap);
+      ++capped;
+    } else {
+      CHECK(relative_error(eta, exact) < closed_form_tol);
+      ++uncapped;
+    }
+  }
+  CHECK(capped >= 3);
+  CHECK(uncapped >= 3);
+}
+
 // The paper's viscoplastic Poiseuille case (PAPER_NOTES, Gaps): eta_0 = 0.25, m = 200, tau_y = c = 1.
 Json poiseuille_bingham() { return Json{{"eta_0", 0.25}, {"m", 200.0}, {"cohesion", 1.0}}; }
 
@@ -116,22 +137,9 @@ TEST_CASE("rheology: herschel_bulkley beta 0.4 exponential is min(eta_max, the r
   const Json p{{"eta_0", 1.5}, {"beta", 0.4}, {"m", 50.0}, {"friction_angle_deg", 22.0}, {"eta_max", 1000.0}};
   const auto model = b.make("herschel_bulkley", p);
   const long double p_eff = 500.0L, tau_y = 0.374606593415912L * p_eff;  // sin(22 deg) p'
-  int capped = 0, uncapped = 0;
-  for (Real s : decades(-12, 6, 2)) {
-    CAPTURE(s);
-    const long double formula = exponential_hb(tau_y, 1.5L, 0.4L, 50.0L, s);
-    const Real eta = evaluate_one(*model, s, static_cast<Real>(p_eff)).viscosity;
-    if (formula >= 1000.0L) {
-      CHECK(eta == 1000.0);
-      ++capped;
-    } else {
-      CHECK(relative_error(eta, formula) < closed_form_tol);
-      ++uncapped;
-    }
-  }
-  // Both regimes were exercised (small s under the cap, large s on the law).
-  CHECK(capped >= 3);
-  CHECK(uncapped >= 3);
+  // Both regimes: small s under the cap, large s on the law.
+  check_capped_law(*model, static_cast<Real>(p_eff), 1000.0,
+                   [&](Real s) { return exponential_hb(tau_y, 1.5L, 0.4L, 50.0L, s); });
   // At rest the law diverges (eta_0 s^(beta - 1)): the cap.
   CHECK(evaluate_one(*model, 0.0, 0.0).viscosity == 1000.0);
   CHECK(evaluate_one(*model, 0.0, 500.0).viscosity == 1000.0);
@@ -144,21 +152,9 @@ TEST_CASE("rheology: bi-viscous regularisation is min(eta_max, tau_y / (2 s) + e
     const auto model = b.make("herschel_bulkley", Json{{"regularisation", "biviscous"}, {"eta_0", 1.5}, {"beta", 0.4},
                                                        {"eta_max", 1000.0}, {"cohesion", 10.0}, {"mu_s", 0.3}});
     const long double p_eff = 200.0L, tau_y = 10.0L + 0.3L * p_eff;
-    int capped = 0, uncapped = 0;
-    for (Real s : decades(-12, 6, 2)) {
-      CAPTURE(s);
-      const long double formula = tau_y / (2 * s) + 1.5L * std::pow(static_cast<long double>(s), -0.6L);
-      const Real eta = evaluate_one(*model, s, static_cast<Real>(p_eff)).viscosity;
-      if (formula >= 1000.0L) {
-        CHECK(eta == 1000.0);
-        ++capped;
-      } else {
-        CHECK(relative_error(eta, formula) < closed_form_tol);
-        ++uncapped;
-      }
-    }
-    CHECK(capped >= 3);
-    CHECK(uncapped >= 3);
+    check_capped_law(*model, static_cast<Real>(p_eff), 1000.0, [&](Real s) {
+      return tau_y / (2 * s) + 1.5L * std::pow(static_cast<long double>(s), -0.6L);
+    });
     CHECK(evaluate_one(*model, 0.0, 200.0).viscosity == 1000.0);
     CHECK(model->viscosity_bound() == 1000.0);
   }
