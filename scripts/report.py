@@ -5,7 +5,8 @@ Needs Debian 12's /usr/bin/python3 with the package python3-matplotlib
 (`apt-get install -y python3-matplotlib`; scripts/install_deps.sh installs it). It uses only the
 standard library and matplotlib (Agg backend, no display).
 
-Usage: scripts/report.py OUT [--setup D1|D2|S1|S2|none] [--dry-stop-T X] [-o REPORT_DIR]
+Usage: scripts/report.py OUT [--setup D1|D2|S1|S2|none] [--dry-stop-T X] [--dry-front-stop-T X]
+                         [-o REPORT_DIR]
 
 Reads OUT/resolved_scene.json, OUT/front.csv, OUT/profiles/index.csv with its surface_NNNNNN.csv
 files and OUT/deposit.csv (the formats are described in README.md's output table), and writes to
@@ -86,10 +87,8 @@ REFERENCES = {
     # VALIDATION.md section 3 says to read the laws as a band; the band row is the criterion that
     # matters, the per-law rows say where the run sits among them.
     "point_law_tolerance": 0.20,
-    # Not from VALIDATION.md (the report's choice): a truncated deposit's height H_inf = h0 is met
-    # within 2 particle spacings (3 % of h0 when the spacing is unknown).
-    "truncated_height_tolerance_spacings": 2.0,
-    "truncated_height_tolerance_fraction": 0.03,
+    # Issue 6's acceptance: a truncated deposit's height H_inf = h0 is met within 5 % of h0.
+    "truncated_height_tolerance_fraction": 0.05,
     # The paper's output times (Figs. of Sec. 4.2/4.4), in T = t / tau_c.
     "profile_times_T": (0, 1, 2, 3, 4, 5),
     # A profile stands for a paper time when its T is within this of it.
@@ -108,7 +107,8 @@ SCENE_SETUP_PATTERNS = [  # scene file name -> setup
 FRONT_COLUMNS = ["t", "T", "front", "runout", "height", "bulk_particles", "kinetic_energy"]
 PROFILE_COLUMNS = ["x", "h"]
 INDEX_COLUMNS = ["file", "t", "T"]
-DEPOSIT_COLUMNS = ["t_end", "t_stop", "T_stop", "L", "runout", "H", "area", "initial_area", "area_ratio"]
+DEPOSIT_COLUMNS = ["t_end", "t_stop", "T_stop", "t_front_stop", "T_front_stop", "L", "runout", "H", "area",
+                   "initial_area", "area_ratio"]
 
 DEBIAN_PACKAGE = {"matplotlib": "python3-matplotlib", "numpy": "python3-numpy"}
 
@@ -283,12 +283,13 @@ class Run:
                               f"T = {fmt(self.front[-1]['T'])}). The \"final\" values below are those of the last "
                               f"front.csv row, not a deposit, and their verdicts are provisional.")
             return
-        rows = read_csv(self.deposit_path, DEPOSIT_COLUMNS, empty_ok=("t_stop", "T_stop"))
+        rows = read_csv(self.deposit_path, DEPOSIT_COLUMNS, empty_ok=("t_stop", "T_stop", "t_front_stop", "T_front_stop"))
         if len(rows) > 1:
             self.notes.append(f"deposit.csv has {len(rows)} rows; the last one is used.")
         d = rows[-1]
-        if math.isnan(d["T_stop"]) and not math.isnan(d["t_stop"]):
-            d["T_stop"] = d["t_stop"] / self.tau_c
+        for t, T in (("t_stop", "T_stop"), ("t_front_stop", "T_front_stop")):
+            if math.isnan(d[T]) and not math.isnan(d[t]):
+                d[T] = d[t] / self.tau_c
         self.deposit = d
 
     def _read_profiles(self):
@@ -377,6 +378,28 @@ def stop_from_front(run):
     return T_stop
 
 
+class StopTime:
+    """One measure of when the flow stopped: its name, T (NaN if never) and where it came from."""
+
+    def __init__(self, key, label, T, source):
+        self.key, self.label, self.T, self.source = key, label, T, source
+
+
+def front_stop_from_front(run):
+    """T from which the front stays within one spacing of its last value (NaN if never, or if only
+    the last row is there; without the spacing, NaN)."""
+    if not run.spacing:
+        return math.nan
+    final = run.front[-1]["front"]
+    T_stop = math.nan
+    for k in reversed(range(len(run.front))):
+        if not (abs(run.front[k]["front"] - final) <= run.spacing):
+            break
+        if k + 1 < len(run.front):
+            T_stop = run.front[k]["T"]
+    return T_stop
+
+
 class Measured:
     """The final figures of a run: from deposit.csv, else from the last row of front.csv."""
 
@@ -388,14 +411,18 @@ class Measured:
             d = run.deposit
             self.L, self.runout, self.H = d["L"], d["runout"], d["H"]
             self.area_ratio = d["area_ratio"]
-            self.T_stop = d["T_stop"]
+            T_stop, T_front = d["T_stop"], d["T_front_stop"]
             self.T_end = d["t_end"] / run.tau_c if math.isfinite(d["t_end"]) else self.T_end
-            self.stop_source = "deposit.csv"
+            source = "deposit.csv"
         else:
             self.L, self.runout, self.H = last["front"], last["runout"], last["height"]
             self.area_ratio = math.nan
-            self.T_stop = stop_from_front(run)
-            self.stop_source = "front.csv kinetic energy (no deposit.csv)"
+            T_stop, T_front = stop_from_front(run), front_stop_from_front(run)
+            source = "front.csv (no deposit.csv)"
+        self.stops = [
+            StopTime("front", "T_front_stop (front within one spacing of its final place)", T_front, source),
+            StopTime("energy", f"T_stop (kinetic energy below {run.stop_fraction:g} of its peak)", T_stop, source),
+        ]
         self.where = "deposit.csv" if self.from_deposit else f"last front.csv row, T = {fmt(last['T'])}"
 
 
@@ -420,7 +447,8 @@ def build_rows(run, setup, m, dry_stop_T):
     if ref is None:
         rows.append(("final runout (L - l0)/l0", "—", "—", runout_measured, "—", "—"))
         rows.append(("final height H/h0", "—", "—", height_measured, "—", "—"))
-        rows.append(("stop time T_stop [tau_c]", "—", "—", stop_text(m), "—", "—"))
+        for st in m.stops:
+            rows.append((f"stop time {st.label} [tau_c]", "—", "—", stop_text(m, st), "—", "—"))
         rows.append(("deposit area ratio", "—", "—", fmt(m.area_ratio) if m.from_deposit else "n/a (no deposit.csv)",
                      "—", "—"))
         return rows
@@ -450,10 +478,9 @@ def build_rows(run, setup, m, dry_stop_T):
                      verdict(inside, prov) if dry else "info (dry law)"))
     # Height.
     if dry and ref["H_inf"] == "truncated":
-        tol_h = (REFERENCES["truncated_height_tolerance_spacings"] * run.spacing / run.h0 if run.spacing
-                 else REFERENCES["truncated_height_tolerance_fraction"])
+        tol_h = REFERENCES["truncated_height_tolerance_fraction"]
         rows.append(("final height H/h0 (truncated deposit)", f"1 ± {fmt(tol_h)} (H_inf = h0)",
-                     "VALIDATION.md §3 (a <~ 0.7); tolerance: the report's", height_measured,
+                     "VALIDATION.md §3 (a <~ 0.7); tolerance: issue 6", height_measured,
                      f"difference {fmt(m.H / run.h0 - 1.0)}", verdict(in_band(m.H / run.h0, 1 - tol_h, 1 + tol_h), prov)))
     elif dry:
         lo, hi = (H / ref["h0"] for H in ref["H_inf"])
@@ -464,30 +491,32 @@ def build_rows(run, setup, m, dry_stop_T):
     else:
         shape = "trapezoidal, flat top" if ref["a"] < 1 else "triangular"
         rows.append(("final height H/h0", f"— (deposit {shape})", "VALIDATION.md §4", height_measured, "—", "info"))
-    # Stop time.
-    T_stop = m.T_stop
-    if dry:
-        for (lo, hi), name, source in ((REFERENCES["stop_T_lajeunesse"], "Lajeunesse", "VALIDATION.md §3 (Lajeunesse)"),
-                                       (REFERENCES["stop_T_acceptance"], "acceptance",
-                                        "issue 6 acceptance band" + (" (set for D1)" if setup != "D1" else ""))):
-            rows.append((f"stop time T_stop [tau_c] vs {name}", f"{lo:g} to {hi:g}", source, stop_text(m),
-                         stop_comparison(T_stop, lo, hi), stop_verdict(m, lo, hi)))
-    else:
+    # Stop time: the front's stop and the kinetic energy's, each against the references.
+    for st in m.stops:
+        name = f"stop time {st.label} [tau_c]"
+        if dry:
+            for (lo, hi), against, source in ((REFERENCES["stop_T_lajeunesse"], "Lajeunesse", "VALIDATION.md §3 (Lajeunesse)"),
+                                              (REFERENCES["stop_T_acceptance"], "acceptance",
+                                               "issue 6 acceptance band" + (" (set for D1)" if setup != "D1" else ""))):
+                rows.append((f"{name} vs {against}", f"{lo:g} to {hi:g}", source, stop_text(m, st),
+                             stop_comparison(st.T, lo, hi), stop_verdict(m, st, lo, hi)))
+            continue
         factor = REFERENCES["submerged_stop_factor"]
-        if dry_stop_T is None:
-            rows.append((f"stop time T_stop [tau_c] vs {factor:g} x dry ({ref['dry']})", "not compared (no --dry-stop-T)",
-                         "VALIDATION.md §4; issue 6", stop_text(m), "—", "not compared"))
+        dry_T = dry_stop_T.get(st.key)
+        option = "--dry-front-stop-T" if st.key == "front" else "--dry-stop-T"
+        if dry_T is None:
+            rows.append((f"{name} vs {factor:g} x dry ({ref['dry']})", f"not compared (no {option})",
+                         "VALIDATION.md §4; issue 6", stop_text(m, st), "—", "not compared"))
+            continue
+        need = factor * dry_T
+        if math.isfinite(st.T):
+            v, comp = verdict(st.T >= need), f"{fmt(st.T / dry_T)} x dry"
+        elif m.T_end >= need:
+            v, comp = verdict(True), f"> {fmt(m.T_end / dry_T)} x dry (still moving at the end)"
         else:
-            need = factor * dry_stop_T
-            if math.isfinite(T_stop):
-                v, comp = verdict(T_stop >= need), f"{fmt(T_stop / dry_stop_T)} x dry"
-            elif m.T_end >= need:
-                v, comp = verdict(True), f"> {fmt(m.T_end / dry_stop_T)} x dry (still moving at the end)"
-            else:
-                v, comp = "undetermined (run too short)", "—"
-            rows.append((f"stop time T_stop [tau_c] vs {factor:g} x dry ({ref['dry']})",
-                         f">= {fmt(need)} ({factor:g} x {fmt(dry_stop_T)})", "VALIDATION.md §4 (about 2.5 x); issue 6",
-                         stop_text(m), comp, v))
+            v, comp = "undetermined (run too short)", "—"
+        rows.append((f"{name} vs {factor:g} x dry ({ref['dry']})", f">= {fmt(need)} ({factor:g} x {fmt(dry_T)})",
+                     "VALIDATION.md §4 (about 2.5 x); issue 6", stop_text(m, st), comp, v))
     # Deposit area.
     lo, hi = REFERENCES["area_ratio"]
     if m.from_deposit:
@@ -509,12 +538,12 @@ def band_comparison(x, lo, hi):
     return f"inside, at {(x - lo) / (hi - lo):.0%} of the band"
 
 
-def stop_text(m):
-    if math.isfinite(m.T_stop):
-        return f"{fmt(m.T_stop)} (from {m.stop_source})"
+def stop_text(m, st):
+    if math.isfinite(st.T):
+        return f"{fmt(st.T)} (from {st.source})"
     if m.from_deposit:
-        return f"never stopped (t_stop empty; run ended at T = {fmt(m.T_end)})"
-    return f"not stopped by T = {fmt(m.T_end)} ({m.stop_source})"
+        return f"never stopped (empty in deposit.csv; run ended at T = {fmt(m.T_end)})"
+    return f"not stopped by T = {fmt(m.T_end)} ({st.source})"
 
 
 def stop_comparison(T_stop, lo, hi):
@@ -527,9 +556,9 @@ def stop_comparison(T_stop, lo, hi):
     return "inside"
 
 
-def stop_verdict(m, lo, hi):
-    if math.isfinite(m.T_stop):
-        return verdict(lo <= m.T_stop <= hi, not m.from_deposit)
+def stop_verdict(m, st, lo, hi):
+    if math.isfinite(st.T):
+        return verdict(lo <= st.T <= hi, not m.from_deposit)
     if m.T_end > hi:
         return verdict(False)  # still moving after the band's end
     return "undetermined (run ended at T = " + fmt(m.T_end) + ")"
@@ -589,8 +618,7 @@ def plot_profiles(plt, run, setup, path):
         ax.fill_between([lo, hi], 0, 0.06 * ytop, color="tab:red", alpha=0.35, lw=0,
                         label=f"L_inf band ({ref['L_inf'][0]:g} to {ref['L_inf'][1]:g} m, VALIDATION.md §3)")
         if ref["H_inf"] == "truncated":
-            tol = (REFERENCES["truncated_height_tolerance_spacings"] * run.spacing if run.spacing
-                   else REFERENCES["truncated_height_tolerance_fraction"] * run.h0)
+            tol = REFERENCES["truncated_height_tolerance_fraction"] * run.h0
             hlo, hhi = (run.h0 - tol) / l0, (run.h0 + tol) / l0
             label = "H_inf = h0, truncated"
         else:
@@ -631,8 +659,7 @@ def plot_runout(plt, run, setup, m, path):
         if ref["kind"] == "dry":
             lo, hi = REFERENCES["stop_T_lajeunesse"]
             ax.axvspan(lo, hi, color="grey", alpha=0.2, lw=0, label=f"stop, Lajeunesse: {lo:g} to {hi:g} tau_c")
-    if math.isfinite(m.T_stop):
-        ax.axvline(m.T_stop, color="k", ls=":", lw=1, label=f"T_stop = {m.T_stop:.2f} (run)")
+    draw_stops(ax, m)
     ax.set_xlabel("T = t / sqrt(h0 / g)")
     ax.set_ylabel("(L - l0) / l0")
     ax.set_title(f"Runout ({setup or 'generic'}, a = {run.a:.2f})")
@@ -642,6 +669,13 @@ def plot_runout(plt, run, setup, m, path):
     ax.grid(alpha=0.3)
     save(fig, path)
     plt.close(fig)
+
+
+def draw_stops(ax, m):
+    """A vertical line at each stop time the run reached."""
+    for st, style in zip(m.stops, (":", "-.")):
+        if math.isfinite(st.T):
+            ax.axvline(st.T, color="k", ls=style, lw=1, label=f"{st.label.split(' ')[0]} = {st.T:.2f} (run)")
 
 
 def plot_height(plt, run, setup, m, path):
@@ -656,8 +690,7 @@ def plot_height(plt, run, setup, m, path):
             lo, hi = (H / ref["h0"] for H in ref["H_inf"])
             ax.axhspan(lo, hi, color="tab:orange", alpha=0.3, lw=0,
                        label=f"H_inf {ref['H_inf'][0]:g} to {ref['H_inf'][1]:g} m (VALIDATION.md §3)")
-    if math.isfinite(m.T_stop):
-        ax.axvline(m.T_stop, color="k", ls=":", lw=1, label=f"T_stop = {m.T_stop:.2f} (run)")
+    draw_stops(ax, m)
     ax.set_xlabel("T = t / sqrt(h0 / g)")
     ax.set_ylabel("H / h0")
     ax.set_xlim(left=0)
@@ -680,8 +713,7 @@ def plot_energy(plt, run, m, path):
                    label=f"stop threshold {run.stop_fraction:g} of the peak")
     else:
         ax.text(0.5, 0.5, "kinetic energy is zero throughout", transform=ax.transAxes, ha="center", color="grey")
-    if math.isfinite(m.T_stop):
-        ax.axvline(m.T_stop, color="k", ls=":", lw=1, label=f"T_stop = {m.T_stop:.2f}")
+    draw_stops(ax, m)
     ax.set_xlabel("T = t / sqrt(h0 / g)")
     ax.set_ylabel("E_k / max E_k")
     ax.set_xlim(left=0)
@@ -721,9 +753,9 @@ def write_report(run, setup, setup_source, m, rows, dry_stop_T, report_dir, figu
             if abs(value / ref[name] - 1) > REFERENCES["geometry_warn_fraction"]:
                 notes.append(f"The run's {name} = {fmt(value)} m differs from {setup}'s {ref[name]:g} m: the references "
                              f"are compared in normalised form (lengths / l0, heights / h0, laws at the run's a).")
-        if ref["kind"] == "dry" and dry_stop_T is not None:
-            notes.append("--dry-stop-T is ignored for a dry setup.")
-    if m.from_deposit and not math.isfinite(m.T_stop):
+        if ref["kind"] == "dry" and dry_stop_T:
+            notes.append("--dry-stop-T and --dry-front-stop-T are ignored for a dry setup.")
+    if m.from_deposit and not math.isfinite(m.stops[1].T):
         notes.append("deposit.csv has no t_stop: the grains' kinetic energy never fell below "
                      f"{run.stop_fraction:g} of its peak for good.")
     if notes:
@@ -764,7 +796,10 @@ def main(argv=None):
                         help="the paper's setup to compare with (default: guessed from the scene file name; "
                              "none: a generic report)")
     parser.add_argument("--dry-stop-T", type=float, metavar="X",
-                        help="the dry case's stop time T_stop [tau_c], for a submerged setup's comparison")
+                        help="the dry case's stop time T_stop [tau_c] (kinetic energy), for a submerged setup's "
+                             "comparison")
+    parser.add_argument("--dry-front-stop-T", type=float, metavar="X",
+                        help="the dry case's front stop time T_front_stop [tau_c], for a submerged setup's comparison")
     parser.add_argument("-o", "--output", metavar="REPORT_DIR", help="where to write (default: OUT/report)")
     args = parser.parse_args(argv)
     plt = load_matplotlib()
@@ -779,7 +814,8 @@ def main(argv=None):
             if not setup:
                 source = "not given and not recognised in the scene file name: generic report without references"
         m = Measured(run)
-        rows = build_rows(run, setup, m, args.dry_stop_T)
+        dry_stop_T = {k: v for k, v in (("energy", args.dry_stop_T), ("front", args.dry_front_stop_T)) if v is not None}
+        rows = build_rows(run, setup, m, dry_stop_T)
         report_dir = args.output or os.path.join(args.out, "report")
         try:
             os.makedirs(report_dir, exist_ok=True)
@@ -791,7 +827,7 @@ def main(argv=None):
         plot_runout(plt, run, setup, m, os.path.join(report_dir, "runout.png"))
         plot_height(plt, run, setup, m, os.path.join(report_dir, "height.png"))
         plot_energy(plt, run, m, os.path.join(report_dir, "kinetic_energy.png"))
-        path = write_report(run, setup, source, m, rows, args.dry_stop_T, report_dir, figures,
+        path = write_report(run, setup, source, m, rows, dry_stop_T, report_dir, figures,
                             sys.argv[1:] if argv is None else argv)
     except ReportError as e:
         sys.stderr.write(f"report.py: {e}\n")

@@ -74,6 +74,15 @@ def main():
             break
         T_stop = T
 
+    # The front stopped: L within one spacing of its final value from here on (and a later row).
+    L_final = shape(Ts[-1])[0]
+    T_front = None
+    for k in reversed(range(len(Ts))):
+        if abs(shape(Ts[k])[0] - L_final) > DL:
+            break
+        if k + 1 < len(Ts):
+            T_front = Ts[k]
+
     index = ["file,t,T"]
     n_prof = int(round(T_END / DT_PROFILE))
     for k in range(n_prof + 1):
@@ -94,8 +103,9 @@ def main():
 
     L, H, _, r = shape(T_END)
     a0 = L0 * H0
-    deposit = ["t_end,t_stop,T_stop,L,runout,H,area,initial_area,area_ratio",
-               ",".join([g6(T_END * TAU), g6(T_stop * TAU), g6(T_stop), g6(L), g6((L - L0) / L0), g6(H),
+    deposit = ["t_end,t_stop,T_stop,t_front_stop,T_front_stop,L,runout,H,area,initial_area,area_ratio",
+               ",".join([g6(T_END * TAU), g6(T_stop * TAU), g6(T_stop), g6(T_front * TAU), g6(T_front), g6(L),
+                         g6((L - L0) / L0), g6(H),
                          g6(r * a0), g6(a0), g6(r)])]
     write(os.path.join(OUT, "deposit.csv"), "\n".join(deposit) + "\n")
 
@@ -121,7 +131,7 @@ def main():
           f"deposit (L = {L_INF} m, H = {1 - HEIGHT_LOSS:g} h0, area +{AREA_GROWTH:.0%}), in the formats the solver\n"
           "writes (README.md, output table). Regenerate with\n"
           "  /usr/bin/python3 scripts/report_fixtures/make_d1_synthetic.py\n")
-    print(f"wrote {OUT} (T_stop = {T_stop})")
+    print(f"wrote {OUT} (T_stop = {T_stop}, T_front_stop = {T_front})")
 
 
 if __name__ == "__main__":

@@ -70,10 +70,13 @@ for law in "Lube et al. 2005" "Lajeunesse et al. 2005 (1.8 a" "Lajeunesse et al.
   has full "| final runout vs $law"
 done
 has full "| final height H/h0 (truncated deposit) |"
-has full "| stop time T_stop [tau_c] vs Lajeunesse | 2.5 to 3 |"
-has full "| stop time T_stop [tau_c] vs acceptance | 2 to 4 |"
+for st in "T_front_stop (front within one spacing of its final place)" "T_stop (kinetic energy below 0.01 of its peak)"; do
+  has full "| stop time $st [tau_c] vs Lajeunesse | 2.5 to 3 |"
+  has full "| stop time $st [tau_c] vs acceptance | 2 to 4 |"
+done
 has full "| deposit area / initial area | 0.9 to 1.1 |"
-# The fixture's deposit (L = 0.185 m, H = 0.99 h0, T_stop = 2.8, area ratio 1.02) passes these rows.
+# The fixture's deposit (L = 0.185 m, H = 0.99 h0, T_stop = 2.8, T_front_stop = 2.6, area ratio 1.02)
+# passes these rows.
 if grep -E '^\| (final runout \(L - l0\)/l0, band|final height|stop time|deposit area)' "$tmp/full.report/report.md" \
     | grep -q -v '| pass |$'; then fail "full: a band row of the synthetic D1 deposit is not 'pass'"
 else ok "full: the band rows of the synthetic D1 deposit pass"; fi
@@ -85,8 +88,14 @@ d=$(variant nodep); rm "$d/deposit.csv"; head -n 25 "$fixture/front.csv" >"$d/fr
 expect_ok nodep "$d"; has nodep "No deposit.csv"; has nodep "(provisional)"; has nodep "n/a (no deposit.csv)"
 png_ok "$tmp/nodep.report/runout.png"
 
-d=$(variant nostop); sed -i '2s/^\([^,]*\),[^,]*,[^,]*,/\1,,,/' "$d/deposit.csv"
-expect_ok nostop "$d"; has nostop "never stopped (t_stop empty"
+d=$(variant nostop); sed -i '2s/^\([^,]*\),[^,]*,[^,]*,[^,]*,[^,]*,/\1,,,,,/' "$d/deposit.csv"
+expect_ok nostop "$d"; has nostop "never stopped (empty in deposit.csv"
+if grep -F "| stop time" "$tmp/nostop.report/report.md" | grep -q "from deposit.csv"; then
+  fail "nostop: a stop time is still read from the emptied deposit.csv"; else ok "nostop: no stop time left"; fi
+
+# Without deposit.csv both stop times come from front.csv: the fixture's front stops at T = 2.6.
+d=$(variant nodepfull); rm "$d/deposit.csv"; expect_ok nodepfull "$d"
+has nodepfull "| stop time T_front_stop (front within one spacing of its final place) [tau_c] vs acceptance | 2 to 4 | issue 6 acceptance band | 2.6 (from front.csv"
 
 d=$(variant single); printf 'file,t,T\nsurface_000012.csv,0.473131,6\n' >"$d/profiles/index.csv"
 expect_ok single "$d"; has single "Only one surface profile"; png_ok "$tmp/single.report/surface_profiles.png"
@@ -94,8 +103,9 @@ expect_ok single "$d"; has single "Only one surface profile"; png_ok "$tmp/singl
 d=$(variant noscene); rm "$d/resolved_scene.json"
 expect_ok noscene "$d"; has noscene "resolved_scene.json\` is missing"; has noscene "generic report without references"
 
-expect_ok s1 "$fixture" --setup S1; has s1 "not compared (no --dry-stop-T)"
-expect_ok s1dry "$fixture" --setup s1 --dry-stop-T 1.2; has s1dry "| >= 2.4 (2 x 1.2) |"
+expect_ok s1 "$fixture" --setup S1; has s1 "not compared (no --dry-stop-T)"; has s1 "not compared (no --dry-front-stop-T)"
+expect_ok s1dry "$fixture" --setup s1 --dry-stop-T 1.2 --dry-front-stop-T 1.0
+has s1dry "| >= 2.4 (2 x 1.2) |"; has s1dry "| >= 2 (2 x 1) | VALIDATION.md §4 (about 2.5 x); issue 6 | 2.6 (from deposit.csv) | 2.6 x dry | pass |"
 
 # 3. Errors: non-zero exit, message naming the file.
 expect_fail missing "$tmp/no_such_run" "$tmp/no_such_run"

@@ -28,6 +28,30 @@ Real phase_kinetic_energy(const Simulation<D>& sim, int phase) {
 
 }  // namespace
 
+std::optional<Real> energy_stop_time(std::span<const CollapseSample> history, Real fraction) {
+  std::size_t peak = 0;
+  for (std::size_t k = 0; k < history.size(); ++k)
+    if (history[k].kinetic_energy > history[peak].kinetic_energy) peak = k;
+  std::optional<Real> t_stop;
+  for (std::size_t k = history.size(); k-- > peak;) {
+    if (!(history[k].kinetic_energy < fraction * history[peak].kinetic_energy)) break;
+    t_stop = history[k].t;
+  }
+  return t_stop;
+}
+
+// Lajeunesse et al. 2005 time the flow by its front.
+std::optional<Real> front_stop_time(std::span<const CollapseSample> history, Real tolerance) {
+  std::optional<Real> t_stop;
+  if (history.empty()) return t_stop;
+  const Real final_front = history.back().front;
+  for (std::size_t k = history.size(); k-- > 0;) {
+    if (!(std::abs(history[k].front - final_front) <= tolerance)) break;
+    if (k + 1 < history.size()) t_stop = history[k].t;
+  }
+  return t_stop;
+}
+
 template <int D>
 CollapseRecorder<D>::CollapseRecorder(const Simulation<D>& sim) : spec_(sim.scene().output.front) {
   if (spec_) time_scale_ = std::sqrt(*spec_->h0 / sim.context().gravity.norm());
@@ -53,7 +77,7 @@ void CollapseRecorder<D>::record(const Simulation<D>& sim, output::RunOutput& ou
   if (ec) throw IoError(fmt::format("{}: cannot be created: {}", (out.dir() / "profiles").string(), ec.message()));
   profile.write(out.dir() / "profiles" / file);
   out.table("profiles/index.csv", {"file", "t", "T"}).add_row({file, t, T});
-  history_.push_back({t, ke});
+  history_.push_back({t, ke, L});
   last_ = {L, H};
   out.flush_tables();
 }
@@ -62,29 +86,28 @@ template <int D>
 void CollapseRecorder<D>::finish(const Simulation<D>& sim, output::RunOutput& out) const {
   if (!spec_ || history_.empty()) return;
   const Real dl = sim.scene().spacing;
-  std::size_t peak = 0;
-  for (std::size_t k = 0; k < history_.size(); ++k)
-    if (history_[k].second > history_[peak].second) peak = k;
-  // The first output after the peak from which the energy stays below stop_fraction of the peak.
-  std::optional<Real> t_stop;
-  for (std::size_t k = history_.size(); k-- > peak;) {
-    if (history_[k].second >= spec_->stop_fraction * history_[peak].second) break;
-    t_stop = history_[k].first;
-  }
+  const std::optional<Real> t_stop = energy_stop_time(history_, spec_->stop_fraction);
+  const std::optional<Real> t_front_stop = front_stop_time(history_, dl);
   const Real area = profile_area(last_profile_, dl), initial = *spec_->l0 * *spec_->h0;
   const Real nan = std::numeric_limits<Real>::quiet_NaN();
   const Real runout = (last_.first - *spec_->l0) / *spec_->l0;
   std::vector<output::CsvValue> row;
-  for (Real v : {sim.time(), t_stop.value_or(nan), t_stop ? *t_stop / time_scale_ : nan, last_.first, runout,
-                 last_.second, area, initial, area / initial})
+  for (Real v : {sim.time(), t_stop.value_or(nan), t_stop ? *t_stop / time_scale_ : nan, t_front_stop.value_or(nan),
+                 t_front_stop ? *t_front_stop / time_scale_ : nan, last_.first, runout, last_.second, area, initial,
+                 area / initial})
     row.emplace_back(v);
-  out.table("deposit.csv", {"t_end", "t_stop", "T_stop", "L", "runout", "H", "area", "initial_area", "area_ratio"})
+  out.table("deposit.csv", {"t_end", "t_stop", "T_stop", "t_front_stop", "T_front_stop", "L", "runout", "H", "area", "initial_area",
+                           "area_ratio"})
       .add_row(std::move(row));
   out.flush_tables();
-  spdlog::info("deposit: runout (L - l0)/l0 = {:.4g}, height {:.4g} m, area {:.3f} of the column's; {}", runout,
-               last_.second, area / initial,
-               t_stop ? fmt::format("stopped at t = {:.4g} s ([T] = {:.3g})", *t_stop, *t_stop / time_scale_)
-                      : std::string("still moving at the end"));
+  spdlog::info("deposit: runout (L - l0)/l0 = {:.4g}, height {:.4g} m, area {:.3f} of the column's; front {}; {}",
+               runout, last_.second, area / initial,
+               t_front_stop ? fmt::format("stopped at t = {:.4g} s ([T] = {:.3g})", *t_front_stop,
+                                          *t_front_stop / time_scale_)
+                            : std::string("still moving at the end"),
+               t_stop ? fmt::format("kinetic energy below {:g} of its peak from t = {:.4g} s ([T] = {:.3g})",
+                                    spec_->stop_fraction, *t_stop, *t_stop / time_scale_)
+                      : fmt::format("kinetic energy still above {:g} of its peak at the end", spec_->stop_fraction));
 }
 
 template class CollapseRecorder<2>;

@@ -3,16 +3,31 @@
 // front.csv (t, T = t / sqrt(h0/g), the main body's extent L from the column's back, (L - l0)/l0,
 // its height H, its particle count, the phase's kinetic energy) and the surface profile
 // profiles/surface_NNNNNN.csv (listed in profiles/index.csv); at the end deposit.csv (L, runout,
-// H, area against the column's, and when the kinetic energy fell below stop_fraction of its peak).
+// H, area against the column's, when the kinetic energy fell below stop_fraction of its peak, and
+// when the front stopped: L within one spacing of its final value from then on).
 #include "wcmps/measure/surface_profile.hpp"
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/simulation/simulation.hpp"
 
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
 namespace wcmps {
+
+/// One output of a collapse: its time, the phase's kinetic energy and the front L.
+struct CollapseSample {
+  Real t, kinetic_energy, front;
+};
+
+/// The first output after the energy's peak from which it stays below fraction * peak (none if
+/// the last output is above it).
+std::optional<Real> energy_stop_time(std::span<const CollapseSample> history, Real fraction);
+
+/// The first output from which the front stays within tolerance of its last value, confirmed by
+/// at least one later output (none if only the last one is that close).
+std::optional<Real> front_stop_time(std::span<const CollapseSample> history, Real tolerance);
 
 template <int D>
 class CollapseRecorder {
@@ -26,7 +41,7 @@ class CollapseRecorder {
  private:
   std::optional<FrontSpec> spec_;
   Real time_scale_ = 1;                          // sqrt(h0 / g)
-  std::vector<std::pair<Real, Real>> history_;   // (t, kinetic energy of the phase)
+  std::vector<CollapseSample> history_;
   std::vector<SurfacePoint> last_profile_;
   std::pair<Real, Real> last_{0, 0};             // L, H
   Index profiles_written_ = 0;
