@@ -5,7 +5,8 @@ Usage: scripts/effective_pressure_ratio.py SNAPSHOT.csv --phase NAME --bulk-dens
        [--g 9.81] [--spacing DL] [--x-range X0 X1] [--bands N]
 Reads a wcmps CSV snapshot with the fields effective_pressure, pressure and yielded; h is measured
 from the phase's highest particle plus half a spacing. Prints, per band, the mean p'/(rho_b g h),
-the mean p/(rho_b g h), its standard deviation and the share of yielded particles. Any python3.
+the mean p/(rho_b g h), its standard deviation, the share of yielded particles and the share with
+p' = 0. Any python3.
 """
 import argparse
 import csv
@@ -33,7 +34,7 @@ if args.x_range:
 top = max(float(r["y"]) for r in rows) + 0.5 * args.spacing
 bottom = min(float(r["y"]) for r in rows)
 width = (top - bottom) / args.bands
-print("band [m]            p'/static  p/static  sd(p/static)  yielded")
+print("band [m]            p'/static  p/static  sd(p/static)  yielded  p'=0")
 for k in range(args.bands):
     lo, hi = bottom + k * width, bottom + (k + 1) * width
     band = [r for r in rows if lo <= float(r["y"]) < hi]
@@ -43,4 +44,6 @@ for k in range(args.bands):
     ep = [float(r["effective_pressure"]) / s for r, s in zip(band, static)]
     p = [float(r["pressure"]) / s for r, s in zip(band, static)]
     y = [float(r["yielded"]) for r in band]
-    print(f"{lo:.4f} to {hi:.4f}   {statistics.mean(ep):9.3f} {statistics.mean(p):9.3f} {statistics.pstdev(p):13.3f} {statistics.mean(y):8.2f}")
+    zero = [1.0 if float(r["effective_pressure"]) <= 0 else 0.0 for r in band]
+    print(f"{lo:.4f} to {hi:.4f}   {statistics.mean(ep):9.3f} {statistics.mean(p):9.3f} {statistics.pstdev(p):13.3f} "
+          f"{statistics.mean(y):8.2f} {statistics.mean(zero):5.2f}")
