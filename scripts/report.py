@@ -107,8 +107,11 @@ SCENE_SETUP_PATTERNS = [  # scene file name -> setup
 FRONT_COLUMNS = ["t", "T", "front", "runout", "height", "bulk_particles", "kinetic_energy"]
 PROFILE_COLUMNS = ["x", "h"]
 INDEX_COLUMNS = ["file", "t", "T"]
-DEPOSIT_COLUMNS = ["t_end", "t_stop", "T_stop", "t_front_stop", "T_front_stop", "L", "runout", "H", "area",
-                   "initial_area", "area_ratio"]
+DEPOSIT_COLUMNS = ["t_end", "t_stop", "T_stop", "L", "runout", "H", "area", "initial_area", "area_ratio"]
+# Written by wcmps since the front's stop was added; computed from front.csv when missing.
+DEPOSIT_FRONT_STOP_COLUMNS = ["t_front_stop", "T_front_stop"]
+# The solver's rule (collapse_recorder.cpp): the front must rest half a tau_c to count as stopped.
+FRONT_MIN_REST_T = 0.5
 
 DEBIAN_PACKAGE = {"matplotlib": "python3-matplotlib", "numpy": "python3-numpy"}
 
@@ -148,9 +151,10 @@ def parse_number(text, path, line, column, allow_empty):
         raise ReportError(f"{path}:{line}: column '{column}': expected a number, found '{text}'") from None
 
 
-def read_csv(path, columns, text_columns=(), empty_ok=(), min_rows=1):
+def read_csv(path, columns, text_columns=(), empty_ok=(), min_rows=1, header_only=False):
     """Rows of a CSV file with a header holding at least `columns`; numbers as floats (NaN for an
-    empty cell of a column in `empty_ok`), the columns in `text_columns` as stripped strings."""
+    empty cell of a column in `empty_ok`), the columns in `text_columns` as stripped strings. With
+    header_only, the header's column names instead."""
     try:
         with open(path, newline="") as fh:
             lines = list(csv.reader(fh))
@@ -169,6 +173,8 @@ def read_csv(path, columns, text_columns=(), empty_ok=(), min_rows=1):
     if missing:
         raise ReportError(f"{path}:{numbered[0][0]}: header lacks column(s) {', '.join(missing)} "
                           f"(expected {','.join(columns)}; found {','.join(header)})")
+    if header_only:
+        return header
     rows = []
     for line, r in numbered[1:]:
         if len(r) != len(header):
@@ -283,10 +289,17 @@ class Run:
                               f"T = {fmt(self.front[-1]['T'])}). The \"final\" values below are those of the last "
                               f"front.csv row, not a deposit, and their verdicts are provisional.")
             return
-        rows = read_csv(self.deposit_path, DEPOSIT_COLUMNS, empty_ok=("t_stop", "T_stop", "t_front_stop", "T_front_stop"))
+        header = read_csv(self.deposit_path, [], min_rows=0, header_only=True)
+        columns = DEPOSIT_COLUMNS + [c for c in DEPOSIT_FRONT_STOP_COLUMNS if c in header]
+        rows = read_csv(self.deposit_path, columns, empty_ok=("t_stop", "T_stop", "t_front_stop", "T_front_stop"))
         if len(rows) > 1:
             self.notes.append(f"deposit.csv has {len(rows)} rows; the last one is used.")
         d = rows[-1]
+        if "T_front_stop" not in d:
+            self.notes.append("deposit.csv has no front stop time (written before wcmps dated it): it is computed "
+                              "from front.csv.")
+            d["t_front_stop"] = d["T_front_stop"] = math.nan
+            d["front_stop_from_front"] = True
         for t, T in (("t_stop", "T_stop"), ("t_front_stop", "T_front_stop")):
             if math.isnan(d[T]) and not math.isnan(d[t]):
                 d[T] = d[t] / self.tau_c
@@ -386,18 +399,18 @@ class StopTime:
 
 
 def front_stop_from_front(run):
-    """T from which the front stays within one spacing of its last value (NaN if never, or if only
-    the last row is there; without the spacing, NaN)."""
+    """T from which the front stays within one spacing of its last value, if it stayed there for at
+    least FRONT_MIN_REST_T before the last row (the solver's rule); NaN otherwise or without the
+    spacing."""
     if not run.spacing:
         return math.nan
-    final = run.front[-1]["front"]
+    last = run.front[-1]
     T_stop = math.nan
     for k in reversed(range(len(run.front))):
-        if not (abs(run.front[k]["front"] - final) <= run.spacing):
+        if not (abs(run.front[k]["front"] - last["front"]) <= run.spacing):
             break
-        if k + 1 < len(run.front):
-            T_stop = run.front[k]["T"]
-    return T_stop
+        T_stop = run.front[k]["T"]
+    return T_stop if last["T"] - T_stop >= FRONT_MIN_REST_T else math.nan
 
 
 class Measured:
@@ -412,15 +425,17 @@ class Measured:
             self.L, self.runout, self.H = d["L"], d["runout"], d["H"]
             self.area_ratio = d["area_ratio"]
             T_stop, T_front = d["T_stop"], d["T_front_stop"]
+            front_source = source = "deposit.csv"
+            if d.get("front_stop_from_front"):
+                T_front, front_source = front_stop_from_front(run), "front.csv"
             self.T_end = d["t_end"] / run.tau_c if math.isfinite(d["t_end"]) else self.T_end
-            source = "deposit.csv"
         else:
             self.L, self.runout, self.H = last["front"], last["runout"], last["height"]
             self.area_ratio = math.nan
             T_stop, T_front = stop_from_front(run), front_stop_from_front(run)
-            source = "front.csv (no deposit.csv)"
+            front_source = source = "front.csv, no deposit.csv"
         self.stops = [
-            StopTime("front", "T_front_stop (front within one spacing of its final place)", T_front, source),
+            StopTime("front", "T_front_stop (front within one spacing of its final place)", T_front, front_source),
             StopTime("energy", f"T_stop (kinetic energy below {run.stop_fraction:g} of its peak)", T_stop, source),
         ]
         self.where = "deposit.csv" if self.from_deposit else f"last front.csv row, T = {fmt(last['T'])}"
@@ -510,9 +525,9 @@ def build_rows(run, setup, m, dry_stop_T):
             continue
         need = factor * dry_T
         if math.isfinite(st.T):
-            v, comp = verdict(st.T >= need), f"{fmt(st.T / dry_T)} x dry"
+            v, comp = verdict(st.T >= need, prov), f"{fmt(st.T / dry_T)} x dry"
         elif m.T_end >= need:
-            v, comp = verdict(True), f"> {fmt(m.T_end / dry_T)} x dry (still moving at the end)"
+            v, comp = verdict(True, prov), f"> {fmt(m.T_end / dry_T)} x dry (still moving at the end)"
         else:
             v, comp = "undetermined (run too short)", "—"
         rows.append((f"{name} vs {factor:g} x dry ({ref['dry']})", f">= {fmt(need)} ({factor:g} x {fmt(dry_T)})",
@@ -542,7 +557,7 @@ def stop_text(m, st):
     if math.isfinite(st.T):
         return f"{fmt(st.T)} (from {st.source})"
     if m.from_deposit:
-        return f"never stopped (empty in deposit.csv; run ended at T = {fmt(m.T_end)})"
+        return f"never stopped (nan in deposit.csv; run ended at T = {fmt(m.T_end)})"
     return f"not stopped by T = {fmt(m.T_end)} ({st.source})"
 
 
@@ -815,6 +830,9 @@ def main(argv=None):
                 source = "not given and not recognised in the scene file name: generic report without references"
         m = Measured(run)
         dry_stop_T = {k: v for k, v in (("energy", args.dry_stop_T), ("front", args.dry_front_stop_T)) if v is not None}
+        for option, v in (("--dry-stop-T", args.dry_stop_T), ("--dry-front-stop-T", args.dry_front_stop_T)):
+            if v is not None and not v > 0:
+                parser.error(f"{option}: expected a stop time T > 0, found {v:g}")
         rows = build_rows(run, setup, m, dry_stop_T)
         report_dir = args.output or os.path.join(args.out, "report")
         try:

@@ -74,14 +74,15 @@ def main():
             break
         T_stop = T
 
-    # The front stopped: L within one spacing of its final value from here on (and a later row).
+    # The front stopped: L within one spacing of its final value from here on, for at least half a
+    # tau_c before the end (the solver's rule).
     L_final = shape(Ts[-1])[0]
     T_front = None
     for k in reversed(range(len(Ts))):
         if abs(shape(Ts[k])[0] - L_final) > DL:
             break
-        if k + 1 < len(Ts):
-            T_front = Ts[k]
+        T_front = Ts[k]
+    assert T_front is not None and Ts[-1] - T_front >= 0.5
 
     index = ["file,t,T"]
     n_prof = int(round(T_END / DT_PROFILE))

@@ -89,13 +89,18 @@ expect_ok nodep "$d"; has nodep "No deposit.csv"; has nodep "(provisional)"; has
 png_ok "$tmp/nodep.report/runout.png"
 
 d=$(variant nostop); sed -i '2s/^\([^,]*\),[^,]*,[^,]*,[^,]*,[^,]*,/\1,,,,,/' "$d/deposit.csv"
-expect_ok nostop "$d"; has nostop "never stopped (empty in deposit.csv"
+expect_ok nostop "$d"; has nostop "never stopped (nan in deposit.csv"
 if grep -F "| stop time" "$tmp/nostop.report/report.md" | grep -q "from deposit.csv"; then
   fail "nostop: a stop time is still read from the emptied deposit.csv"; else ok "nostop: no stop time left"; fi
 
 # Without deposit.csv both stop times come from front.csv: the fixture's front stops at T = 2.6.
 d=$(variant nodepfull); rm "$d/deposit.csv"; expect_ok nodepfull "$d"
 has nodepfull "| stop time T_front_stop (front within one spacing of its final place) [tau_c] vs acceptance | 2 to 4 | issue 6 acceptance band | 2.6 (from front.csv"
+
+# A deposit.csv written before the front's stop was added: computed from front.csv, with a note.
+d=$(variant olddep); cut -d, -f1-3,6- "$fixture/deposit.csv" >"$d/deposit.csv"
+expect_ok olddep "$d"; has olddep "deposit.csv has no front stop time"
+has olddep "| stop time T_front_stop (front within one spacing of its final place) [tau_c] vs acceptance | 2 to 4 | issue 6 acceptance band | 2.6 (from front.csv) | inside | pass |"
 
 d=$(variant single); printf 'file,t,T\nsurface_000012.csv,0.473131,6\n' >"$d/profiles/index.csv"
 expect_ok single "$d"; has single "Only one surface profile"; png_ok "$tmp/single.report/surface_profiles.png"
@@ -106,6 +111,14 @@ expect_ok noscene "$d"; has noscene "resolved_scene.json\` is missing"; has nosc
 expect_ok s1 "$fixture" --setup S1; has s1 "not compared (no --dry-stop-T)"; has s1 "not compared (no --dry-front-stop-T)"
 expect_ok s1dry "$fixture" --setup s1 --dry-stop-T 1.2 --dry-front-stop-T 1.0
 has s1dry "| >= 2.4 (2 x 1.2) |"; has s1dry "| >= 2 (2 x 1) | VALIDATION.md §4 (about 2.5 x); issue 6 | 2.6 (from deposit.csv) | 2.6 x dry | pass |"
+
+# A submerged run that left no deposit.csv: its verdicts are provisional.
+d=$(variant s1nodep); rm "$d/deposit.csv"
+expect_ok s1nodep "$d" --setup S1 --dry-front-stop-T 1.0; has s1nodep "| pass (provisional) |"
+# A dry stop time must be positive: exit 2 (bad command line), naming the option.
+rc=0; "$python" "$report" "$fixture" --setup S1 --dry-front-stop-T 0 -o "$tmp/zero.report" >"$tmp/zero.log" 2>&1 || rc=$?
+if [ "$rc" -eq 2 ] && grep -qF -- "--dry-front-stop-T" "$tmp/zero.log"; then ok "zero dry stop: exit 2 naming the option"
+else fail "zero dry stop: exit $rc: $(cat "$tmp/zero.log")"; fi
 
 # 3. Errors: non-zero exit, message naming the file.
 expect_fail missing "$tmp/no_such_run" "$tmp/no_such_run"

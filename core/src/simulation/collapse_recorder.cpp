@@ -31,7 +31,7 @@ Real phase_kinetic_energy(const Simulation<D>& sim, int phase) {
 std::optional<Real> energy_stop_time(std::span<const CollapseSample> history, Real fraction) {
   std::size_t peak = 0;
   for (std::size_t k = 0; k < history.size(); ++k)
-    if (history[k].kinetic_energy > history[peak].kinetic_energy) peak = k;
+    if (history[k].kinetic_energy > history[peak].kinetic_energy || std::isnan(history[peak].kinetic_energy)) peak = k;
   std::optional<Real> t_stop;
   for (std::size_t k = history.size(); k-- > peak;) {
     if (!(history[k].kinetic_energy < fraction * history[peak].kinetic_energy)) break;
@@ -41,14 +41,15 @@ std::optional<Real> energy_stop_time(std::span<const CollapseSample> history, Re
 }
 
 // Lajeunesse et al. 2005 time the flow by its front.
-std::optional<Real> front_stop_time(std::span<const CollapseSample> history, Real tolerance) {
+std::optional<Real> front_stop_time(std::span<const CollapseSample> history, Real tolerance, Real min_rest) {
   std::optional<Real> t_stop;
   if (history.empty()) return t_stop;
-  const Real final_front = history.back().front;
+  const CollapseSample& last = history.back();
   for (std::size_t k = history.size(); k-- > 0;) {
-    if (!(std::abs(history[k].front - final_front) <= tolerance)) break;
-    if (k + 1 < history.size()) t_stop = history[k].t;
+    if (!(std::abs(history[k].front - last.front) <= tolerance)) break;
+    t_stop = history[k].t;
   }
+  if (t_stop && !(last.t - *t_stop >= min_rest)) t_stop.reset();
   return t_stop;
 }
 
@@ -87,7 +88,8 @@ void CollapseRecorder<D>::finish(const Simulation<D>& sim, output::RunOutput& ou
   if (!spec_ || history_.empty()) return;
   const Real dl = sim.scene().spacing;
   const std::optional<Real> t_stop = energy_stop_time(history_, spec_->stop_fraction);
-  const std::optional<Real> t_front_stop = front_stop_time(history_, dl);
+  // At rest for half a tau_c: a front slower than a spacing per half tau_c is taken as stopped.
+  const std::optional<Real> t_front_stop = front_stop_time(history_, dl, 0.5 * time_scale_);
   const Real area = profile_area(last_profile_, dl), initial = *spec_->l0 * *spec_->h0;
   const Real nan = std::numeric_limits<Real>::quiet_NaN();
   const Real runout = (last_.first - *spec_->l0) / *spec_->l0;

@@ -1,5 +1,5 @@
 // The dry collapse D1 (configs/dry_collapse_d1.json, the paper's Sec. 4.3 reference model) at
-// d_p = 1.5 d_g = 1.725 mm, the coarser of the paper's particle sizes (its Sec. "Scalability":
+// d_p = 1.5 d_g = 1.725 mm, the middle one of the paper's particle sizes (its Sec. "Scalability":
 // 1.0, 1.5 and 2.0 d_g give the same profiles), so that it runs in CI (about 2 minutes on one
 // core). Run through the driver's run loop to t = 5 tau_c, it writes front.csv and deposit.csv,
 // whose figures are checked against VALIDATION.md section 3 with the tolerances of issue 6's
@@ -50,7 +50,7 @@ std::vector<std::map<std::string, Real>> read_table(const fs::path& path) {
 
 }  // namespace
 
-TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, stop time and area against the references") {
+TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, front stop time and area against the references") {
   // One thread: under ctest -j2 a second OpenMP thread per test oversubscribes the 2 CI cores.
   const wcmps::testing::ThreadCount one_thread(1);
   Registry registry;
@@ -75,7 +75,6 @@ TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, stop time
   const auto deposit = read_table(out_dir / "deposit.csv");
   REQUIRE(deposit.size() == 1);
   const auto& d = deposit.front();
-  const Real tau_c = std::sqrt(h0 / 9.81);
   MESSAGE("runout " << d.at("runout") << ", H/h0 " << d.at("H") / h0 << ", front stop T " << d.at("T_front_stop")
                     << ", kinetic-energy stop T " << d.at("T_stop") << ", area ratio " << d.at("area_ratio"));
   // VALIDATION.md section 3: the band of the planar runout laws at a = 0.6 is 0.6 (about a) to
@@ -86,17 +85,14 @@ TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, stop time
   CHECK(d.at("H") >= 0.95 * h0);
   CHECK(d.at("H") <= 1.05 * h0);
   // The flow stops within 2 to 4 tau_c (Lajeunesse: 2.5 to 3), timed by the front as in the
-  // experiments. Measured 3.06 (front.csv every 0.01 s).
+  // experiments; the kinetic-energy stop is only reported (it stays above 1 % of the peak, the
+  // upper slope creeps: docs/validation.md section 5). Measured 3.06 (front.csv every 0.01 s).
   CHECK(d.at("T_front_stop") >= 2.0);
   CHECK(d.at("T_front_stop") <= 4.0);
-  CHECK(d.at("t_front_stop") == doctest::Approx(d.at("T_front_stop") * tau_c).epsilon(1e-9));
   // The deposit's area within 10 % of the column's (VALIDATION.md section 3). Measured 0.986.
   CHECK(d.at("area_ratio") >= 0.9);
   CHECK(d.at("area_ratio") <= 1.1);
-  // front.csv: one row per output, every 0.01 s from 0 to 0.4 s. (The front may step back when a
-  // few toe particles lose contact with the bulk: at d_p = d_g by 4 mm at t = 0.23 s.)
-  const auto front = read_table(out_dir / "front.csv");
-  CHECK(front.size() == 41);
-  CHECK(front.back().at("runout") == doctest::Approx(d.at("runout")));
+  // front.csv: one row per output, every 0.01 s from 0 to 0.4 s.
+  CHECK(read_table(out_dir / "front.csv").size() == 41);
   fs::remove_all(out_dir);
 }

@@ -4,7 +4,8 @@
 // its height H, its particle count, the phase's kinetic energy) and the surface profile
 // profiles/surface_NNNNNN.csv (listed in profiles/index.csv); at the end deposit.csv (L, runout,
 // H, area against the column's, when the kinetic energy fell below stop_fraction of its peak, and
-// when the front stopped: L within one spacing of its final value from then on).
+// when the front stopped: L within one spacing of its final value from then on, for at least
+// half a tau_c before the end).
 #include "wcmps/measure/surface_profile.hpp"
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/simulation/simulation.hpp"
@@ -25,9 +26,10 @@ struct CollapseSample {
 /// the last output is above it).
 std::optional<Real> energy_stop_time(std::span<const CollapseSample> history, Real fraction);
 
-/// The first output from which the front stays within tolerance of its last value, confirmed by
-/// at least one later output (none if only the last one is that close).
-std::optional<Real> front_stop_time(std::span<const CollapseSample> history, Real tolerance);
+/// The first output from which the front stays within tolerance of its last value, if it has
+/// stayed there for at least min_rest before the last output (none otherwise: still moving, or not
+/// confirmed long enough; a front creeping less than tolerance per output is not yet stopped).
+std::optional<Real> front_stop_time(std::span<const CollapseSample> history, Real tolerance, Real min_rest);
 
 template <int D>
 class CollapseRecorder {
