@@ -2,6 +2,8 @@
 // Runs the wcmps driver as a subprocess (fork + exec, no shell), with stdout and stderr captured
 // to files, an optional working directory and environment, and a hard time limit. The child never
 // sees the caller's WCMPS_PLUGIN_PATH unless the test sets it.
+#include "support/csv_reader.hpp"
+
 #include <doctest/doctest.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -137,43 +139,6 @@ inline void write_json(const std::filesystem::path& path, const nlohmann::ordere
   std::ofstream out(path);
   out << j.dump(2) << "\n";
   REQUIRE(out.good());
-}
-
-/// A simple CSV file: header and rows of cells (no quoting is expected in these files).
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  /// Index of a column; fails the test if absent.
-  std::size_t column(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return i;
-    FAIL("no column " << name);
-    return 0;
-  }
-};
-
-inline std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream ss(line);
-  while (std::getline(ss, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
-inline Csv read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  REQUIRE_MESSAGE(in.good(), "cannot open " << path.string());
-  Csv csv;
-  std::string line;
-  REQUIRE(std::getline(in, line));
-  csv.header = split_csv_line(line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    csv.rows.push_back(split_csv_line(line));
-    CHECK(csv.rows.back().size() == csv.header.size());
-  }
-  return csv;
 }
 
 /// The names of the entries of a folder, sorted.
