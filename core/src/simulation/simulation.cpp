@@ -167,6 +167,28 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   generation_ = generate_particles<D>(scene, context_, boundaries_, particles_);
   if (generation_.phase_particles == 0)
     throw InputError(fmt::format("{}: bodies: no particle lies inside the bodies (spacing {} m)", src, dl));
+  // Coulomb walls: each ghost carries its wall's friction coefficient there (infinity: no limit).
+  std::vector<Real> ghost_friction(particles_.size(), std::numeric_limits<Real>::infinity());
+  std::vector<std::uint8_t> has_friction(boundaries_.size(), 0);
+  const auto& ghost_normal = particles_.template field<Vec<D>>("wall_normal");
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (!particles_.is_wall(i)) continue;
+    const auto b = static_cast<std::size_t>(particles_.phase()[i]);
+    if (const auto mu = boundaries_[b]->wall_friction(ghost_normal[i])) ghost_friction[i] = *mu, has_friction[b] = 1;
+  }
+  for (std::size_t b = 0; b < boundaries_.size(); ++b) {
+    if (!has_friction[b]) continue;
+    if (viscous_operator_ != ViscousOperator::harmonic_mean)
+      throw InputError(fmt::format("{}: boundaries[{}].friction: a Coulomb wall needs numerics.viscous_operator = "
+                                   "\"harmonic_mean\"",
+                                   src, b));
+    if (!effective_pressure_)
+      throw InputError(fmt::format("{}: boundaries[{}].friction: a Coulomb wall limits its stress on grains by their "
+                                   "effective pressure p'; add an effective_pressure model to the scene",
+                                   src, b));
+    coulomb_walls_ = true;
+  }
+  if (coulomb_walls_) particles_.template add_field<Real>("wall_friction") = std::move(ghost_friction);
   // The grid covers the domain and the ghost layers outside it (non-periodic axes).
   Vec<D> grid_lo = context_.domain_min, grid_hi = context_.domain_max;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -414,8 +436,19 @@ void Simulation<D>::step(Real dt_cap) {
   clock = timers_.lap(StepPhase::viscosity, clock);
 
   // Second loop: viscous force (Eq. SS1-3), pressure force at t (Eq. p_grad); predictor.
+  if (coulomb_walls_) {
+    const auto& p_eff = particles_.template field<Real>("effective_pressure");
+    coulomb_normal_stress_.resize(particles_.size());
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < N; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      coulomb_normal_stress_[ui] = granular_mask_[ui] ? std::max<Real>(p_eff[ui], 0) : Real(-1);
+    }
+  }
+  const WallFriction<D> friction{coulomb_walls_ ? std::span<const Real>(particles_.template field<Real>("wall_friction")) : std::span<const Real>{},
+                                 particles_.template field<Vec<D>>("wall_normal"), coulomb_normal_stress_};
   const ViscousInput<D> vin{grid_, x, u, particles_.template field<Real>("viscosity"), wall_mask_, kernel_,
-                            context_.n0, context_.lambda};
+                            context_.n0, context_.lambda, coulomb_walls_ ? &friction : nullptr};
   if (implicit_) std::fill(viscous_force_.begin(), viscous_force_.end(), Vec<D>::Zero());
   else viscous_term<D>(viscous_operator_, vin, viscous_force_, stress_);
   if (nu_av_ > 0)

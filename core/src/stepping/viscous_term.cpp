@@ -24,15 +24,24 @@ void harmonic_mean_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     Vec<D> sum = Vec<D>::Zero();
+    CoulombSums<D> limited;
     if (!in.is_wall[ui]) {
       const Real eta_i = in.viscosity[ui];
-      in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>&, Real r) {
+      in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
         const auto uj = static_cast<std::size_t>(j);
         const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
-        sum += pair_viscosity(eta_i, eta_j) * (in.velocity[uj] - in.velocity[ui]) * in.kernel(r);
+        const Real w = in.kernel(r);
+        if (in.is_wall[uj] && coulomb_limited(in.wall_friction, ui, uj)) {
+          add_coulomb_pair<D>(limited, *in.wall_friction, uj, c * pair_viscosity(eta_i, eta_j) * w, w, c / 2, d,
+                              in.velocity[ui], in.velocity[uj]);
+          return;
+        }
+        sum += pair_viscosity(eta_i, eta_j) * (in.velocity[uj] - in.velocity[ui]) * w;
       });
     }
     out[ui] = c * sum;
+    if (limited.coupling > 0)
+      out[ui] += coulomb_scale(limited, in.wall_friction->normal_stress[ui]) * (limited.flux - limited.coupling * in.velocity[ui]);
   }
 }
 
@@ -109,6 +118,8 @@ void stress_divergence_term(const ViscousInput<D>& in, std::span<Vec<D>> out, st
 
 template <int D>
 void viscous_term(ViscousOperator op, const ViscousInput<D>& in, std::span<Vec<D>> out, std::span<Mat<D>> stress) {
+  if (in.wall_friction && op != ViscousOperator::harmonic_mean)
+    throw std::invalid_argument("Coulomb walls (a wall's friction) need the harmonic_mean viscous operator");
   switch (op) {
     case ViscousOperator::harmonic_mean: harmonic_mean_term(in, out); return;
     case ViscousOperator::target_viscosity: target_viscosity_term(in, out); return;

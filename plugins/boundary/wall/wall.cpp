@@ -3,7 +3,9 @@
 // its left (from start to end). Ghosts sit on the particle lattice outside
 // the flow, enough layers to fill r_e; their pressure is extrapolated hydrostatically from the
 // flow and their velocity mirrors (no-slip) or copies (free-slip) the tangential flow velocity
-// with zero normal component. Phase particles are never allowed inside the wall.
+// with zero normal component. Phase particles are never allowed inside the wall. A no-slip wall
+// may have a Coulomb friction coefficient: its shear stress on grains is then at most mu_w p'
+// (core/include/wcmps/stepping/wall_friction.hpp).
 #include "wcmps/base/errors.hpp"
 #include "wcmps/models/ghost_extrapolation.hpp"
 #include "wcmps/plugin/plugin_api.hpp"
@@ -14,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace {
 
@@ -28,6 +31,25 @@ class Wall final : public BoundaryModel<D> {
     segment_ = shape == "segment";
     slip_ = p.string("slip") == "free_slip" ? WallSlip::free_slip : WallSlip::no_slip;
     open_top_ = p.boolean("open_top");
+    friction_ = p.optional_real("friction");
+    if (friction_ && slip_ != WallSlip::no_slip)
+      throw InputError(fmt::format("{}.friction: a Coulomb limit applies to a no-slip wall; a free-slip wall carries no shear stress", p.path()));
+    const auto faces = p.string_list("friction_faces");
+    if (!faces.empty() && !friction_)
+      throw InputError(fmt::format("{}.friction_faces: given without friction (the Coulomb coefficient it applies)", p.path()));
+    static const char* const names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      int face = -1;
+      for (int f = 0; f < 2 * D; ++f)
+        if (faces[k] == names[f]) face = f;
+      if (face < 0)
+        throw InputError(fmt::format("{}.friction_faces[{}]: unknown face \"{}\"; expected one of {} (the direction of the "
+                                     "wall normal into the flow: a tank's floor is \"+{}\")",
+                                     p.path(), k, faces[k], fmt::join(std::vector<std::string>(names, names + 2 * D), ", "),
+                                     D == 2 ? "y" : "z"));
+      friction_faces_[static_cast<std::size_t>(face)] = true;
+    }
+    all_faces_ = faces.empty();
     clamp_ = scene.clamp_negative_pressure;
     const auto require = [&](const char* key) {
       if (p.json(key).is_null())
@@ -103,6 +125,15 @@ class Wall final : public BoundaryModel<D> {
     return out;
   }
 
+  std::optional<Real> wall_friction(const Vec<D>& normal) const override {
+    if (!friction_ || all_faces_) return friction_;
+    for (int a = 0; a < D; ++a) {  // a ghost is on face "+a" when its normal points along +a (corners: on both)
+      if (normal[a] > 1e-9 && friction_faces_[static_cast<std::size_t>(2 * a)]) return friction_;
+      if (normal[a] < -1e-9 && friction_faces_[static_cast<std::size_t>(2 * a + 1)]) return friction_;
+    }
+    return std::nullopt;
+  }
+
   void update_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept override {
     extrapolate_ghosts<D>(ctx, ghosts, slip_, Vec<D>::Zero(), clamp_);
   }
@@ -171,6 +202,9 @@ class Wall final : public BoundaryModel<D> {
   bool open_top_ = true;
   bool clamp_ = true;
   WallSlip slip_ = WallSlip::no_slip;
+  std::optional<Real> friction_;
+  std::array<bool, 6> friction_faces_{};  // +x, -x, +y, -y, +z, -z
+  bool all_faces_ = true;
   Vec<D> min_, max_;
   Index layers_ = 0;
   Real thickness_ = 0;
@@ -187,6 +221,12 @@ void register_models(Registry& registry) {
       .optional_vector("end", "m", -1, Range::any(), "segment: second end point (the flow is on the left of start -> end)")
       .choice("slip", {"no_slip", "free_slip"}, "no_slip", "tangential condition: mirrored (no-slip) or copied (free-slip)")
       .boolean("open_top", true, "tank: no wall above the interior")
+      .optional_real("friction", "", Range::closed(0, 10),
+                     "no_slip: Coulomb friction coefficient mu_w; the wall's shear stress on a granular particle is "
+                     "at most mu_w p' (absent: no limit)")
+      .string_list("friction_faces", std::vector<std::string>{},
+                   "the faces the friction applies to, by the direction of their normal into the flow (+x, -x, +y, "
+                   "-y, +z, -z; a tank's back wall at x = min is +x, its floor +y in 2-D); empty: all faces")
       .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: enough to fill r_e, ceil(r_e / dl))");
   registry.add_boundary<Wall>("wall", "solid wall of fixed ghost particles (tank, box or segment)", std::move(t));
 }

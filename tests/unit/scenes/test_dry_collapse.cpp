@@ -50,7 +50,7 @@ TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, front sto
     options.progress = false;
     const RunSummary s = run_simulation<2>(sim, out, options);
     CHECK(s.time == doctest::Approx(0.4));
-    CHECK(s.max_mach < 0.1);  // the paper's weak-compressibility condition (measured 0.052)
+    CHECK(s.max_mach < 0.1);  // the paper's weak-compressibility condition (measured 0.066)
   }
   const wcmps::testing::Csv deposit = wcmps::testing::read_csv(out_dir / "deposit.csv");
   REQUIRE(deposit.rows.size() == 1);
@@ -58,18 +58,18 @@ TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, front sto
   MESSAGE("runout " << d("runout") << ", H/h0 " << d("H") / h0 << ", front stop T " << d("T_front_stop")
                     << ", kinetic-energy stop T " << d("T_stop") << ", area ratio " << d("area_ratio"));
   // VALIDATION.md section 3: the band of the planar runout laws at a = 0.6 is 0.6 (about a) to
-  // 1.08 (1.8 a). Measured 0.72 (Lube's 1.2 a = 0.715).
+  // 1.08 (1.8 a). Measured 0.81 (Lube's 1.2 a = 0.715).
   CHECK(d("runout") >= 0.6);
   CHECK(d("runout") <= 1.08);
-  // A truncated deposit (a <~ 0.7): the final height within 5 % of h0 (issue 6). Measured 0.983.
+  // A truncated deposit (a <~ 0.7): the final height within 5 % of h0 (issue 6). Measured 0.975.
   CHECK(d("H") >= 0.95 * h0);
   CHECK(d("H") <= 1.05 * h0);
   // The flow stops within 2 to 4 tau_c (Lajeunesse: 2.5 to 3), timed by the front as in the
   // experiments; the kinetic-energy stop is only reported (it stays above 1 % of the peak, the
-  // upper slope creeps: docs/validation.md section 5). Measured 3.06 (front.csv every 0.01 s).
+  // upper slope creeps: docs/validation.md section 5). Measured 2.93 (front.csv every 0.01 s).
   CHECK(d("T_front_stop") >= 2.0);
   CHECK(d("T_front_stop") <= 4.0);
-  // The deposit's area within 10 % of the column's (VALIDATION.md section 3). Measured 0.986.
+  // The deposit's area within 10 % of the column's (VALIDATION.md section 3). Measured 0.991.
   CHECK(d("area_ratio") >= 0.9);
   CHECK(d("area_ratio") <= 1.1);
   // front.csv: one row per output, every 0.01 s from 0 to 0.4 s.

@@ -26,6 +26,10 @@ class BoundaryModel {
   virtual GhostLayer<D> generate(const SceneContext<D>& scene) const { (void)scene; return {}; }
   /// The axis this boundary makes periodic, if any (the grid then wraps it).
   virtual std::optional<int> periodic_axis() const { return std::nullopt; }
+  /// Coulomb friction coefficient mu_w of this wall at a ghost with this wall normal
+  /// (stepping/wall_friction.hpp): its shear stress on a granular particle is at most mu_w p'.
+  /// None: no limit there (plain no-slip or free-slip).
+  virtual std::optional<Real> wall_friction(const Vec<D>& normal) const { (void)normal; return std::nullopt; }
   /// Prescribed motion of this boundary's ghosts at time t (moving gate); default: fixed.
   virtual void move(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept { (void)ctx; (void)ghosts; }
   /// Sets pressure and velocity of this boundary's ghosts (indices in ghosts) from the flow.

@@ -126,6 +126,8 @@ class Simulation {
   // Scratch of one step (recomputed every step, never permuted).
   std::vector<Mat<D>> strain_tensor_, stress_;
   std::vector<Vec<D>> viscous_force_, pressure_gradient_, old_position_, collision_du_;
+  bool coulomb_walls_ = false;                 // a wall has a friction coefficient (wall_friction.hpp)
+  std::vector<Real> coulomb_normal_stress_;    // p'_i of granular particles, -1 for the others
   std::vector<Real> block_in_, block_p_, block_eta_, block_tau_;
   mutable std::vector<std::int32_t> output_phase_;  // phase index as written (walls after the phases)
 

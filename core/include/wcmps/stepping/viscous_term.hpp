@@ -5,9 +5,11 @@
 //   III stress_divergence (Eq. SS3): tau_i = D/n0 sum eta_ij W/r^2 (u_ij x r_ij + r_ij x u_ij),
 //                                     then (D/n0) sum (tau_j - tau_i) r_ij / r^2 W_ij
 // Wall (ghost) particles carry no viscosity of their own: a pair (i, ghost j) uses eta_j = eta_i.
+// Operator II also takes Coulomb walls (wall_friction.hpp); the others reject them.
 #include "wcmps/base/real.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/kernel.hpp"
+#include "wcmps/stepping/wall_friction.hpp"
 
 #include <cstdint>
 #include <span>
@@ -35,6 +37,7 @@ struct ViscousInput {
   const mps::Kernel& kernel;
   Real n0 = 0;
   Real lambda = 0;
+  const WallFriction<D>* wall_friction = nullptr;  // Coulomb walls (operator II only); null: none
 };
 
 /// (div tau)_i for every phase particle i (walls: zero). `stress` is scratch space of size N
