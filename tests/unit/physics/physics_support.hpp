@@ -50,6 +50,20 @@ std::unique_ptr<Simulation<D>> make_simulation(const Json& raw, const Builtins& 
   return std::make_unique<Simulation<D>>(scene, b.registry);
 }
 
+/// Steps the simulation to its t_end. After every step: no run-time fault, a converged implicit
+/// solve, then after_step(sim).
+template <int D, class F>
+void run_to_end(Simulation<D>& sim, F&& after_step) {
+  const Real t_end = sim.scene().time.t_end;
+  while (sim.time() < t_end - 1e-12) {
+    sim.step(t_end - sim.time());
+    const auto fault = sim.check_guards();
+    REQUIRE_MESSAGE(!fault.has_value(), (fault ? fault->cause + ": " + fault->detail : ""));
+    REQUIRE(sim.last_solve().converged);
+    after_step(sim);
+  }
+}
+
 /// The state of the phase particles, keyed (sorted) by particle id.
 template <int D>
 struct PhaseState {

@@ -50,25 +50,20 @@ Json incline_scene(Real theta_deg, std::optional<Real> friction) {
   return s;
 }
 
-// Mean down-slope velocity of the layer at each step after t_from: (t, u) pairs.
+// Mean down-slope velocity of the layer after each step: (t, u) pairs.
 std::vector<std::pair<Real, Real>> mean_velocity(Real theta_deg, std::optional<Real> friction) {
   const ThreadCount one_thread(1);  // see physics_support.hpp
   Builtins b;
   auto sim = make_simulation<2>(incline_scene(theta_deg, friction), b, "coulomb_wall.json");
   std::vector<std::pair<Real, Real>> out;
-  const Real t_end = sim->scene().time.t_end;
-  while (sim->time() < t_end - 1e-12) {
-    sim->step(t_end - sim->time());
-    const auto fault = sim->check_guards();
-    REQUIRE_MESSAGE(!fault.has_value(), (fault ? fault->cause + ": " + fault->detail : ""));
-    REQUIRE(sim->last_solve().converged);
-    const ParticleSet<2>& ps = sim->particles();
+  run_to_end(*sim, [&](const Simulation<2>& s) {
+    const ParticleSet<2>& ps = s.particles();
     Real sum = 0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < ps.size(); ++i)
       if (!ps.is_wall(i)) sum += ps.velocity()[i][0], ++n;
-    out.emplace_back(sim->time(), sum / static_cast<Real>(n));
-  }
+    out.emplace_back(s.time(), sum / static_cast<Real>(n));
+  });
   return out;
 }
 

@@ -18,13 +18,7 @@ BedError settle(const std::string& model) {
   Builtins b;
   auto sim = make_simulation<2>(with_overrides(config("submerged_bed.json"), {"effective_pressure.model=" + model}), b,
                                 "submerged_bed.json");
-  const Real t_end = sim->scene().time.t_end;
-  while (sim->time() < t_end - 1e-12) {
-    sim->step(t_end - sim->time());
-    const auto fault = sim->check_guards();
-    REQUIRE_MESSAGE(!fault.has_value(), (fault ? fault->cause + ": " + fault->detail : ""));
-    REQUIRE(sim->last_solve().converged);
-  }
+  run_to_end(*sim, [](const Simulation<2>&) {});
   const ParticleSet<2>& ps = sim->particles();
   const PhaseInfo& beads = sim->context().phases.at(1);
   REQUIRE(beads.granular());
