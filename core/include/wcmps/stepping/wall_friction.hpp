@@ -15,7 +15,7 @@
 #include "wcmps/base/real.hpp"
 
 #include <algorithm>
-#include <cstdint>
+#include <cstddef>
 #include <limits>
 #include <span>
 
@@ -26,7 +26,7 @@ template <int D>
 struct WallFriction {
   std::span<const Real> coefficient;    // mu_w of the ghost's wall; infinity: no limit (and for phase particles)
   std::span<const Vec<D>> normal;       // the ghost's wall normal, into the flow
-  std::span<const Real> normal_stress;  // p'_i of a granular particle; negative: not limited (other phases)
+  std::span<const Real> normal_stress;  // p'_i >= 0 of a granular particle; negative: not limited (other phases)
 };
 
 /// Sums over particle i's limited ghosts (those of walls with a finite mu_w).
