@@ -321,6 +321,81 @@ TEST_CASE("effective pressure: submerged_dynamic uses p_j of the surface particl
   CHECK(zero == 6);  // the rows 4 dl and more below the top
 }
 
+TEST_CASE("effective pressure: submerged_dynamic with hydrostatic pore pressure on a bed at rest") {
+  // pore_pressure = hydrostatic: p'_i = phi_p,i (<p>_i - p_s - rho_f g (h_i + dl/2)). On the bed at
+  // rest <p>_i - p_s = rho_b g (y_top + dl/2 - y_i) deep in the bed, so p' = phi_p,i (rho_b - rho_f)
+  // g (h_bed - y_i), the same closed form as the paper's bulk ratio; near the interface the water
+  // neighbours' excess (rho_b - rho_f) g (y_j - h_bed) over less than half the kernel weight gives
+  //   0 <= p'_i - exact <= phi_p,i (rho_b - rho_f) g (r_e - dl/2) / 2.
+  auto bed = lattice_bed<2>(12, 10, 6, true);
+  bed->set_volume_fraction();
+  for (std::size_t i = 0; i < bed->size(); ++i)
+    if (bed->granular(i) && bed->y(i) < 5 * dl && std::fmod(bed->x(i)[0], 2 * dl) < dl) bed->phi()[i] *= 0.8;
+  set_submerged_hydrostatic(*bed);
+  const std::vector<Real> out = evaluate<2>("submerged_dynamic", *bed, Json{{"pore_pressure", "hydrostatic"}});
+  const std::vector<Real> paper = evaluate<2>("submerged_dynamic", *bed);
+  const Real rho_b = bulk_density(true);
+  const Real scale = rho_b * g * bed->h_water;
+  int deep = 0, near = 0;
+  for (std::size_t i = 0; i < bed->size(); ++i) {
+    if (!bed->granular(i)) continue;
+    CAPTURE(bed->y(i));
+    const Real exact = bed->phi()[i] * (rho_b - rho_f) * g * (bed->h_bed - bed->y(i));
+    const Real err = out[i] - exact;
+    if (bed->y_top - bed->y(i) > re - dl) {
+      ++deep;
+      CHECK(std::abs(err) <= 1e-12 * scale);
+      CHECK(std::abs(out[i] - paper[i]) <= 1e-12 * scale);  // the two forms agree at rest
+    } else {
+      ++near;
+      CHECK(err >= -1e-12 * scale);
+      CHECK(err <= bed->phi()[i] * (rho_b - rho_f) * g * (re - dl / 2) / 2);
+    }
+  }
+  CHECK(deep == 7 * 12);
+  CHECK(near == 3 * 12);
+  check_untouched(*bed, out);
+}
+
+TEST_CASE("effective pressure: submerged_dynamic where the grains carry no overburden: the two pore pressures") {
+  // Total pressure = the water's hydrostatic pressure everywhere, p = rho_f g (H_w - y), as at a
+  // grain face to the water or in a bed whose grains float: nothing is carried by the grain contacts.
+  // hydrostatic: p'_i = phi_p,i (<p>_i - p_s - rho_f g (h_i + dl/2)) = 0 deep in the bed (the
+  // linear law is reproduced exactly there). The paper's bulk ratio (<p>_i - p_s) Delta rho_i / rho_b
+  // keeps phi_p,i phi0 (rho_g - rho_f) / rho_b * rho_f g (h_bed - y_i), a share of the water's own
+  // hydrostatic pressure (p_s = p_j - rho_b g dl / 2 also carries rho_b instead of rho_f: + (rho_b -
+  // rho_f) g dl / 2).
+  auto bed = lattice_bed<2>(12, 10, 6, true);
+  bed->set_volume_fraction();
+  for (std::size_t i = 0; i < bed->size(); ++i) bed->ps->pressure()[i] = rho_f * g * (bed->h_water - bed->y(i));
+  const std::vector<Real> hyd = evaluate<2>("submerged_dynamic", *bed, Json{{"pore_pressure", "hydrostatic"}});
+  const std::vector<Real> paper = evaluate<2>("submerged_dynamic", *bed);
+  const Real rho_b = bulk_density(true);
+  const Real scale = rho_b * g * bed->h_water;
+  int deep = 0;
+  for (std::size_t i = 0; i < bed->size(); ++i) {
+    if (!bed->granular(i) || bed->y_top - bed->y(i) <= re - dl) continue;
+    CAPTURE(bed->y(i));
+    ++deep;
+    // p_s = p_j - rho_b g dl/2 with p_j the water law at y_top: the hydrostatic pore pressure at i is
+    // p_s + rho_f g (h_bed - y_i), so <p>_i - p_pore = (rho_b - rho_f) g dl / 2.
+    const Real offset = (rho_b - rho_f) * g * dl / 2;
+    CHECK(std::abs(hyd[i] - bed->phi()[i] * offset) <= 1e-12 * scale);
+    const Real ratio = phi0 * bed->phi()[i] * (rho_g - rho_f) / rho_b;
+    const Real share = ratio * (rho_f * g * (bed->h_bed - bed->y(i)) + offset);
+    CHECK(std::abs(paper[i] - share) <= 1e-12 * scale);
+  }
+  CHECK(deep == 7 * 12);
+}
+
+TEST_CASE("effective pressure: submerged_dynamic refuses an unknown pore_pressure") {
+  auto bed = lattice_bed<2>(12, 4, 2, true);
+  const std::string err =
+      input_error_of([&] { (void)make_model<2>("submerged_dynamic", bed->scene, Json{{"pore_pressure", "drained"}}); });
+  CHECK(err.find("pore_pressure") != std::string::npos);
+  CHECK(err.find("hydrostatic") != std::string::npos);
+}
+
 TEST_CASE("effective pressure: the models give the same bits on 1 and 2 threads") {
   // A jittered submerged bed (random volume fractions near the surface, every model path).
   auto bed = lattice_bed<2>(24, 14, 6, true);

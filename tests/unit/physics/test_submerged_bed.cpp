@@ -1,6 +1,7 @@
 // A granular bed at rest under water (configs/submerged_bed.json; VALIDATION.md section 2): once
 // settled, the effective pressure of both submerged models is p' = phi_g (rho_g - rho_f) g (h_bed - y)
-// within 5 % RMS (the tolerance), normalised by its value at the bed's foot.
+// within 5 % RMS (the tolerance), normalised by its value at the bed's foot; and how the
+// hydrostatic pore pressure of submerged_dynamic departs from it (second test case).
 #include "unit/physics/physics_support.hpp"
 
 using namespace wcmps;
@@ -11,12 +12,13 @@ namespace {
 struct BedError {
   Real rms = 0;        // RMS of p' - exact over the granular particles, / exact at the foot
   Real max_speed = 0;  // of the granular particles at the end [m/s]
+  Real rho_b_over_drho = 0;  // rho_b / (phi0 (rho_g - rho_f)) of the beads
 };
 
-BedError settle(const std::string& model) {
+BedError settle(const std::vector<std::string>& overrides) {
   const ThreadCount one_thread(1);  // see physics_support.hpp
   Builtins b;
-  auto sim = make_simulation<2>(with_overrides(config("submerged_bed.json"), {"effective_pressure.model=" + model}), b,
+  auto sim = make_simulation<2>(with_overrides(config("submerged_bed.json"), overrides), b,
                                 "submerged_bed.json");
   run_to_end(*sim, [](const Simulation<2>&) {});
   const ParticleSet<2>& ps = sim->particles();
@@ -38,7 +40,7 @@ BedError settle(const std::string& model) {
     max_speed = std::max(max_speed, ps.velocity()[i].norm());
     ++n;
   }
-  return {std::sqrt(sq / static_cast<Real>(n)) / (drho * g * h_bed), max_speed};
+  return {std::sqrt(sq / static_cast<Real>(n)) / (drho * g * h_bed), max_speed, beads.density / drho};
 }
 
 }  // namespace
@@ -46,9 +48,30 @@ BedError settle(const std::string& model) {
 TEST_CASE("physics: submerged bed at rest, effective pressure of submerged_dynamic and submerged_static") {
   for (const std::string model : {"submerged_dynamic", "submerged_static"}) {
     CAPTURE(model);
-    const BedError e = settle(model);
+    const BedError e = settle({"effective_pressure.model=" + model});
     MESSAGE(model << ": RMS error of p' " << 100 * e.rms << " % of its foot value; grains' max speed " << e.max_speed << " m/s");
     CHECK(e.max_speed < 0.01);  // at rest
     CHECK(e.rms < 0.05);
   }
+}
+
+TEST_CASE("physics: submerged bed at rest, submerged_dynamic with the hydrostatic pore pressure") {
+  // The two ways of removing the pore pressure map an error dp of the total (EOS) pressure
+  // differently: the paper's bulk ratio gives dp Delta rho / rho_b, the hydrostatic form dp itself.
+  // Relative to the foot value Delta rho g h_bed, the hydrostatic form's error is the bulk ratio's
+  // times rho_b / Delta rho (2.08 for these beads). On this bed (dl = 5 mm) the total pressure of
+  // the two rows on the floor is about 200 Pa (7 %) below the overburden, so the hydrostatic form
+  // does NOT meet the 5 % of the test above (docs/validation.md section 2 gives the figure). What
+  // is checked: the bed is at rest, and the hydrostatic form's error is the bulk ratio's amplified
+  // by rho_b / Delta rho within 15 % (the beds settle under slightly different yield stresses), so
+  // that it adds no error of its own.
+  const BedError paper = settle({"effective_pressure.model=submerged_dynamic"});
+  const BedError hyd = settle({"effective_pressure.model=submerged_dynamic", "effective_pressure.pore_pressure=hydrostatic"});
+  MESSAGE("hydrostatic pore pressure: RMS error of p' " << 100 * hyd.rms << " % of its foot value (bulk ratio: "
+                                                         << 100 * paper.rms << " %); grains' max speed " << hyd.max_speed
+                                                         << " m/s");
+  CHECK(hyd.rho_b_over_drho == doctest::Approx(1930.0 / 930.0));
+  CHECK(hyd.max_speed < 0.01);
+  CHECK(hyd.rms / paper.rms > 0.85 * hyd.rho_b_over_drho);
+  CHECK(hyd.rms / paper.rms < 1.15 * hyd.rho_b_over_drho);
 }
