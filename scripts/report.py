@@ -112,6 +112,9 @@ DEPOSIT_COLUMNS = ["t_end", "t_stop", "T_stop", "L", "runout", "H", "area", "ini
 DEPOSIT_FRONT_STOP_COLUMNS = ["t_front_stop", "T_front_stop"]
 # The solver's rule (collapse_recorder.cpp): the front must rest half a tau_c to count as stopped.
 FRONT_MIN_REST_T = 0.5
+# The deposit-shape row: the top is "flat" where h is within 5 % of the highest point (the
+# truncated-height tolerance of issue 6 for D1).
+SHAPE_FLAT_FRACTION = 0.95
 
 DEBIAN_PACKAGE = {"matplotlib": "python3-matplotlib", "numpy": "python3-numpy"}
 
@@ -441,6 +444,34 @@ class Measured:
         self.where = "deposit.csv" if self.from_deposit else f"last front.csv row, T = {fmt(last['T'])}"
 
 
+def deposit_shape(run):
+    """The shape of the last surface profile: (T, highest h, x of the highest / l0, farthest x where
+    h >= 0.95 of the highest / l0, h nearest the back wall / the highest); None without a profile.
+    x is measured from the column's back (output.front.origin)."""
+    if not run.profiles or not run.profiles[-1][3]:
+        return None
+    T, _, _, rows = run.profiles[-1]
+    origin = run.origin if run.origin is not None else 0.0
+    top = max(rows, key=lambda r: r["h"])
+    if not top["h"] > 0:
+        return None
+    flat = max(r["x"] for r in rows if r["h"] >= SHAPE_FLAT_FRACTION * top["h"])
+    wall = min(rows, key=lambda r: abs(r["x"] - origin))
+    return (T, top["h"], (top["x"] - origin) / run.l0, (flat - origin) / run.l0, wall["h"] / top["h"])
+
+
+def shape_row(run, described):
+    """The row that reports the final deposit's shape against the description of the references."""
+    shape = deposit_shape(run)
+    if shape is None:
+        return ("final deposit shape", described, "VALIDATION.md §3, §4", "n/a (no surface profile)", "—", "info")
+    T, top, x_top, x_flat, wall = shape
+    measured = (f"top within {1 - SHAPE_FLAT_FRACTION:.0%} of its highest ({fmt(top / run.h0)} h0, at x = {fmt(x_top)} "
+                f"l0) out to x = {fmt(x_flat)} l0; h at the back wall {fmt(wall)} of the highest (last profile, "
+                f"T = {fmt(T)})")
+    return ("final deposit shape", described, "VALIDATION.md §3, §4", measured, "—", "info (a description)")
+
+
 def verdict(inside, provisional=False):
     v = "pass" if inside else "**outside**"
     return v + " (provisional)" if provisional else v
@@ -506,6 +537,12 @@ def build_rows(run, setup, m, dry_stop_T):
     else:
         shape = "trapezoidal, flat top" if ref["a"] < 1 else "triangular"
         rows.append(("final height H/h0", f"— (deposit {shape})", "VALIDATION.md §4", height_measured, "—", "info"))
+    if dry:
+        described = "truncated, flat top at h0" if ref["H_inf"] == "truncated" else "no flat top (not truncated)"
+    else:
+        described = ("trapezoidal, flat top slightly wider than dry" if ref["a"] < 1
+                     else "triangular, concave top, as dry")
+    rows.append(shape_row(run, described))
     # Stop time: the front's stop and the kinetic energy's, each against the references.
     for st in m.stops:
         name = f"stop time {st.label} [tau_c]"

@@ -5,7 +5,8 @@
 #   - the full fixture: exit 0, the four PNGs are non-empty PNG files, report.md holds the table
 #     (header and every D1 row), the embedded figures, the guessed setup D1, and the fixture's verdicts;
 #   - no deposit.csv, an empty t_stop, a single profile, no resolved_scene.json, S1 with and without
-#     --dry-stop-T: exit 0 with the matching words in report.md;
+#     --dry-stop-T, a last profile made for the deposit-shape row: exit 0 with the matching words in
+#     report.md;
 #   - a missing OUT, a missing front.csv, a malformed front.csv/deposit.csv/profile, malformed
 #     JSON: non-zero exit and a message naming the file.
 # Usage: tests/scripts/test_report.sh          (PYTHON=... to use another interpreter)
@@ -119,6 +120,13 @@ expect_ok s1nodep "$d" --setup S1 --dry-front-stop-T 1.0; has s1nodep "| pass (p
 rc=0; "$python" "$report" "$fixture" --setup S1 --dry-front-stop-T 0 -o "$tmp/zero.report" >"$tmp/zero.log" 2>&1 || rc=$?
 if [ "$rc" -eq 2 ] && grep -qF -- "--dry-front-stop-T" "$tmp/zero.log"; then ok "zero dry stop: exit 2 naming the option"
 else fail "zero dry stop: exit $rc: $(cat "$tmp/zero.log")"; fi
+
+# The deposit-shape row, on a last profile made for it: highest 0.061 m = h0 at x = 0.25 l0, within
+# 5 % of it (>= 0.05795 m) out to x = 0.5 l0, 0.058 / 0.061 = 0.951 of it at the back wall.
+d=$(variant shape); printf 'x,h\n0.0051,0.058\n0.0255,0.061\n0.051,0.059\n0.0765,0.04\n0.102,0.02\n' >"$d/profiles/surface_000012.csv"
+expect_ok shape "$d"
+has shape "| final deposit shape | truncated, flat top at h0 | VALIDATION.md §3, §4 | top within 5% of its highest (1 h0, at x = 0.25 l0) out to x = 0.5 l0; h at the back wall 0.951 of the highest (last profile, T = 6) |"
+expect_ok shapes2 "$d" --setup S2; has shapes2 "| final deposit shape | triangular, concave top, as dry |"
 
 # 3. Errors: non-zero exit, message naming the file.
 expect_fail missing "$tmp/no_such_run" "$tmp/no_such_run"
