@@ -1,7 +1,7 @@
 // A granular bed at rest under water (configs/submerged_bed.json; VALIDATION.md section 2): once
 // settled, the effective pressure of both submerged models is p' = phi_g (rho_g - rho_f) g (h_bed - y)
 // within 5 % RMS (the tolerance), normalised by its value at the bed's foot; and how the
-// hydrostatic pore pressure of submerged_dynamic departs from it (second test case).
+// hydrostatic pore pressure of submerged_dynamic departs from it.
 #include "unit/physics/physics_support.hpp"
 
 using namespace wcmps;
@@ -46,30 +46,28 @@ BedError settle(const std::vector<std::string>& overrides) {
 }  // namespace
 
 TEST_CASE("physics: submerged bed at rest, effective pressure of submerged_dynamic and submerged_static") {
+  BedError paper;  // submerged_dynamic with the paper's Eq. (ep)
   for (const std::string model : {"submerged_dynamic", "submerged_static"}) {
     CAPTURE(model);
     const BedError e = settle({"effective_pressure.model=" + model});
     MESSAGE(model << ": RMS error of p' " << 100 * e.rms << " % of its foot value; grains' max speed " << e.max_speed << " m/s");
     CHECK(e.max_speed < 0.01);  // at rest
     CHECK(e.rms < 0.05);
+    if (model == "submerged_dynamic") paper = e;
   }
-}
 
-TEST_CASE("physics: submerged bed at rest, submerged_dynamic with the hydrostatic pore pressure") {
-  // The two ways of removing the pore pressure map an error dp of the total (EOS) pressure
-  // differently: the paper's bulk ratio gives dp Delta rho / rho_b, the hydrostatic form dp itself.
-  // Relative to the foot value Delta rho g h_bed, the hydrostatic form's error is the bulk ratio's
-  // times rho_b / Delta rho (2.08 for these beads). On this bed (dl = 5 mm) the total pressure of
-  // the two rows on the floor is about 200 Pa (7 %) below the overburden, so the hydrostatic form
-  // does NOT meet the 5 % of the test above (docs/validation.md section 2 gives the figure). What
-  // is checked: the bed is at rest, and the hydrostatic form's error is the bulk ratio's amplified
-  // by rho_b / Delta rho within 15 % (the beds settle under slightly different yield stresses), so
-  // that it adds no error of its own.
-  const BedError paper = settle({"effective_pressure.model=submerged_dynamic"});
+  // submerged_dynamic with pore_pressure = hydrostatic. The two ways of removing the pore pressure
+  // map an error dp of the total (EOS) pressure differently: the paper's bulk ratio gives
+  // dp Delta rho / rho_b, the hydrostatic form dp itself. Relative to the foot value
+  // Delta rho g h_bed, the hydrostatic form's error is the bulk ratio's times rho_b / Delta rho
+  // (2.08 for these beads). On this bed (dl = 5 mm) the total pressure of the bottom row is about
+  // 200 Pa (7 %) below the overburden, so the hydrostatic form does NOT meet the 5 % above
+  // (docs/validation.md section 2 gives the figure). What is checked: the bed is at rest, and the
+  // hydrostatic form's error is the bulk ratio's amplified by rho_b / Delta rho within 15 % (the
+  // beds settle under slightly different yield stresses): it adds no error of its own.
   const BedError hyd = settle({"effective_pressure.model=submerged_dynamic", "effective_pressure.pore_pressure=hydrostatic"});
-  MESSAGE("hydrostatic pore pressure: RMS error of p' " << 100 * hyd.rms << " % of its foot value (bulk ratio: "
-                                                         << 100 * paper.rms << " %); grains' max speed " << hyd.max_speed
-                                                         << " m/s");
+  MESSAGE("submerged_dynamic, hydrostatic pore pressure: RMS error of p' " << 100 * hyd.rms << " % of its foot value; "
+          "grains' max speed " << hyd.max_speed << " m/s");
   CHECK(hyd.rho_b_over_drho == doctest::Approx(1930.0 / 930.0));
   CHECK(hyd.max_speed < 0.01);
   CHECK(hyd.rms / paper.rms > 0.85 * hyd.rho_b_over_drho);
