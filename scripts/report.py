@@ -115,6 +115,8 @@ FRONT_MIN_REST_T = 0.5
 # The deposit-shape row: the top is "flat" where h is within 5 % of the highest point (the
 # truncated-height tolerance of issue 6 for D1).
 SHAPE_FLAT_FRACTION = 0.95
+# The peak grain speed is read after the gate has cleared: from T = 1 on.
+SPEED_FROM_T = 1.0
 
 DEBIAN_PACKAGE = {"matplotlib": "python3-matplotlib", "numpy": "python3-numpy"}
 
@@ -460,6 +462,31 @@ def deposit_shape(run):
     return (T, top["h"], (top["x"] - origin) / run.l0, (flat - origin) / run.l0, wall["h"] / top["h"])
 
 
+def grain_density_of_front_phase(run):
+    """rho_b of the phase that output.front follows (resolved_scene.json), or None."""
+    name = run.front_spec.get("phase")
+    phases = run.scene.get("phases") if isinstance(run.scene.get("phases"), list) else []
+    for ph in phases:
+        if isinstance(ph, dict) and ph.get("name") == name:
+            rho = ph.get("density")
+            return float(rho) if isinstance(rho, (int, float)) and not isinstance(rho, bool) and rho > 0 else None
+    return None
+
+
+def speed_row(run, dry):
+    """The grains' peak mean speed sqrt(2 KE / (rho_b A0)) from T = 1 on, / sqrt(g h0)."""
+    name = f"peak grain speed sqrt(2 KE / (rho_b A0)) from T = {SPEED_FROM_T:g}, / sqrt(g h0)"
+    reference = "—" if dry else "smaller than dry (the paper)"
+    rho = grain_density_of_front_phase(run)
+    rows = [r for r in run.front if r["T"] >= SPEED_FROM_T]
+    if rho is None or run.deposit is None or not rows or not run.deposit["initial_area"] > 0:
+        return (name, reference, "VALIDATION.md §4", "n/a (needs the phase density, deposit.csv and T >= 1)", "—", "info")
+    top = max(rows, key=lambda r: r["kinetic_energy"])
+    v = math.sqrt(2.0 * top["kinetic_energy"] / (rho * run.deposit["initial_area"]))
+    measured = f"{fmt(v / math.sqrt(run.g * run.h0))} ({fmt(v)} m/s at T = {fmt(top['T'])})"
+    return (name, reference, "VALIDATION.md §4", measured, "—", "info")
+
+
 def shape_row(run, described):
     """The row that reports the final deposit's shape against the description of the references."""
     shape = deposit_shape(run)
@@ -543,6 +570,7 @@ def build_rows(run, setup, m, dry_stop_T):
         described = ("trapezoidal, flat top slightly wider than dry" if ref["a"] < 1
                      else "triangular, concave top, as dry")
     rows.append(shape_row(run, described))
+    rows.append(speed_row(run, dry))
     # Stop time: the front's stop and the kinetic energy's, each against the references.
     for st in m.stops:
         name = f"stop time {st.label} [tau_c]"

@@ -128,6 +128,20 @@ expect_ok shape "$d"
 has shape "| final deposit shape | truncated, flat top at h0 | VALIDATION.md §3, §4 | top within 5% of its highest (1 h0, at x = 0.25 l0) out to x = 0.5 l0; h at the back wall 0.951 of the highest (last profile, T = 6) |"
 expect_ok shapes2 "$d" --setup S2; has shapes2 "| final deposit shape | triangular, concave top, as dry |"
 
+# The peak-grain-speed row: n/a without the phase's density; with it (rho_b = 1575), the fixture's
+# largest kinetic energy from T = 1 on (1.20012 J/m at T = 1.4) over A0 = 0.006222 m^2 gives
+# v = sqrt(2 x 1.20012 / (1575 x 0.006222)) = 0.4949 m/s, / sqrt(9.81 x 0.061) = 0.640.
+has full "| peak grain speed sqrt(2 KE / (rho_b A0)) from T = 1, / sqrt(g h0) | — | VALIDATION.md §4 | n/a (needs the phase density"
+d=$(variant speed)
+"$python" - "$d/resolved_scene.json" <<'PY'
+import json, sys
+path = sys.argv[1]
+scene = json.load(open(path))
+scene["phases"] = [{"name": scene["output"]["front"]["phase"], "kind": "granular", "density": 1575.0}]
+json.dump(scene, open(path, "w"))
+PY
+expect_ok speed "$d"; has speed "| 0.64 (0.495 m/s at T = 1.4) |"
+
 # 3. Errors: non-zero exit, message naming the file.
 expect_fail missing "$tmp/no_such_run" "$tmp/no_such_run"
 d=$(variant nofront); rm "$d/front.csv"; expect_fail nofront "$d" "$d/front.csv"
