@@ -15,6 +15,7 @@ endif()
 
 option(WCMPS_BUILD_TESTS "Build the test suite" ON)
 option(WCMPS_WERROR "Treat warnings as errors" OFF)
+option(WCMPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (make sanitize)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -27,6 +28,13 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_library(wcmps_warnings INTERFACE)
 target_compile_options(wcmps_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${WCMPS_WERROR}>:-Werror>)
+
+# Sanitizers apply to every target, the core and the plugins included (a plugin dlopen'ed into an
+# instrumented driver must be instrumented too); any undefined behaviour stops the process.
+if(WCMPS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Layout of the build and install trees: plugins live in lib/wcmps/plugins relative to the
 # executable's bin/ folder; the loader finds them there without any environment variable.

@@ -10,3 +10,8 @@ foreach(kind_dir ${WCMPS_PLUGIN_KIND_DIRS})
     endforeach()
   endif()
 endforeach()
+
+# `cmake --build . --target wcmps_plugins` builds every built-in plugin (what `make run` needs
+# besides the driver, without the test suite).
+get_property(WCMPS_BUILTIN_PLUGIN_TARGETS GLOBAL PROPERTY WCMPS_BUILTIN_PLUGINS)
+add_custom_target(wcmps_plugins DEPENDS ${WCMPS_BUILTIN_PLUGIN_TARGETS})

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Fingerprints of the shipped scenes: runs each configs/*.json for a fixed number of steps and
 # prints one SHA-256 per scene over everything the run wrote that is not a wall-clock figure
-# (the final CSV snapshot with every field, diagnostics.csv without its wall_seconds column,
+# (the final CSV snapshot with every field, diagnostics.csv without its wall_seconds and
+# collisions columns (a count of the DPC hook's corrections, present only when it runs; their
+# effect is in the snapshot),
 # front.csv, profiles/, deposit.csv, profile.csv). Two builds that print the same fingerprints
 # computed the same bits; a refactoring that claims "results unchanged" shows it this way:
 #
@@ -33,9 +35,9 @@ for scene in "${scenes[@]}"; do
   last=$(ls "$out"/snapshots/*.csv | sort | tail -1)
   {
     cat "$last"
-    # diagnostics.csv without the wall-clock column
-    awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_seconds") w = i }
-             { line = ""; for (i = 1; i <= NF; ++i) if (i != w) line = line (line == "" ? "" : ",") $i; print line }' \
+    # diagnostics.csv without the wall-clock and collision-count columns
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_seconds" || $i == "collisions") skip[i] = 1 }
+             { line = ""; for (i = 1; i <= NF; ++i) if (!(i in skip)) line = line (line == "" ? "" : ",") $i; print line }' \
       "$out/diagnostics.csv"
     for f in front.csv deposit.csv profile.csv; do if [ -f "$out/$f" ]; then cat "$out/$f"; fi; done
     if [ -d "$out/profiles" ]; then cat "$out"/profiles/*.csv; fi

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "unit/plugin/plugin_test_support.hpp"
+#include "support/plugin_test_support.hpp"
 #include "wcmps/models/effective_pressure_model.hpp"
 #include "wcmps/models/model_context.hpp"
 #include "wcmps/mps/cell_grid.hpp"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/kernel.hpp"

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "unit/mps/mps_test_support.hpp"
+#include "support/mps_test_support.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 
 using wcmps::Index;

@@ -24,7 +24,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "unit/mps/mps_test_support.hpp"
+#include "support/mps_test_support.hpp"
 #include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/mps/operators.hpp"
 

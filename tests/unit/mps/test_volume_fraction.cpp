@@ -1,6 +1,6 @@
 // Eq. (vf): the particle volume fraction phi_p,i = (n_i / n0) sum_{j granular} W / sum_{j not wall} W,
 // against a brute-force evaluation and its closed-form limits.
-#include "unit/mps/mps_test_support.hpp"
+#include "support/mps_test_support.hpp"
 #include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/mps/operators.hpp"
 

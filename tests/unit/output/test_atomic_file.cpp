@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "support/vtu_reader.hpp"
-#include "unit/output/output_test_folder.hpp"
+#include "support/output_test_folder.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/output/atomic_file.hpp"
 #include "wcmps/output/csv_writer.hpp"

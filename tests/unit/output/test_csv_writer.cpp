@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "support/vtu_reader.hpp"
-#include "unit/output/output_test_folder.hpp"
+#include "support/output_test_folder.hpp"
 #include "wcmps/output/csv_writer.hpp"
 
 using wcmps::output::CsvTable;

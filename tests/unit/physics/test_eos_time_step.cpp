@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 #include "wcmps/stepping/equation_of_state.hpp"
 #include "wcmps/stepping/time_step.hpp"
 

@@ -16,7 +16,7 @@
 #include <cmath>
 #include <limits>
 
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;

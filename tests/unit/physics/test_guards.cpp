@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;

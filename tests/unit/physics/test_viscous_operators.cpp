@@ -23,8 +23,8 @@
 #include <cmath>
 #include <vector>
 
-#include "unit/mps/mps_test_support.hpp"
-#include "unit/physics/physics_support.hpp"
+#include "support/mps_test_support.hpp"
+#include "support/physics_support.hpp"
 #include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/stepping/viscous_term.hpp"
 

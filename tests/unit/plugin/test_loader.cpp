@@ -14,8 +14,8 @@
 #include <fmt/format.h>
 
 #include "plugins/test_plugin_constants.hpp"
-#include "unit/output/output_test_folder.hpp"
-#include "unit/plugin/plugin_test_support.hpp"
+#include "support/output_test_folder.hpp"
+#include "support/plugin_test_support.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/models/model_context.hpp"
 #include "wcmps/plugin/fingerprint.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "unit/plugin/plugin_test_support.hpp"
+#include "support/plugin_test_support.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/plugin/parameters.hpp"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "unit/plugin/plugin_test_support.hpp"
+#include "support/plugin_test_support.hpp"
 #include "wcmps/models/model_context.hpp"
 #include "wcmps/models/rheology_model.hpp"
 #include "wcmps/plugin/loader.hpp"

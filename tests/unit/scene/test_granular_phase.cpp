@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "unit/plugin/plugin_test_support.hpp"
+#include "support/plugin_test_support.hpp"
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/registry.hpp"
 #include "wcmps/scene/scene.hpp"

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "unit/output/output_test_folder.hpp"
-#include "unit/plugin/plugin_test_support.hpp"
+#include "support/output_test_folder.hpp"
+#include "support/plugin_test_support.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/registry.hpp"

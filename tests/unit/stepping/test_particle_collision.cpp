@@ -3,7 +3,7 @@
 // momentum kept, no change for separating, sliding or distant pairs, walls of infinite mass.
 #include <doctest/doctest.h>
 
-#include "../mps/mps_test_support.hpp"
+#include "support/mps_test_support.hpp"
 #include "wcmps/stepping/particle_collision.hpp"
 
 #include <cmath>

@@ -1,7 +1,7 @@
 // numerics.implicit.picard_iterations: extra implicit solves with the viscosity re-evaluated from
 // the predicted velocity. For a Newtonian fluid the viscosity does not depend on the velocity, so
 // they change nothing beyond the solver tolerance; for a Bingham plastic they do.
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;

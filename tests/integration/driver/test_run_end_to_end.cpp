@@ -12,10 +12,10 @@
 
 #include <fmt/format.h>
 
-#include "driver/driver_test_support.hpp"
+#include "support/driver_test_support.hpp"
 #include "support/vtu_reader.hpp"
-#include "unit/output/output_test_folder.hpp"
-#include "unit/plugin/plugin_test_support.hpp"
+#include "support/output_test_folder.hpp"
+#include "support/plugin_test_support.hpp"
 #include "wcmps/base/version.hpp"
 #include "wcmps/plugin/fingerprint.hpp"
 #include "wcmps/plugin/plugin_api.hpp"

@@ -9,7 +9,7 @@
 // Tolerance: 10 % on a. The limit acts on the particles within r_e of the floor, whose p' is below
 // the floor's by up to rho g cos(theta) r_e (r_e = 2.1 dl, H = 20 dl): that alone lowers the
 // friction by up to 10 %, and so raises a by up to 0.1 mu_w g cos(theta) / a = 12 % at theta = 20 deg.
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 #include "wcmps/base/errors.hpp"
 
 #include <numbers>

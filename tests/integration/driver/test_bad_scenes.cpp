@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "driver/driver_test_support.hpp"
-#include "unit/output/output_test_folder.hpp"
-#include "unit/plugin/plugin_test_support.hpp"
+#include "support/driver_test_support.hpp"
+#include "support/output_test_folder.hpp"
+#include "support/plugin_test_support.hpp"
 
 namespace fs = std::filesystem;
 using wcmps::testing::bad_scene;

@@ -24,7 +24,7 @@
 #include <limits>
 #include <vector>
 
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 #include "wcmps/simulation/front_tracker.hpp"
 
 using namespace wcmps;

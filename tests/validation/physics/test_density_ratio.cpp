@@ -1,7 +1,7 @@
 // Sec. 3.2: one particle set, phases of their own densities. A heavy layer (rho = 2500) under a
 // light one (rho = 1), the 2500:1 ratio of grains to air, in a closed tank: the run stays free of
 // faults for 0.3 s, the heavy layer stays where it is and the phases do not interpenetrate.
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;

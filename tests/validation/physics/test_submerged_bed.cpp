@@ -2,7 +2,7 @@
 // settled, the effective pressure of both submerged models is p' = phi_g (rho_g - rho_f) g (h_bed - y)
 // within 5 % RMS (the tolerance), normalised by its value at the bed's foot; and how the
 // hydrostatic pore pressure of submerged_dynamic departs from it.
-#include "unit/physics/physics_support.hpp"
+#include "support/physics_support.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;
