@@ -15,6 +15,7 @@ endif()
 
 option(WCMPS_BUILD_TESTS "Build the test suite" ON)
 option(WCMPS_WERROR "Treat warnings as errors" OFF)
+option(WCMPS_GRANULAR_PASSES "Compile the granular passes (strain rate, volume fraction, effective pressure) into the core; OFF only for the benchmark of their cost" ON)
 option(WCMPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (make sanitize)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -51,7 +52,7 @@ if(NOT WCMPS_GIT_REVISION)
   set(WCMPS_GIT_REVISION "unknown")
 endif()
 
-include(cmake/WcmpsPlugin.cmake)
+include(cmake/wcmps_add_plugin.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)

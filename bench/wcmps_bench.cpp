@@ -45,7 +45,7 @@ using namespace wcmps;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int phase_count = static_cast<int>(StepPhase::count);
+constexpr int phase_count = static_cast<int>(Stage::count);
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -316,7 +316,7 @@ void run_case(const Scene& scene, const Registry& registry, const Options& o, co
   c.cpu_s = process_cpu_seconds() - cpu0;
   c.preempted = involuntary_switches() - switches0;
   c.steps = done;
-  for (int p = 0; p < phase_count; ++p) c.phase_s[static_cast<std::size_t>(p)] = sim.timers().seconds(static_cast<StepPhase>(p));
+  for (int p = 0; p < phase_count; ++p) c.phase_s[static_cast<std::size_t>(p)] = sim.timers().seconds(static_cast<Stage>(p));
   c.sim_time = sim.time() - time0;
   c.dt = sim.last_time_step().dt;
 
@@ -367,7 +367,7 @@ void print_tables(const std::vector<Case>& cases) {
 
   fmt::print("\n### Time per phase of the step (seconds over the timed steps, and percent of the wall time)\n\n");
   fmt::print("| target | threads |");
-  for (int p = 0; p < phase_count; ++p) fmt::print(" {} |", step_phase_name(static_cast<StepPhase>(p)));
+  for (int p = 0; p < phase_count; ++p) fmt::print(" {} |", stage_name(static_cast<Stage>(p)));
   fmt::print(" dt limit + guards | other |\n|---|---:|");
   for (int p = 0; p < phase_count + 2; ++p) fmt::print("---:|");
   fmt::print("\n");
@@ -414,7 +414,7 @@ void print_speedups(const std::vector<Speedup>& sp) {
   if (sp.empty()) return;
   fmt::print("\n### Thread speed-up (same run; time per step at the base thread count / at N threads)\n\n");
   fmt::print("| target | threads | total | efficiency |");
-  for (int p = 0; p < phase_count; ++p) fmt::print(" {} |", step_phase_name(static_cast<StepPhase>(p)));
+  for (int p = 0; p < phase_count; ++p) fmt::print(" {} |", stage_name(static_cast<Stage>(p)));
   fmt::print(" dt limit + guards |\n|---|---|---:|---:|");
   for (int p = 0; p < phase_count + 1; ++p) fmt::print("---:|");
   fmt::print("\n");
@@ -459,7 +459,7 @@ Json to_json(const Options& o, const std::vector<Case>& cases, const std::vector
     Json ph;
     for (int p = 0; p < phase_count; ++p) {
       const double s = c.phase_s[static_cast<std::size_t>(p)];
-      ph[std::string(step_phase_name(static_cast<StepPhase>(p)))] = {{"seconds", s},
+      ph[std::string(stage_name(static_cast<Stage>(p)))] = {{"seconds", s},
                                                                      {"percent", c.wall_s > 0 ? 100 * s / c.wall_s : 0.0}};
     }
     k["phases"] = ph;
@@ -482,7 +482,7 @@ Json to_json(const Options& o, const std::vector<Case>& cases, const std::vector
     k["speedup"] = s.wall;
     Json ph;
     for (int p = 0; p < phase_count; ++p)
-      ph[std::string(step_phase_name(static_cast<StepPhase>(p)))] = s.phase[static_cast<std::size_t>(p)];
+      ph[std::string(stage_name(static_cast<Stage>(p)))] = s.phase[static_cast<std::size_t>(p)];
     k["phases"] = ph;
     k["dt_limit_and_guards"] = s.extras;
     sj.push_back(k);

@@ -13,7 +13,8 @@ target_link_libraries(wcmps_core
 target_compile_definitions(wcmps_core PRIVATE
   WCMPS_VERSION="${PROJECT_VERSION}"
   WCMPS_GIT_REVISION="${WCMPS_GIT_REVISION}"
-  WCMPS_PLUGIN_SUBDIR="${WCMPS_PLUGIN_SUBDIR}")
+  WCMPS_PLUGIN_SUBDIR="${WCMPS_PLUGIN_SUBDIR}"
+  WCMPS_GRANULAR_PASSES=$<BOOL:${WCMPS_GRANULAR_PASSES}>)
 set_target_properties(wcmps_core PROPERTIES OUTPUT_NAME wcmps_core VERSION ${PROJECT_VERSION})
 install(TARGETS wcmps_core LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)

@@ -16,7 +16,8 @@ set(WCMPS_TEST_TIMEOUT_validation 3000)
 file(GLOB WCMPS_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(wcmps_test_support STATIC ${WCMPS_TEST_SUPPORT_SOURCES})
 target_link_libraries(wcmps_test_support PUBLIC wcmps::core doctest::doctest PRIVATE wcmps_warnings)
-target_include_directories(wcmps_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The tests of a plugin's own laws include its headers as "plugins/<kind>/<model>/<file>.hpp".
+target_include_directories(wcmps_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wcmps_test_support PUBLIC
   WCMPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   WCMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -46,6 +47,9 @@ foreach(label unit integration validation)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*.cpp)
   add_executable(${exe} ${sources})
   target_link_libraries(${exe} PRIVATE wcmps_test_support wcmps_warnings)
+  if(label STREQUAL "unit")
+    target_link_libraries(${exe} PRIVATE wcmps_granular_surface)  # the effective-pressure plugin's surface finder
+  endif()
   set_target_properties(${exe} PROPERTIES BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
   # The driver, every built-in plugin and the test plugins exist before any test runs.
   add_dependencies(${exe} wcmps ${builtin_plugins} ${WCMPS_TEST_PLUGINS})

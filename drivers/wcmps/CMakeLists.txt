@@ -1,6 +1,7 @@
 file(GLOB WCMPS_DRIVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(wcmps ${WCMPS_DRIVER_SOURCES})
+add_executable(wcmps::wcmps ALIAS wcmps)
 target_link_libraries(wcmps PRIVATE wcmps::core wcmps_warnings)
 # Find libwcmps_core.so next to the executable's install tree: bin/../lib.
 set_target_properties(wcmps PROPERTIES INSTALL_RPATH "$ORIGIN/../lib" BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
-install(TARGETS wcmps RUNTIME DESTINATION bin)
+install(TARGETS wcmps EXPORT wcmpsTargets RUNTIME DESTINATION bin)

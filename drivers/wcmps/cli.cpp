@@ -17,6 +17,7 @@ const char* usage() {
          "            [--log-level trace|debug|info|warn|error] [--quiet] [--overwrite]\n"
          "  wcmps check SCENE.json [--set PATH=JSON]...\n"
          "  wcmps plugins [NAME]\n"
+         "  wcmps plugins --write-manifest PLUGIN.so   (what wcmps_add_plugin runs after a build)\n"
          "  wcmps --version\n"
          "exit codes: 0 done, 2 bad input, 3 numerical failure, 4 I/O failure\n";
 }
@@ -77,11 +78,13 @@ Options parse(int argc, char** argv) {
         bad(fmt::format("--log-level: expected trace, debug, info, warn or error, found '{}'", o.log_level));
     } else if (a == "--quiet" || a == "-q") o.quiet = true;
     else if (a == "--overwrite") o.overwrite = true;
+    else if (a == "--write-manifest" && o.command == "plugins") o.manifest_for = value();
     else if (!a.empty() && a[0] == '-') bad(fmt::format("unknown option '{}'", a));
     else positional.push_back(a);
   }
   if (o.command == "plugins") {
     if (positional.size() > 1) bad("plugins takes at most one model name");
+    if (!o.manifest_for.empty() && !positional.empty()) bad("plugins --write-manifest takes no model name");
     if (!positional.empty()) o.plugin_name = positional[0];
     return o;
   }

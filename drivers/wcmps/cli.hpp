@@ -11,6 +11,7 @@ struct Options {
   std::string scene;                   // run, check
   std::string output;                  // run: -o OUT
   std::string plugin_name;             // plugins NAME
+  std::string manifest_for;            // plugins --write-manifest PLUGIN.so
   std::vector<std::string> overrides;  // --set PATH=JSON
   std::optional<int> threads;
   std::optional<double> t_end;

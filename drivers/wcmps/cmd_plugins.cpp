@@ -4,6 +4,7 @@
 #include "logging.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/plugin/loader.hpp"
+#include "wcmps/plugin/manifest.hpp"
 
 #include <fmt/format.h>
 
@@ -13,9 +14,18 @@ int plugins_command(const Options& o) {
   setup_console_logging(o.log_level, o.quiet);
   Registry registry;
   PluginLoader loader(registry);
+  if (!o.manifest_for.empty()) {
+    // Opens the plugin (refused on an API or fingerprint mismatch, like any load) and writes what
+    // it registered beside it, so that scenes open it only when they name one of its models.
+    const PluginInfo info = loader.load_file(o.manifest_for);
+    const PluginManifest m = make_manifest(info.path, info, registry);
+    write_manifest(info.path, m);
+    if (!o.quiet) fmt::print("{}: {} models, manifest {}\n", info.path, m.models.size(), manifest_path(info.path).string());
+    return 0;
+  }
   loader.load_search_path(plugin_search_path({}));
   if (o.plugin_name.empty()) {
-    for (ModelKind kind : {ModelKind::rheology, ModelKind::effective_pressure, ModelKind::boundary}) {
+    for (ModelKind kind : all_model_kinds) {
       fmt::print("{} models:\n", kind_name(kind));
       for (const auto& name : registry.names(kind)) {
         const ModelEntry& e = registry.find(kind, name);
@@ -27,7 +37,7 @@ int plugins_command(const Options& o) {
     return 0;
   }
   bool found = false;
-  for (ModelKind kind : {ModelKind::rheology, ModelKind::effective_pressure, ModelKind::boundary}) {
+  for (ModelKind kind : all_model_kinds) {
     const ModelEntry* e = registry.try_find(kind, o.plugin_name);
     if (!e) continue;
     found = true;

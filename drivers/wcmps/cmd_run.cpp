@@ -78,11 +78,14 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
                s.max_mach);
   std::string split;
   const StepTimers& t = sim.timers();
-  for (int k = 0; k < static_cast<int>(StepPhase::count); ++k) {
-    const auto phase = static_cast<StepPhase>(k);
-    split += fmt::format(" {} {:.1f}%", step_phase_name(phase), 100.0 * t.seconds(phase) / std::max(t.total(), 1e-12));
+  const Real total = std::max(t.total(), 1e-12);
+  for (int k = 0; k < static_cast<int>(Stage::count); ++k) {
+    const auto stage = static_cast<Stage>(k);
+    split += fmt::format(" {} {:.1f}%", stage_name(stage), 100.0 * t.seconds(stage) / total);
   }
-  spdlog::info("time per step phase:{}", split);
+  for (std::size_t k = 0; k < t.hook_names().size(); ++k)
+    split += fmt::format(" hook:{} {:.1f}%", t.hook_names()[k], 100.0 * t.hook_seconds(k) / total);
+  spdlog::info("time per stage of the step:{}", split);
   if (s.max_mach > 0.1) spdlog::warn("the Mach number reached {:.3f} > 0.1: raise numerics.eos.sound_speed", s.max_mach);
   spdlog::info("results in {}", std::filesystem::absolute(out.dir()).string());
   return exit_ok;

@@ -19,7 +19,7 @@ class NeverRegistered final : public RheologyModel {
 };
 
 void register_models(Registry& registry) {
-  registry.add_rheology<NeverRegistered>("bad_api_model", "must never be registered", ParameterTable{});
+  registry.add<NeverRegistered>("bad_api_model", "must never be registered", ParameterTable{});
 }
 
 }  // namespace

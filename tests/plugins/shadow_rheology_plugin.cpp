@@ -24,8 +24,8 @@ class ShadowConstant final : public RheologyModel {
 void register_models(Registry& registry) {
   ParameterTable t;
   t.real("viscosity", "Pa s", std::nullopt, Range::non_negative(), "dynamic viscosity eta");
-  registry.add_rheology<ShadowConstant>("newtonian", "shadow copy of newtonian (test plugin)", t);
-  registry.add_rheology<ShadowConstant>("user_constant", "shadow copy of user_constant (test plugin)", t);
+  registry.add<ShadowConstant>("newtonian", "shadow copy of newtonian (test plugin)", t);
+  registry.add<ShadowConstant>("user_constant", "shadow copy of user_constant (test plugin)", t);
 }
 
 }  // namespace

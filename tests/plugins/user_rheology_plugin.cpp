@@ -26,7 +26,7 @@ void register_models(Registry& registry) {
   t.real("viscosity", "Pa s", 0.002, Range::non_negative(), "dynamic viscosity eta_0")
       .real("factor", "-", 1.0, Range::open_closed(0, 10), "multiplier of eta_0")
       .choice("flavour", {"plain", "fancy"}, "plain", "a choice, for validation tests only");
-  registry.add_rheology<UserConstant>("user_constant", "constant viscosity times a factor (test plugin)", std::move(t));
+  registry.add<UserConstant>("user_constant", "constant viscosity times a factor (test plugin)", std::move(t));
 }
 
 }  // namespace

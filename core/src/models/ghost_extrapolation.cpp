@@ -8,21 +8,21 @@
 namespace wcmps {
 
 template <int D>
-void extrapolate_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts, WallSlip slip,
+void extrapolate_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts, WallSlip slip,
                         const Vec<D>& wall_velocity, bool clamp_negative_pressure) noexcept {
-  ParticleSet<D>& ps = ctx.particles;
+  const ParticleSet<D>& ps = ctx.particles;
   std::span<const Vec<D>> x(ps.position());
   const auto& kind = ps.kind();
   const auto& p = ps.pressure();
   const auto& rho = ps.density();
   const auto& u = ps.velocity();
-  auto& normal = ps.template field<Vec<D>>("wall_normal");
-  auto& p_out = ps.pressure();
-  auto& u_out = ps.velocity();
-  const auto n = static_cast<Index>(ghosts.size());
+  const auto normal = ghosts.normal;
+  const auto p_out = ghosts.pressure;
+  const auto u_out = ghosts.velocity;
+  const auto n = static_cast<Index>(ghosts.ghosts.size());
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < n; ++k) {
-    const auto g = static_cast<std::size_t>(ghosts[static_cast<std::size_t>(k)]);
+    const auto g = static_cast<std::size_t>(ghosts.ghosts[static_cast<std::size_t>(k)]);
     Real wsum = 0, psum = 0;
     Vec<D> usum = Vec<D>::Zero();
     ctx.grid.for_each_neighbour(x, static_cast<Index>(g), ctx.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
@@ -49,7 +49,7 @@ void extrapolate_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts
   }
 }
 
-template void extrapolate_ghosts<2>(const StepContext<2>&, std::span<const Index>, WallSlip, const Vec<2>&, bool) noexcept;
-template void extrapolate_ghosts<3>(const StepContext<3>&, std::span<const Index>, WallSlip, const Vec<3>&, bool) noexcept;
+template void extrapolate_ghosts<2>(const StepContext<2>&, const GhostAccess<2>&, WallSlip, const Vec<2>&, bool) noexcept;
+template void extrapolate_ghosts<3>(const StepContext<3>&, const GhostAccess<3>&, WallSlip, const Vec<3>&, bool) noexcept;
 
 }  // namespace wcmps

@@ -2,6 +2,7 @@
 #include "wcmps/plugin/loader.hpp"
 
 #include "wcmps/base/errors.hpp"
+#include "wcmps/plugin/manifest.hpp"
 #include "wcmps/plugin/plugin_api.hpp"
 
 #include <dlfcn.h>
@@ -70,7 +71,7 @@ PluginInfo PluginLoader::load_file(const fs::path& file) {
   return info;
 }
 
-std::vector<PluginInfo> PluginLoader::load_directory(const fs::path& folder) {
+std::vector<fs::path> PluginLoader::plugin_files(const fs::path& folder) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(folder, ec)) {
@@ -79,13 +80,37 @@ std::vector<PluginInfo> PluginLoader::load_directory(const fs::path& folder) {
   }
   if (ec) throw InputError(fmt::format("plugin folder {}: cannot be listed: {}", folder.string(), ec.message()));
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<PluginInfo> PluginLoader::load_directory(const fs::path& folder) {
   std::vector<PluginInfo> out;
-  for (const auto& f : files) out.push_back(load_file(f));
+  for (const auto& f : plugin_files(folder)) out.push_back(load_file(f));
   return out;
 }
 
 void PluginLoader::load_search_path(const std::vector<fs::path>& folders) {
   for (const auto& f : folders) load_directory(f);
+}
+
+void PluginLoader::index_search_path(const std::vector<fs::path>& folders) {
+  registry_.set_opener([this](const std::string& path) { load_file(path); });
+  for (const auto& folder : folders)
+    for (const auto& file : plugin_files(folder)) {
+      const auto manifest = read_matching_manifest(file);
+      if (!manifest) {
+        spdlog::debug("plugin {}: no manifest matches it; opened to learn its models", file.string());
+        load_file(file);
+        continue;
+      }
+      std::error_code ec;
+      const fs::path canonical = fs::canonical(file, ec);
+      const PluginInfo info{manifest->plugin, manifest->version, ec ? file.string() : canonical.string()};
+      bool open = false;
+      for (const auto& p : loaded_) open = open || p.path == info.path;
+      if (open) continue;  // its models are registered
+      for (const auto& m : manifest->models) registry_.add_available(m.kind, m.name, m.summary, info);
+    }
 }
 
 fs::path executable_dir() {

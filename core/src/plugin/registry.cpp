@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace wcmps {
@@ -14,11 +15,13 @@ const char* host_build_fingerprint() { return WCMPS_BUILD_FINGERPRINT; }
 
 Real RheologyModel::viscosity_bound() const noexcept { return std::numeric_limits<Real>::infinity(); }
 
+
 const char* kind_name(ModelKind kind) {
   switch (kind) {
     case ModelKind::rheology: return "rheology";
     case ModelKind::effective_pressure: return "effective_pressure";
     case ModelKind::boundary: return "boundary";
+    case ModelKind::step_hook: return "step_hook";
   }
   return "?";
 }
@@ -26,17 +29,44 @@ const char* kind_name(ModelKind kind) {
 bool Registry::add(ModelEntry entry) {
   entry.plugin = current_plugin_;
   auto key = std::make_pair(entry.kind, entry.name);
-  if (entries_.count(key)) {
+  const auto avail = available_.find(key);
+  if (entries_.count(key) || (avail != available_.end() && avail->second.plugin.path != current_plugin_.path)) {
     shadowed_.push_back(fmt::format("{}/{} ({})", kind_name(entry.kind), entry.name, current_plugin_.path));
     return false;
   }
+  if (avail != available_.end()) available_.erase(avail);  // its plugin is open now
   entries_.emplace(std::move(key), std::move(entry));
   return true;
 }
 
+bool Registry::add_available(ModelKind kind, std::string name, std::string summary, PluginInfo plugin) {
+  auto key = std::make_pair(kind, std::move(name));
+  if (entries_.count(key) || available_.count(key)) {
+    shadowed_.push_back(fmt::format("{}/{} ({})", kind_name(kind), key.second, plugin.path));
+    return false;
+  }
+  available_.emplace(std::move(key), Available{std::move(summary), std::move(plugin)});
+  return true;
+}
+
+const PluginInfo* Registry::available(ModelKind kind, const std::string& name) const {
+  auto it = available_.find({kind, name});
+  return it == available_.end() ? nullptr : &it->second.plugin;
+}
+
 const ModelEntry* Registry::try_find(ModelKind kind, const std::string& name) const {
   auto it = entries_.find({kind, name});
-  return it == entries_.end() ? nullptr : &it->second;
+  if (it != entries_.end()) return &it->second;
+  const PluginInfo* plugin = available(kind, name);
+  if (!plugin || !open_) return nullptr;
+  const std::string path = plugin->path;
+  open_(path);  // registers the plugin's models into this registry
+  it = entries_.find({kind, name});
+  if (it == entries_.end())
+    throw InputError(fmt::format("plugin {}: its manifest lists the {} model '{}', but the plugin did not register "
+                                 "it; rebuild the plugin (its manifest is stale)",
+                                 path, kind_name(kind), name));
+  return &it->second;
 }
 
 const ModelEntry& Registry::find(ModelKind kind, const std::string& name, const std::string& where) const {
@@ -52,7 +82,10 @@ std::vector<std::string> Registry::names(ModelKind kind) const {
   std::vector<std::string> out;
   for (const auto& [key, e] : entries_)
     if (key.first == kind) out.push_back(key.second);
-  return out;  // std::map keeps them sorted
+  for (const auto& [key, a] : available_)
+    if (key.first == kind) out.push_back(key.second);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::vector<const ModelEntry*> Registry::all() const {

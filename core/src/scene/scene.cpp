@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -34,6 +35,9 @@ std::map<std::string, ParameterTable> make_tables() {
       .array("bodies", true, "regions filled with particles of a phase on the lattice")
       .array("boundaries", false, "walls and other boundaries, each {model, ...parameters}")
       .object("effective_pressure", false, "effective-pressure model {model, ...parameters} (granular phases)")
+      .array("hooks", false,
+             "step hooks, optional physics run at named points of the step, in this order: each {model, "
+             "...parameters} (`wcmps plugins` lists the step_hook models)")
       .object("numerics", false, "kernel, r_e, relaxation alpha, EOS, viscous operator")
       .object("output", false, "output interval, fields and formats")
       .object("guards", false, "run-time fault bounds")
@@ -52,13 +56,6 @@ std::map<std::string, ParameterTable> make_tables() {
       .choice("viscous_operator", {"target_viscosity", "harmonic_mean", "stress_divergence"}, "harmonic_mean",
               "divergence of the shear stress: I target_viscosity (Eq. SS1), II harmonic_mean (Eq. SS2), "
               "III stress_divergence (Eq. SS3)")
-      .real("artificial_viscosity", "-", 0.0, Range::closed(0, 1),
-            "alpha_av of the optional artificial viscosity nu_av = alpha_av c0 dl on approaching pairs (not in the "
-            "paper; 0: off)")
-      .real("collision_distance", "-", 0.0, Range::closed(0, 1.5),
-            "collision distance l_c / dl of the DPC collision term on approaching pairs closer than l_c (Jandaghian, "
-            "Krimi & Shakibaeinia 2021; not in the paper; 0: off, 1: the DPC choice l_c = dl); at most 1.5, so "
-            "never beyond r_e")
       .choice("viscous_integration", {"auto", "explicit", "implicit"}, "auto",
               "viscous part of the predictor: explicit (the paper), implicit (backward Euler, operator II), or auto: "
               "implicit where the viscous time-step limit would bind")
@@ -196,6 +193,29 @@ std::size_t find_number_token(const std::string& text, const std::string& token)
       return i;
   }
   return std::string::npos;
+}
+
+// The option whose scene name is `name` (the table has already checked it is one of them).
+template <class E>
+E option_of(const std::string& name, std::initializer_list<E> options) {
+  for (E e : options)
+    if (option_name(e) == name) return e;
+  throw std::logic_error("option '" + name + "' passed validation but names no option");
+}
+
+// Keys that became step hooks: refused with where they went.
+void refuse_moved_keys(const Json& numerics, const std::string& src) {
+  if (!numerics.is_object()) return;
+  if (numerics.contains("artificial_viscosity"))
+    throw InputError(fmt::format("{}: numerics.artificial_viscosity: the artificial viscosity is a step hook now; "
+                                 "remove this key and add {{\"model\": \"artificial_viscosity\", \"alpha\": {}}} "
+                                 "to the scene's \"hooks\"",
+                                 src, show_value(numerics["artificial_viscosity"])));
+  if (numerics.contains("collision_distance"))
+    throw InputError(fmt::format("{}: numerics.collision_distance: the DPC collision term is a step hook now; remove "
+                                 "this key and add {{\"model\": \"particle_collision\", \"distance\": {}}} to the "
+                                 "scene's \"hooks\"",
+                                 src, show_value(numerics["collision_distance"])));
 }
 
 std::vector<Real> vec_or(const ParameterValues& v, const std::string& key, std::vector<Real> fallback) {
@@ -357,23 +377,39 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   s.time = {time.real("t_end"), time.real("cfl"), time.optional_real("dt_max")};
   resolved["time"] = time.resolved();
 
+  refuse_moved_keys(top.json("numerics"), src);
   ParameterValues num = scene_table("numerics").validate(top.json("numerics"), "numerics", src, D);
   ParameterValues eos = scene_table("eos").validate(num.json("eos"), "numerics.eos", src, D);
   ParameterValues imp = scene_table("implicit").validate(num.json("implicit"), "numerics.implicit", src, D);
-  s.numerics = {num.string("kernel"), num.real("re_over_spacing"), num.real("alpha"), num.string("viscous_operator"),
-                num.integer("sort_interval"), num.real("artificial_viscosity"),
-                {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")},
-                "auto", {}};
+  s.numerics.kernel = mps::kernel_type_from_name(num.string("kernel"));
+  s.numerics.re_over_spacing = num.real("re_over_spacing");
+  s.numerics.alpha = num.real("alpha");
+  s.numerics.viscous_operator = option_of(num.string("viscous_operator"), {ViscousOperator::target_viscosity,
+                                          ViscousOperator::harmonic_mean, ViscousOperator::stress_divergence});
+  s.numerics.sort_interval = num.integer("sort_interval");
+  s.numerics.eos = {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")};
+  s.numerics.viscous_integration = option_of(num.string("viscous_integration"), {ViscousIntegration::automatic,
+                                             ViscousIntegration::explicit_step, ViscousIntegration::implicit_step});
+  s.numerics.implicit = {imp.real("tolerance"), imp.integer("max_iterations"), imp.integer("picard_iterations")};
   resolved["numerics"] = num.resolved();
   resolved["numerics"]["eos"] = eos.resolved();
   resolved["numerics"]["implicit"] = imp.resolved();
-  s.numerics.viscous_integration = num.string("viscous_integration");
-  s.numerics.collision_distance = num.real("collision_distance");
-  s.numerics.implicit = {imp.real("tolerance"), imp.integer("max_iterations"), imp.integer("picard_iterations")};
-  if (s.numerics.viscous_integration == "implicit" && s.numerics.viscous_operator != "harmonic_mean")
+  if (s.numerics.viscous_integration == ViscousIntegration::implicit_step &&
+      s.numerics.viscous_operator != ViscousOperator::harmonic_mean)
     throw InputError(fmt::format("{}: numerics.viscous_integration: implicit needs viscous_operator \"harmonic_mean\" "
                                  "(operator II); operators I and III are explicit only, found \"{}\"",
-                                 src, s.numerics.viscous_operator));
+                                 src, option_name(s.numerics.viscous_operator)));
+  // The cell grid needs at least 3 cells of r_e along every axis.
+  const Real re = s.numerics.re_over_spacing * s.spacing;
+  for (int k = 0; k < D; ++k)
+    if (s.domain_max[k] - s.domain_min[k] < 3 * re)
+      throw InputError(fmt::format("{}: domain: every side must be at least 3 r_e = {} m long; found {}", src, 3 * re,
+                                   s.domain_max[k] - s.domain_min[k]));
+  // c0 = 10 sqrt(2 g H) needs gravity (docs/paper_notes.md, "Sound speed").
+  Real g2 = 0;
+  for (Real gk : s.gravity) g2 += gk * gk;
+  if (!s.numerics.eos.sound_speed && !(g2 > 0))
+    throw InputError(fmt::format("{}: numerics.eos.sound_speed: required when gravity is zero (it cannot be derived)", src));
 
   ParameterValues out = scene_table("output").validate(top.json("output"), "output", src, D);
   s.output = {out.optional_real("interval"), out.string_list("fields"), out.string_list("formats"),
@@ -443,7 +479,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     ParameterValues ph = scene_table("phase").validate(phases[i], p, src, D);
     PhaseSpec spec;
     spec.name = ph.string("name");
-    spec.kind = ph.string("kind");
+    spec.kind = option_of(ph.string("kind"), {PhaseKind::fluid, PhaseKind::granular});
     spec.colour = ph.string("colour");
     spec.grain_density = ph.optional_real("grain_density").value_or(0);
     spec.phi0 = ph.optional_real("phi0").value_or(0);
@@ -453,7 +489,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     for (const auto& other : s.phases)
       if (other.name == spec.name)
         throw InputError(fmt::format("{}: {}.name: phase name \"{}\" is used twice", src, p, spec.name));
-    if (spec.kind == "fluid") {
+    if (spec.kind == PhaseKind::fluid) {
       if (!ph.optional_real("density"))
         throw InputError(fmt::format("{}: {}.density: missing required key: expected a real number in (0, inf) [kg/m^3] "
                                      "(the fluid's density)",
@@ -487,7 +523,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       const PhaseSpec* fluid = nullptr;
       std::vector<std::string> fluids;
       for (const auto& other : s.phases)
-        if (other.kind == "fluid") {
+        if (other.kind == PhaseKind::fluid) {
           fluids.push_back(other.name);
           if (other.name == ph.pore_fluid) fluid = &other;
         }
@@ -500,7 +536,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       }
       ph.pore_fluid_density = fluid->density;
     }
-    if (ph.kind == "granular" && ph.density == 0) ph.density = ph.phi0 * ph.grain_density + (1 - ph.phi0) * ph.pore_fluid_density;
+    if (ph.kind == PhaseKind::granular && ph.density == 0) ph.density = ph.phi0 * ph.grain_density + (1 - ph.phi0) * ph.pore_fluid_density;
     resolved["phases"][i]["density"] = ph.density;
   }
 
@@ -510,15 +546,6 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       if (s.phases[k].name == s.output.profile->phase) s.output.profile->phase_index = static_cast<int>(k), found = true;
     if (!found) throw InputError(fmt::format("{}: output.profile.phase: no phase named \"{}\"", src, s.output.profile->phase));
   }
-  // A scene with a granular phase measures its collapse by default (the first granular phase).
-  if (!s.output.front)
-    for (const auto& ph : s.phases)
-      if (ph.kind == "granular") {
-        ParameterValues fr = scene_table("front").validate(Json{{"phase", ph.name}}, "output.front", src, D);
-        s.output.front = FrontSpec{ph.name, 0, fr.real("link_over_spacing"), 0, {}, {}, {}, {}, fr.real("stop_fraction")};
-        resolved["output"]["front"] = fr.resolved();
-        break;
-      }
   if (s.output.front) {
     bool found = false;
     for (std::size_t k = 0; k < s.phases.size(); ++k)
@@ -535,7 +562,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     ParameterValues b = scene_table("body").validate(bodies[i], p, src, D);
     BodySpec body;
     body.phase = b.string("phase");
-    body.shape = b.string("shape");
+    body.shape = option_of(b.string("shape"), {BodyShape::box, BodyShape::polygon});
     bool found = false;
     std::vector<std::string> names;
     for (std::size_t k = 0; k < s.phases.size(); ++k) {
@@ -561,7 +588,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       body.velocity_profile = prof;
       profile_resolved = vp.resolved();
     }
-    if (body.shape == "box") {
+    if (body.shape == BodyShape::box) {
       for (const char* key : {"min", "max"})
         if (b.json(key).is_null())
           throw InputError(fmt::format("{}: {}.{}: missing required key for shape \"box\": expected an array of {} real numbers [m]", src, p, key, D));
@@ -584,7 +611,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     }
     // The body must lie inside the domain (particles outside it would be faults at step 0).
     std::vector<std::vector<Real>> corners;
-    if (body.shape == "box") corners = {body.min, body.max};
+    if (body.shape == BodyShape::box) corners = {body.min, body.max};
     else corners = body.vertices;
     for (const auto& c : corners)
       for (int k = 0; k < D; ++k)
@@ -608,6 +635,12 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   for (std::size_t i = 0; i < bnds.size(); ++i) {
     s.boundaries.push_back(read_model(bnds[i], item("boundaries", i), src, ModelKind::boundary, registry, D));
     resolved["boundaries"].push_back(s.boundaries.back().parameters.resolved());
+  }
+  const Json& hooks = top.json("hooks");
+  resolved["hooks"] = Json::array();
+  for (std::size_t i = 0; i < hooks.size(); ++i) {
+    s.hooks.push_back(read_model(hooks[i], item("hooks", i), src, ModelKind::step_hook, registry, D));
+    resolved["hooks"].push_back(s.hooks.back().parameters.resolved());
   }
   if (raw.contains("effective_pressure")) {
     s.effective_pressure = read_model(raw["effective_pressure"], "effective_pressure", src, ModelKind::effective_pressure, registry, D);

@@ -1,6 +1,10 @@
 // Initial particles on the lattice (see particle_generator.hpp).
 #include "wcmps/simulation/particle_generator.hpp"
 
+#include "wcmps/mps/lattice.hpp"
+#include "wcmps/particles/field_names.hpp"
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <unordered_set>
@@ -21,50 +25,6 @@ std::uint64_t lattice_key(const Vec<D>& x, Real dl) {
 }  // namespace
 
 template <int D>
-std::vector<Vec<D>> lattice_points_in_box(const Vec<D>& min, const Vec<D>& max, Real dl) {
-  const Real eps = 1e-9 * dl;
-  std::array<Index, D> lo{}, hi{};
-  for (int a = 0; a < D; ++a) {
-    lo[a] = static_cast<Index>(std::ceil((min[a] - eps) / dl - 0.5));
-    hi[a] = static_cast<Index>(std::ceil((max[a] - eps) / dl - 0.5)) - 1;  // last k with (k+1/2)dl < max
-  }
-  std::vector<Vec<D>> out;
-  std::array<Index, D> k = lo;
-  for (int a = 0; a < D; ++a)
-    if (hi[a] < lo[a]) return out;
-  while (true) {
-    Vec<D> x;
-    for (int a = 0; a < D; ++a) x[a] = (static_cast<Real>(k[a]) + 0.5) * dl;
-    out.push_back(x);
-    int a = 0;
-    while (a < D && ++k[a] > hi[a]) {
-      k[a] = lo[a];
-      ++a;
-    }
-    if (a == D) break;
-  }
-  return out;
-}
-
-std::vector<Vec<2>> lattice_points_in_polygon(const std::vector<std::vector<Real>>& v, Real dl) {
-  Vec<2> lo(v[0][0], v[0][1]), hi = lo;
-  for (const auto& p : v) {
-    lo = lo.cwiseMin(Vec<2>(p[0], p[1]));
-    hi = hi.cwiseMax(Vec<2>(p[0], p[1]));
-  }
-  std::vector<Vec<2>> out;
-  for (const Vec<2>& x : lattice_points_in_box<2>(lo, hi, dl)) {
-    bool inside = false;  // even-odd crossing rule
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-      const Real xi = v[i][0], yi = v[i][1], xj = v[j][0], yj = v[j][1];
-      if ((yi > x[1]) != (yj > x[1]) && x[0] < (xj - xi) * (x[1] - yi) / (yj - yi) + xi) inside = !inside;
-    }
-    if (inside) out.push_back(x);
-  }
-  return out;
-}
-
-template <int D>
 GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& context,
                                     const std::vector<std::unique_ptr<BoundaryModel<D>>>& boundaries,
                                     ParticleSet<D>& ps) {
@@ -74,10 +34,25 @@ GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& c
   std::vector<Vec<D>> ghost_x, ghost_n;
   std::vector<std::int32_t> ghost_owner;
   std::unordered_set<std::uint64_t> taken;
+  // The boundaries' own ghost fields: name -> fill value and the values of the ghosts kept.
+  std::vector<std::pair<std::string, Real>> extra;
+  std::vector<std::vector<std::pair<std::size_t, Real>>> extra_values;  // per extra field: (ghost, value)
   for (std::size_t b = 0; b < boundaries.size(); ++b) {
     GhostLayer<D> layer = boundaries[b]->generate(context);
+    std::vector<std::size_t> field_of;
+    for (const auto& f : layer.fields) {
+      std::size_t k = 0;
+      while (k < extra.size() && extra[k].first != f.name) ++k;
+      if (k == extra.size()) {
+        extra.emplace_back(f.name, f.fill);
+        extra_values.emplace_back();
+      }
+      field_of.push_back(k);
+    }
     for (std::size_t k = 0; k < layer.position.size(); ++k) {
       if (!taken.insert(lattice_key<D>(layer.position[k], dl)).second) continue;  // shared corner of two walls
+      for (std::size_t f = 0; f < layer.fields.size(); ++f)
+        extra_values[field_of[f]].emplace_back(ghost_x.size(), layer.fields[f].values[k]);
       ghost_x.push_back(layer.position[k]);
       ghost_n.push_back(layer.normal[k]);
       ghost_owner.push_back(static_cast<std::int32_t>(b));
@@ -88,12 +63,12 @@ GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& c
   std::vector<std::int32_t> phase_of;
   for (const BodySpec& body : scene.bodies) {
     std::vector<Vec<D>> pts;
-    if (body.shape == "box") {
+    if (body.shape == BodyShape::box) {
       Vec<D> lo, hi;
       for (int a = 0; a < D; ++a) lo[a] = body.min[a], hi[a] = body.max[a];
-      pts = lattice_points_in_box<D>(lo, hi, dl);
+      pts = mps::lattice_points_in_box<D>(lo, hi, dl);
     } else if constexpr (D == 2) {
-      pts = lattice_points_in_polygon(body.vertices, dl);
+      pts = mps::lattice_points_in_polygon(body.vertices, dl);
     }
     Vec<D> u;
     for (int a = 0; a < D; ++a) u[a] = body.velocity[a];
@@ -119,7 +94,7 @@ GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& c
   }
   const std::size_t np = phase_x.size(), ng = ghost_x.size();
   ps.resize(np + ng);
-  auto& normal = ps.template add_field<Vec<D>>("wall_normal");
+  const auto normal = ps.add(fields::wall_normal<D>).span();
   for (std::size_t i = 0; i < np; ++i) {
     ps.id()[i] = static_cast<Index>(i);
     ps.position()[i] = phase_x[i];
@@ -139,13 +114,16 @@ GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& c
     ps.density()[i] = scene.phases.front().density;  // unused: ghosts are never accelerated
     normal[i] = ghost_n[k];
   }
+  for (std::size_t f = 0; f < extra.size(); ++f) {
+    auto& field = ps.template add_field<Real>(extra[f].first);
+    std::fill(field.begin(), field.end(), extra[f].second);
+    for (const auto& [k, value] : extra_values[f]) field[np + k] = value;
+  }
   report.phase_particles = np;
   report.wall_particles = ng;
   return report;
 }
 
-template std::vector<Vec<2>> lattice_points_in_box<2>(const Vec<2>&, const Vec<2>&, Real);
-template std::vector<Vec<3>> lattice_points_in_box<3>(const Vec<3>&, const Vec<3>&, Real);
 template GenerationReport generate_particles<2>(const Scene&, const SceneContext<2>&,
                                                 const std::vector<std::unique_ptr<BoundaryModel<2>>>&, ParticleSet<2>&);
 template GenerationReport generate_particles<3>(const Scene&, const SceneContext<3>&,

@@ -2,9 +2,7 @@
 #include "wcmps/simulation/run.hpp"
 
 #include "wcmps/base/errors.hpp"
-#include "wcmps/measure/velocity_profile.hpp"
-#include "wcmps/simulation/collapse_recorder.hpp"
-#include "wcmps/simulation/front_tracker.hpp"
+#include "wcmps/measure/recorder.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -14,6 +12,7 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <variant>
 
 namespace wcmps {
 
@@ -21,12 +20,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::vector<std::string> diagnostics_columns(const Scene& scene) {
+// The columns of diagnostics.csv: the core's, then each hook's own figures (by their names).
+std::vector<std::string> diagnostics_columns(const Scene& scene, const Diagnostics& d) {
   std::vector<std::string> c{"t", "step", "dt", "dt_limiter"};
   for (const auto& ph : scene.phases) c.push_back("count_" + ph.name);
-  for (const char* k : {"kinetic_energy", "potential_energy", "max_speed", "mach", "max_density_error", "wall_crossings",
-                        "collisions", "cg_iterations_per_solve", "cg_max_residual", "wall_seconds"})
+  for (const char* k : {"kinetic_energy", "potential_energy", "max_speed", "mach", "max_density_error", "wall_crossings"})
     c.emplace_back(k);
+  for (const auto& h : d.hooks) c.push_back(h.name);
+  for (const char* k : {"cg_iterations_per_solve", "cg_max_residual", "wall_seconds"}) c.emplace_back(k);
   return c;
 }
 
@@ -39,59 +40,16 @@ void record_diagnostics(Simulation<D>& sim, output::RunOutput& out, Real wall) {
                                     sim.last_time_step().limiter.empty() ? std::string("-") : sim.last_time_step().limiter};
   for (auto c : d.count_per_phase) row.emplace_back(static_cast<Index>(c));
   row.insert(row.end(), {d.kinetic_energy, d.potential_energy, d.max_speed, d.max_speed / sim.sound_speed(),
-                         d.max_density_error, d.wall_crossings, d.collisions, per_solve, solver.max_residual, wall});
-  out.table("diagnostics.csv", diagnostics_columns(sim.scene())).add_row(std::move(row));
+                         d.max_density_error, d.wall_crossings});
+  for (const auto& h : d.hooks) std::visit([&](auto v) { row.emplace_back(v); }, h.value);
+  row.insert(row.end(), {per_solve, solver.max_residual, wall});
+  out.table("diagnostics.csv", diagnostics_columns(sim.scene(), d)).add_row(std::move(row));
   out.flush_tables();
 }
 
-// output.profile: profile.csv (and profile_summary.json with the error against the reference).
 template <int D>
-void write_profile(const Simulation<D>& sim, output::RunOutput& out) {
-  const auto& spec = sim.scene().output.profile;
-  if (!spec) return;
-  const Real width = spec->bin.value_or(sim.scene().spacing);
-  ProfileSpec bins{spec->phase_index, spec->along, spec->across, 0, width, 0};
-  if (spec->reference) {
-    bins.lower = spec->reference->centre - spec->reference->half_width;
-    bins.bins = static_cast<std::size_t>(std::ceil(2 * spec->reference->half_width / width - 1e-9));
-  } else {
-    bins.lower = sim.context().domain_min[spec->across];
-    bins.bins = static_cast<std::size_t>(
-        std::ceil((sim.context().domain_max[spec->across] - bins.lower) / width - 1e-9));
-  }
-  const auto& ps = sim.particles();
-  const bool have_yielded = ps.has_field("yielded");
-  const auto profile = velocity_profile<D>(ps, bins, have_yielded ? &ps.template field<std::uint8_t>("yielded") : nullptr);
-  const char* axes = "xyz";
-  std::vector<std::string> columns{std::string(1, axes[spec->across]), "u", "count"};
-  if (spec->reference) columns.push_back("u_analytic");
-  if (have_yielded) columns.push_back("yielded_fraction");
-  output::CsvTable& table = out.table("profile.csv", columns);
-  for (const ProfileBin& b : profile) {
-    if (b.count == 0) continue;
-    std::vector<output::CsvValue> row{b.position, b.velocity, static_cast<Index>(b.count)};
-    if (spec->reference) row.emplace_back(spec->reference->velocity(b.position));
-    if (have_yielded) row.emplace_back(b.yielded_fraction);
-    table.add_row(std::move(row));
-  }
-  out.flush_tables();
-  if (!spec->reference) return;
-  const ProfileError e = profile_error(profile, *spec->reference, width, have_yielded);
-  Json summary{{"t", sim.time()},
-               {"rmse_u_over_u0", e.rmse},
-               {"u0", e.reference_velocity},
-               {"y0", spec->reference->plug_half_width()},
-               {"bins", e.bins},
-               {"bin_width", width}};
-  summary["plug_half_width"] = e.plug_half_width;
-  if (e.unyielded_half_width) summary["unyielded_half_width"] = *e.unyielded_half_width;
-  out.write_json("profile_summary.json", summary);
-  spdlog::info("velocity profile: RMSE of u/u0 = {:.4g} over {} bins (u0 = {:.5g}); plug half-width {:.4g}{} "
-               "(analytic y0 = {:.4g})",
-               e.rmse, e.bins, e.reference_velocity, e.plug_half_width,
-               e.unyielded_half_width ? fmt::format(", unyielded half-width {:.4g}", *e.unyielded_half_width)
-                                      : std::string(),
-               spec->reference->plug_half_width());
+RecordInput<D> record_input(const Simulation<D>& sim) {
+  return RecordInput<D>{sim.time(), sim.particles(), sim.context()};
 }
 
 }  // namespace
@@ -106,10 +64,14 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
   auto wall = [&]() { return std::chrono::duration<Real>(Clock::now() - start).count(); };
 
   Index output_index = 0;
-  CollapseRecorder<D> collapse(sim);
-  out.write_particles(output_index++, sim.time(), sim.point_cloud());
-  record_diagnostics(sim, out, wall());
-  collapse.record(sim, out);
+  // The measurements the scene names under output (none by default).
+  auto recorders = make_recorders<D>(scene, sim.context());
+  auto record = [&]() {
+    out.write_particles(output_index++, sim.time(), sim.point_cloud());
+    record_diagnostics(sim, out, wall());
+    for (auto& r : recorders) r->record(record_input(sim), out);
+  };
+  record();
   Real last_output_time = sim.time();
   Real next_output = sim.time() + interval;
   Real next_progress = scene.output.progress_interval;
@@ -148,9 +110,7 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       fail(fmt::format("{} at step {}, t = {} s: particle id {}: {}", fault->cause, sim.steps(), sim.time(),
                        fault->particle_id, fault->detail));
     if (sim.time() >= next_output - eps) {
-      out.write_particles(output_index++, sim.time(), sim.point_cloud());
-      record_diagnostics(sim, out, wall());
-      collapse.record(sim, out);
+      record();
       last_output_time = sim.time();
       while (next_output <= sim.time() + eps) next_output += interval;
     }
@@ -167,13 +127,8 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
     }
   }
   // The final state is always written (unless the last output was at this very time).
-  if (sim.time() > last_output_time + eps) {
-    out.write_particles(output_index++, sim.time(), sim.point_cloud());
-    record_diagnostics(sim, out, wall());
-    collapse.record(sim, out);
-  }
-  collapse.finish(sim, out);
-  write_profile(sim, out);
+  if (sim.time() > last_output_time + eps) record();
+  for (auto& r : recorders) r->finish(record_input(sim), out);
   summary.steps = sim.steps();
   summary.time = sim.time();
   summary.wall_seconds = wall();

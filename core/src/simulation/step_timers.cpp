@@ -1,18 +1,20 @@
-// Names of the step phases (see step_timers.hpp).
+// Names of the step's stages (see step_timers.hpp).
 #include "wcmps/simulation/step_timers.hpp"
 
 namespace wcmps {
 
-std::string_view step_phase_name(StepPhase phase) {
-  switch (phase) {
-    case StepPhase::neighbours: return "neighbours";
-    case StepPhase::boundaries: return "boundaries";
-    case StepPhase::viscosity: return "viscosity";
-    case StepPhase::viscous_term: return "viscous_term";
-    case StepPhase::pressure_gradient: return "pressure_gradient";
-    case StepPhase::number_density_eos: return "number_density_eos";
-    case StepPhase::update: return "update";
-    case StepPhase::count: break;
+std::string_view stage_name(Stage stage) {
+  switch (stage) {
+    case Stage::boundaries: return "boundaries";
+    case Stage::neighbours: return "neighbours";
+    case Stage::ghosts: return "ghosts";
+    case Stage::viscosity: return "viscosity";
+    case Stage::forces: return "forces";
+    case Stage::predictor: return "predictor";
+    case Stage::pressure: return "pressure";
+    case Stage::correction: return "correction";
+    case Stage::constraints: return "constraints";
+    case Stage::count: break;
   }
   return "?";
 }

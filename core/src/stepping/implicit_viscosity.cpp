@@ -68,14 +68,15 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
     auto pos = static_cast<std::size_t>(row_start_[ur]);
     Real diag = rho[i] / dt;
     Vec<D> wall = Vec<D>::Zero();
-    CoulombSums<D> limited;
-    in.grid.for_each_neighbour(in.position, static_cast<Index>(i), in.kernel.re, [&](Index j, const Vec<D>& d, Real dist) {
+    ScaledCoupling<D> scaled;
+    in.grid.for_each_neighbour(in.position, static_cast<Index>(i), in.kernel.re, [&](Index j, const Vec<D>&, Real dist) {
       const auto uj = static_cast<std::size_t>(j);
       const bool wall_j = in.is_wall[uj];
       const Real w = in.kernel(dist);
       const Real c = k * pair_viscosity(eta_i, wall_j ? eta_i : in.viscosity[uj]) * w;
-      if (wall_j && coulomb_limited(in.wall_friction, i, uj)) {
-        add_coulomb_pair<D>(limited, *in.wall_friction, uj, c, w, k / 2, d, in.velocity[i], in.velocity[uj]);
+      if (wall_j && in.wall_scale && in.wall_scale->applies(i, uj)) {
+        scaled.coupling += c;
+        scaled.flux += c * in.velocity[uj];
         return;
       }
       diag += c;
@@ -87,10 +88,10 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
         ++pos;
       }
     });
-    if (limited.coupling > 0) {  // Coulomb walls: the lagged traction fixes the scale s_i
-      const Real s = coulomb_scale(limited, in.wall_friction->normal_stress[i]);
-      diag += s * limited.coupling;
-      wall += s * limited.flux;
+    if (scaled.coupling > 0) {  // a wall law's scaled couplings: s_i c_ig
+      const Real s = in.wall_scale->scale[i];
+      diag += s * scaled.coupling;
+      wall += s * scaled.flux;
     }
     diagonal_[ur] = diag;
     wall_term_[ur] = wall;

@@ -5,14 +5,6 @@
 
 namespace wcmps {
 
-ViscousOperator viscous_operator_from_name(const std::string& name) {
-  if (name == "target_viscosity") return ViscousOperator::target_viscosity;
-  if (name == "harmonic_mean") return ViscousOperator::harmonic_mean;
-  if (name == "stress_divergence") return ViscousOperator::stress_divergence;
-  throw std::invalid_argument("unknown viscous operator '" + name +
-                              "'; known: harmonic_mean, stress_divergence, target_viscosity");
-}
-
 namespace {
 
 // Eq. (SS2): 4D/(lambda n0) sum_j eta_i eta_j / (eta_i + eta_j) (u_j - u_i) W_ij.
@@ -24,24 +16,25 @@ void harmonic_mean_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     Vec<D> sum = Vec<D>::Zero();
-    CoulombSums<D> limited;
+    ScaledCoupling<D> scaled;
     if (!in.is_wall[ui]) {
       const Real eta_i = in.viscosity[ui];
-      in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>&, Real r) {
         const auto uj = static_cast<std::size_t>(j);
         const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
         const Real w = in.kernel(r);
-        if (in.is_wall[uj] && coulomb_limited(in.wall_friction, ui, uj)) {
-          add_coulomb_pair<D>(limited, *in.wall_friction, uj, c * pair_viscosity(eta_i, eta_j) * w, w, c / 2, d,
-                              in.velocity[ui], in.velocity[uj]);
+        if (in.is_wall[uj] && in.wall_scale && in.wall_scale->applies(ui, uj)) {
+          const Real c_ig = c * pair_viscosity(eta_i, eta_j) * w;
+          scaled.coupling += c_ig;
+          scaled.flux += c_ig * in.velocity[uj];
           return;
         }
         sum += pair_viscosity(eta_i, eta_j) * (in.velocity[uj] - in.velocity[ui]) * w;
       });
     }
     out[ui] = c * sum;
-    if (limited.coupling > 0)
-      out[ui] += coulomb_scale(limited, in.wall_friction->normal_stress[ui]) * (limited.flux - limited.coupling * in.velocity[ui]);
+    // The scaled ghost couplings: s_i sum_g c_ig (u_g - u_i).
+    if (scaled.coupling > 0) out[ui] += in.wall_scale->scale[ui] * (scaled.flux - scaled.coupling * in.velocity[ui]);
   }
 }
 
@@ -118,8 +111,8 @@ void stress_divergence_term(const ViscousInput<D>& in, std::span<Vec<D>> out, st
 
 template <int D>
 void viscous_term(ViscousOperator op, const ViscousInput<D>& in, std::span<Vec<D>> out, std::span<Mat<D>> stress) {
-  if (in.wall_friction && op != ViscousOperator::harmonic_mean)
-    throw std::invalid_argument("Coulomb walls (a wall's friction) need the harmonic_mean viscous operator");
+  if (in.wall_scale && op != ViscousOperator::harmonic_mean)
+    throw std::invalid_argument("a scaled wall coupling needs the harmonic_mean viscous operator");
   switch (op) {
     case ViscousOperator::harmonic_mean: harmonic_mean_term(in, out); return;
     case ViscousOperator::target_viscosity: target_viscosity_term(in, out); return;

@@ -9,22 +9,14 @@
 //
 // Positions follow from the time only: ghost g sits at origin_g + offset(t), with origin_g its
 // generated lattice position, kept in a particle field of this boundary ("gate_origin_<b>", b the
-// boundary's index) that moves with the particles through every reordering, so there is no drift.
+// boundary's index, added at set-up) that moves with the particles through every reordering, so
+// there is no drift.
 // Phase particles are kept out of the plate's current region (pushed to the nearest face, no
 // velocity into the plate relative to the plate's velocity). With `remove_after`, the plate is
 // parked, from that time on, more than 2 r_e beyond the neighbour grid along the vertical axis
 // (the grid counts positions outside it in its edge cells, so nothing breaks) and no longer
 // constrains the flow.
-#include "wcmps/base/errors.hpp"
-#include "wcmps/models/ghost_extrapolation.hpp"
-#include "wcmps/mps/cell_grid.hpp"
-#include "wcmps/mps/kernel.hpp"
-#include "wcmps/particles/particle_set.hpp"
-#include "wcmps/plugin/plugin_api.hpp"
-#include "wcmps/plugin/registry.hpp"
-#include "wcmps/simulation/particle_generator.hpp"
-
-#include <fmt/format.h>
+#include "wcmps/sdk.hpp"
 
 #include <algorithm>
 #include <array>
@@ -89,54 +81,46 @@ class Gate final : public BoundaryModel<D> {
     }
     // The lattice points of the box, as the wall plugin's solid box lays them; points deeper than
     // the layers (r_e) are never a neighbour of the flow and are left out.
-    GhostLayer<D> out;
-    const Real dl = scene.spacing;
-    for (const Vec<D>& x : lattice_points_in_box<D>(min_, max_, dl)) {
-      Real depth = std::numeric_limits<Real>::infinity();
-      for (int a = 0; a < D; ++a) depth = std::min({depth, x[a] - min_[a], max_[a] - x[a]});
-      if (depth > thickness_) continue;
-      Vec<D> n = Vec<D>::Zero();
-      for (int a = 0; a < D; ++a) {
-        if (x[a] - min_[a] <= depth + 1e-9 * dl) n[a] -= 1;
-        if (max_[a] - x[a] <= depth + 1e-9 * dl) n[a] += 1;
-      }
-      out.position.push_back(x);
-      out.normal.push_back(n.normalized());  // zero in the middle of a plate with an odd layer count
+    return solid_box_ghosts<D>(min_, max_, thickness_, scene.spacing);
+  }
+
+  // The ghosts' initial positions, a particle field of this boundary that is permuted with the
+  // particles: ghost i's origin is its position now (the plate at its placement, offset 0 at t = 0).
+  void setup(ModelSetup<D>& setup) override {
+    const auto ghosts = setup.ghosts();
+    if (ghosts.empty()) return;  // no ghost of this boundary: nothing to place
+    const auto b = setup.particles().phase()[static_cast<std::size_t>(ghosts.front())];  // a ghost's phase: its boundary
+    origin_name_ = fmt::format("gate_origin_{}", b);
+    origin_ = setup.add_field(FieldName<Vec<D>>(origin_name_));
+    const auto origin = origin_.span();
+    const Vec<D> off = offset(0);
+    for (const Index g : ghosts) {
+      const auto i = static_cast<std::size_t>(g);
+      origin[i] = setup.particles().position()[i] - off;
     }
-    return out;
   }
 
-  void move(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept override {
-    place(ctx, ghosts);
-  }
+  bool moves() const override { return true; }
+  void move(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept override { place(ctx, ghosts); }
 
-  void update_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept override {
+  void update_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept override {
     // The core calls this at t (after move) and at t + dt (before the corrector and constrain):
     // the plate's region at ctx.time is what constrain() keeps the particles out of.
-    (void)origins(ctx, ghosts);
     set_state(ctx.time);
     extrapolate_ghosts<D>(ctx, ghosts, slip_, state_.velocity, clamp_);
   }
 
-  bool constrain(const SceneContext<D>& scene, Vec<D>& x, Vec<D>& u) const noexcept override {
-    (void)scene;
-    if (state_.removed) return true;
-    const Vec<D>& lo = state_.lo;
-    const Vec<D>& hi = state_.hi;
-    for (int a = 0; a < D; ++a)
-      if (!(x[a] > lo[a] && x[a] < hi[a])) return true;
+  bool constrains() const override { return true; }
+
+  Index constrain(const SceneContext<D>&, const ConstrainBlock<D>& block) const noexcept override {
+    if (state_.removed) return 0;
     // Inside the plate: out through the nearest face, no velocity into it relative to the plate.
-    int axis = 0;
-    bool upper = false;
-    Real best = std::numeric_limits<Real>::infinity();
-    for (int a = 0; a < D; ++a) {
-      if (x[a] - lo[a] < best) { best = x[a] - lo[a]; axis = a; upper = false; }
-      if (hi[a] - x[a] < best) { best = hi[a] - x[a]; axis = a; upper = true; }
-    }
-    const Real vp = state_.velocity[axis];
-    x[axis] = upper ? hi[axis] : lo[axis];
-    u[axis] = upper ? std::max(u[axis], vp) : std::min(u[axis], vp);
-    return false;
+    Index crossed = 0;
+    for (std::size_t i = block.begin; i < block.end; ++i)
+      if (block.is_phase[i] && !push_out_of_box<D>(block.position[i], block.velocity[i], state_.lo, state_.hi,
+                                                   state_.velocity))
+        ++crossed;
+    return crossed;
   }
 
  private:
@@ -219,31 +203,12 @@ class Gate final : public BoundaryModel<D> {
     state_.velocity = state_.removed ? Vec<D>::Zero() : plate_velocity(t);
   }
 
-  // The ghosts' initial positions, a particle field of this boundary that is permuted with the
-  // particles. Registered on the first call (the ghosts are still where generate() laid them, at
-  // offset 0); ghost i's origin is its position then, less the offset at that time.
-  std::vector<Vec<D>>& origins(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept {
-    ParticleSet<D>& ps = ctx.particles;
-    if (ghosts.empty()) return ps.position();  // no ghost of this boundary (never read)
-    const auto b = ps.phase()[static_cast<std::size_t>(ghosts.front())];
-    const std::string name = fmt::format("gate_origin_{}", b);
-    if (ps.has_field(name)) return ps.template field<Vec<D>>(name);
-    auto& origin = ps.template add_field<Vec<D>>(name);
-    const Vec<D> off = offset(ctx.time);
-    for (const Index g : ghosts) {
-      const auto i = static_cast<std::size_t>(g);
-      origin[i] = ps.position()[i] - off;
-    }
-    return origin;
-  }
-
   // Ghost positions and velocities at ctx.time, from the time only: origin + offset(t).
-  void place(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept {
-    const std::vector<Vec<D>>& origin = origins(ctx, ghosts);
+  void place(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept {
+    const auto origin = origin_.span();
     set_state(ctx.time);
-    ParticleSet<D>& ps = ctx.particles;
-    auto& x = ps.position();
-    auto& u = ps.velocity();
+    const auto x = ghosts.position;
+    const auto u = ghosts.velocity;
     Vec<D> off;
     if (state_.removed) {
       std::array<bool, D> periodic{};
@@ -253,7 +218,7 @@ class Gate final : public BoundaryModel<D> {
       off = offset(ctx.time);
     }
     const Vec<D> vel = state_.velocity;
-    for (const Index g : ghosts) {
+    for (const Index g : ghosts.ghosts) {
       const auto i = static_cast<std::size_t>(g);
       x[i] = origin[i] + off;
       u[i] = vel;
@@ -271,6 +236,8 @@ class Gate final : public BoundaryModel<D> {
   bool clamp_ = true;
   Index layers_ = 0;
   Real thickness_ = 0;
+  std::string origin_name_;
+  FieldHandle<Vec<D>> origin_;
   // The plate at the time of the last move/update_ghosts call (serial, before the core's
   // constrain loop reads it): derived from the time alone, so nothing here needs a checkpoint.
   mutable State state_;
@@ -295,7 +262,7 @@ void register_models(Registry& registry) {
               "tangential condition relative to the plate: mirrored (no-slip) or copied (free-slip)")
       .integer("layers", 0, Range::closed(0, 20),
                "ghost layers kept inside the plate from each face (0: enough to fill r_e, ceil(r_e / dl))");
-  registry.add_boundary<Gate>("gate", "moving plate of ghost particles (constant velocity or piecewise-linear path)",
+  registry.add<Gate>("gate", "moving plate of ghost particles (constant velocity or piecewise-linear path)",
                               std::move(t));
 }
 

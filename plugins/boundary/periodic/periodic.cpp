@@ -1,8 +1,6 @@
 // Periodic boundary along one axis: the domain's extent along the axis is the period; the cell
 // grid wraps neighbour search and positions across it (Poiseuille flow is periodic in x).
-#include "wcmps/plugin/plugin_api.hpp"
-#include "wcmps/base/errors.hpp"
-#include "wcmps/plugin/registry.hpp"
+#include "wcmps/sdk.hpp"
 
 namespace {
 
@@ -27,7 +25,7 @@ class Periodic final : public BoundaryModel<D> {
 void register_models(Registry& registry) {
   ParameterTable t;
   t.choice("axis", {"x", "y", "z"}, std::nullopt, "the periodic axis; its period is the domain's extent along it");
-  registry.add_boundary<Periodic>("periodic", "periodic boundary along one axis of the domain", std::move(t));
+  registry.add<Periodic>("periodic", "periodic boundary along one axis of the domain", std::move(t));
 }
 
 }  // namespace

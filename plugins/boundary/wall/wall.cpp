@@ -5,22 +5,19 @@
 // flow and their velocity mirrors (no-slip) or copies (free-slip) the tangential flow velocity
 // with zero normal component. Phase particles are never allowed inside the wall. A no-slip wall
 // may have a Coulomb friction coefficient: its shear stress on grains is then at most mu_w p'
-// (core/include/wcmps/stepping/wall_friction.hpp).
-#include "wcmps/base/errors.hpp"
-#include "wcmps/models/ghost_extrapolation.hpp"
-#include "wcmps/plugin/plugin_api.hpp"
-#include "wcmps/plugin/registry.hpp"
-#include "wcmps/simulation/particle_generator.hpp"
+// (coulomb_friction.hpp; the wall gives its ghosts mu_w and asks for the hook that applies it).
+#include "wall_plugin.hpp"
 
-#include <fmt/format.h>
+#include "wcmps/sdk.hpp"
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 
-namespace {
+namespace wcmps::wall {
 
-using namespace wcmps;
+namespace {
 
 template <int D>
 class Wall final : public BoundaryModel<D> {
@@ -87,58 +84,53 @@ class Wall final : public BoundaryModel<D> {
       // segment extended by the thickness at both ends so that corners with other walls close.
       Vec<D> lo = start_.cwiseMin(end_) - Vec<D>::Constant(2 * thickness_);
       Vec<D> hi = start_.cwiseMax(end_) + Vec<D>::Constant(2 * thickness_);
-      for (const Vec<D>& x : lattice_points_in_box<D>(lo, hi, dl)) {
+      for (const Vec<D>& x : mps::lattice_points_in_box<D>(lo, hi, dl)) {
         const Real depth = -(x - start_).dot(inward_);
         const Real along = (x - start_).dot(tangent_);
         if (!(depth > 0 && depth <= thickness_ && along >= -thickness_ && along <= length_ + thickness_)) continue;
         out.position.push_back(x);
         out.normal.push_back(inward_);
       }
+      add_friction(out);
       return out;
     }
     if (tank_) {
       Vec<D> lo = min_ - Vec<D>::Constant(thickness_), hi = max_ + Vec<D>::Constant(thickness_);
       if (open_top_) hi[D - 1] = max_[D - 1];
-      for (const Vec<D>& x : lattice_points_in_box<D>(lo, hi, dl)) {
+      for (const Vec<D>& x : mps::lattice_points_in_box<D>(lo, hi, dl)) {
         if (inside(x, min_, max_)) continue;  // the interior is the flow
         const Vec<D> c = x.cwiseMax(min_).cwiseMin(max_);
         out.position.push_back(x);
         out.normal.push_back((c - x).normalized());
       }
     } else {
-      const auto seam = seam_axes(scene);
-      for (const Vec<D>& x : lattice_points_in_box<D>(min_, max_, dl)) {
-        Real depth = std::numeric_limits<Real>::infinity();
-        for (int a = 0; a < D; ++a)
-          if (!seam[a]) depth = std::min({depth, x[a] - min_[a], max_[a] - x[a]});
-        if (depth > thickness_) continue;  // deeper than r_e: never a neighbour of the flow
-        Vec<D> n = Vec<D>::Zero();
-        for (int a = 0; a < D; ++a) {
-          if (seam[a]) continue;  // no face where the periodic images of the box join
-          if (x[a] - min_[a] <= depth + 1e-9 * dl) n[a] -= 1;
-          if (max_[a] - x[a] <= depth + 1e-9 * dl) n[a] += 1;
-        }
-        out.position.push_back(x);
-        out.normal.push_back(n.normalized());
-      }
+      out = solid_box_ghosts<D>(min_, max_, thickness_, dl, seam_axes(scene));
     }
+    add_friction(out);
     return out;
   }
 
-  std::optional<Real> wall_friction(const Vec<D>& normal) const override {
-    if (!friction_ || all_faces_) return friction_;
-    for (int a = 0; a < D; ++a) {  // a ghost is on face "+a" when its normal points along +a (corners: on both)
-      if (normal[a] > 1e-9 && friction_faces_[static_cast<std::size_t>(2 * a)]) return friction_;
-      if (normal[a] < -1e-9 && friction_faces_[static_cast<std::size_t>(2 * a + 1)]) return friction_;
-    }
-    return std::nullopt;
+  std::vector<std::string> step_hooks() const override {
+    if (!friction_) return {};
+    return {std::string(coulomb_hook_name)};
   }
 
-  void update_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept override {
+  void update_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept override {
     extrapolate_ghosts<D>(ctx, ghosts, slip_, Vec<D>::Zero(), clamp_);
   }
 
-  bool constrain(const SceneContext<D>& scene, Vec<D>& x, Vec<D>& u) const noexcept override {
+  bool constrains() const override { return true; }
+
+  Index constrain(const SceneContext<D>& scene, const ConstrainBlock<D>& block) const noexcept override {
+    Index crossed = 0;
+    for (std::size_t i = block.begin; i < block.end; ++i)
+      if (block.is_phase[i] && !constrain(scene, block.position[i], block.velocity[i])) ++crossed;
+    return crossed;
+  }
+
+ private:
+  // Keeps one phase particle out of the wall; false when it had crossed into it.
+  bool constrain(const SceneContext<D>& scene, Vec<D>& x, Vec<D>& u) const noexcept {
     bool ok = true;
     if (segment_) {
       // Behind the segment (within the wall's band): back onto the line, no velocity into the wall.
@@ -158,31 +150,28 @@ class Wall final : public BoundaryModel<D> {
       }
       return ok;
     }
-    const auto seam = seam_axes(scene);
-    if (!inside_open(x, seam)) return true;
-    // Push out of the solid box through the nearest face.
-    int axis = 0;
-    bool upper = false;
-    Real best = std::numeric_limits<Real>::infinity();
-    for (int a = 0; a < D; ++a) {
-      if (seam[a]) continue;
-      if (x[a] - min_[a] < best) { best = x[a] - min_[a]; axis = a; upper = false; }
-      if (max_[a] - x[a] < best) { best = max_[a] - x[a]; axis = a; upper = true; }
-    }
-    x[axis] = upper ? max_[axis] : min_[axis];
-    u[axis] = upper ? std::max<Real>(u[axis], 0) : std::min<Real>(u[axis], 0);
-    return false;
+    // A solid box: out through the nearest face.
+    return push_out_of_box<D>(x, u, min_, max_, Vec<D>::Zero(), seam_axes(scene));
   }
 
- private:
+  // The ghosts' mu_w (infinite off the friction faces): a ghost is on face "+a" when its normal
+  // points along +a (corners: on both).
+  void add_friction(GhostLayer<D>& layer) const {
+    if (!friction_) return;
+    typename GhostLayer<D>::Field f{std::string(friction_field), std::numeric_limits<Real>::infinity(), {}};
+    for (const Vec<D>& normal : layer.normal) {
+      bool on = all_faces_;
+      for (int a = 0; a < D && !on; ++a)
+        on = (normal[a] > 1e-9 && friction_faces_[static_cast<std::size_t>(2 * a)]) ||
+             (normal[a] < -1e-9 && friction_faces_[static_cast<std::size_t>(2 * a + 1)]);
+      f.values.push_back(on ? *friction_ : std::numeric_limits<Real>::infinity());
+    }
+    layer.fields.push_back(std::move(f));
+  }
+
   static bool inside(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
     for (int a = 0; a < D; ++a)
       if (x[a] < lo[a] || x[a] >= hi[a]) return false;
-    return true;
-  }
-  bool inside_open(const Vec<D>& x, const std::array<bool, D>& seam) const {
-    for (int a = 0; a < D; ++a)
-      if (!seam[a] && !(x[a] > min_[a] && x[a] < max_[a])) return false;
     return true;
   }
   // Axes along which the box spans the whole period: its faces there are where its periodic
@@ -210,7 +199,9 @@ class Wall final : public BoundaryModel<D> {
   Real thickness_ = 0;
 };
 
-void register_models(Registry& registry) {
+}  // namespace
+
+void register_wall(Registry& registry) {
   ParameterTable t;
   t.choice("shape", {"tank", "box", "segment"}, std::nullopt,
            "tank: walls around the interior box [min, max] (flow inside); box: a solid block [min, max] (flow "
@@ -228,9 +219,7 @@ void register_models(Registry& registry) {
                    "the faces the friction applies to, by the direction of their normal into the flow (+x, -x, +y, "
                    "-y, +z, -z; a tank's back wall at x = min is +x, its floor +y in 2-D); empty: all faces")
       .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: enough to fill r_e, ceil(r_e / dl))");
-  registry.add_boundary<Wall>("wall", "solid wall of fixed ghost particles (tank, box or segment)", std::move(t));
+  registry.add<Wall>("wall", "solid wall of fixed ghost particles (tank, box or segment)", std::move(t));
 }
 
-}  // namespace
-
-WCMPS_PLUGIN("wall", "1.0.0", register_models)
+}  // namespace wcmps::wall

@@ -36,7 +36,8 @@ class DepthPressure : public EffectivePressureModel<D> {
     }
   }
 
-  std::vector<std::string> required_fields() const override { return {volume_fraction_field}; }
+  FieldUse fields() const override { return SurfaceDepth<D>::fields(); }
+  void setup(ModelSetup<D>& setup) override { surface_.setup(setup); }
 
  private:
   std::vector<std::uint8_t> granular_;

@@ -1,6 +1,5 @@
 // The effective-pressure plugin: the four models of Sec. 3.2.1 (one file each).
 #include "support.hpp"
-#include "wcmps/plugin/plugin_api.hpp"
 
 namespace {
 

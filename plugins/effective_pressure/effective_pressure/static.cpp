@@ -23,7 +23,7 @@ class Static final : public DepthPressure<D> {
 }  // namespace
 
 void register_static(Registry& registry) {
-  registry.add_effective_pressure<Static>(
+  registry.add<Static>(
       "static", "dry static p' = rho_b g h, h the depth below the granular surface (phi > 0.5)", ParameterTable{});
 }
 

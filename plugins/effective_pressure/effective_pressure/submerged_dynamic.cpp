@@ -67,7 +67,8 @@ class SubmergedDynamic final : public EffectivePressureModel<D> {
     }
   }
 
-  std::vector<std::string> required_fields() const override { return {volume_fraction_field}; }
+  FieldUse fields() const override { return SurfaceDepth<D>::fields(); }
+  void setup(ModelSetup<D>& setup) override { surface_.setup(setup); }
 
  private:
   std::vector<std::uint8_t> granular_;
@@ -87,7 +88,7 @@ void register_submerged_dynamic(Registry& registry) {
   t.choice("pore_pressure", {"bulk_ratio", "hydrostatic"}, "bulk_ratio",
            "how the pore pressure is removed: bulk_ratio, the paper's Eq. (ep), p' = (<p> - p_s) Delta rho / rho_b; "
            "hydrostatic, p' = phi_p (<p> - p_s - rho_f g (h + dl/2))");
-  registry.add_effective_pressure<SubmergedDynamic>(
+  registry.add<SubmergedDynamic>(
       "submerged_dynamic",
       "submerged dynamic p' = (<p> - p_s) phi_g (rho_g - rho_f) / rho_b, pore pressure removed (needs grain_density, "
       "phi0, pore_fluid)",

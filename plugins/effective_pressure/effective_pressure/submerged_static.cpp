@@ -27,7 +27,7 @@ class SubmergedStatic final : public DepthPressure<D> {
 }  // namespace
 
 void register_submerged_static(Registry& registry) {
-  registry.add_effective_pressure<SubmergedStatic>(
+  registry.add<SubmergedStatic>(
       "submerged_static",
       "submerged static p' = g h phi_g (rho_g - rho_f): buoyant weight of the grains above (needs grain_density, "
       "phi0, pore_fluid)",

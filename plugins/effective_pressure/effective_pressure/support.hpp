@@ -2,16 +2,10 @@
 // What the effective-pressure models of this plugin share (Sec. 3.2.1): which particles are
 // granular, the candidates of the granular surface (phi_p > 0.5), the surface finder built from
 // the scene, the checks of the submerged models, the smoothed pressure <p> (erratum 4), and the
-// NaN written when the core broke its side of the contract (so that the guards stop the run).
-#include "wcmps/base/errors.hpp"
-#include "wcmps/models/effective_pressure_model.hpp"
-#include "wcmps/mps/cell_grid.hpp"
-#include "wcmps/mps/granular_surface.hpp"
-#include "wcmps/mps/operators.hpp"
-#include "wcmps/particles/particle_set.hpp"
-#include "wcmps/plugin/registry.hpp"
+// NaN written when an operator's precondition fails (so that the guards stop the run).
+#include "granular_surface.hpp"
 
-#include <fmt/format.h>
+#include "wcmps/sdk.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,8 +24,6 @@ void register_smoothed_dynamic(Registry& registry);
 void register_submerged_static(Registry& registry);
 void register_submerged_dynamic(Registry& registry);
 
-/// The field the core computes for the models that ask for it: phi_p of Eq. (vf), in [0, 1].
-inline constexpr const char* volume_fraction_field = "volume_fraction";
 /// A particle defines the granular surface where phi_p > 0.5 (Eq. h_i).
 inline constexpr Real surface_volume_fraction = 0.5;
 
@@ -81,21 +73,8 @@ void granular_masks(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& g
   }
 }
 
-/// The volume-fraction field, or an empty span when the core did not provide it (contract broken).
-template <int D>
-std::span<const Real> volume_fraction(const ParticleSet<D>& ps) noexcept {
-  if (!ps.has_field(volume_fraction_field)) return {};
-  try {
-    const std::vector<Real>& phi = ps.template field<Real>(volume_fraction_field);
-    if (phi.size() != ps.size()) return {};
-    return phi;
-  } catch (const std::exception&) {  // a field of that name but another type
-    return {};
-  }
-}
-
-/// Writes NaN for every granular particle: the models' inputs were not as the contract promises;
-/// the NaN reaches the viscosity and the velocities, where the solver's guards report it.
+/// Writes NaN for every granular particle: an input was not as the contract promises (a size, the
+/// grid); the NaN reaches the viscosity and the velocities, where the solver's guards report it.
 template <int D>
 void fail(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular, std::span<Real> out) noexcept {
   const std::size_t n = std::min(out.size(), ps.size());
@@ -105,10 +84,10 @@ void fail(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular, s
 
 /// The surface finder for this scene; a gravity not along an axis is an InputError naming it.
 template <int D>
-mps::GranularSurface<D> make_surface_finder(const ParameterValues& p, const SceneContext<D>& scene,
-                                            const std::string& model) {
+GranularSurface<D> make_surface_finder(const ParameterValues& p, const SceneContext<D>& scene,
+                                       const std::string& model) {
   try {
-    return mps::GranularSurface<D>(scene.gravity, scene.spacing, scene.periodic, scene.domain_min, scene.domain_max);
+    return GranularSurface<D>(scene.gravity, scene.spacing, scene.periodic, scene.domain_min, scene.domain_max);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: model \"{}\" needs the depth below the granular surface: {}", p.path(), model,
                                  e.what()));
@@ -155,18 +134,23 @@ bool smoothed_pressure(const StepContext<D>& ctx, std::span<const std::uint8_t> 
 }
 
 /// h_i and the surface particle j of every granular particle (Eq. h_i), with the scratch of one
-/// evaluation; the static and submerged models hold one each (mutable: evaluate is const).
+/// evaluation; the static and submerged models hold one each (mutable: evaluate is const). It
+/// reads the volume fraction phi_p (Eq. vf), which the core computes for it.
 template <int D>
 class SurfaceDepth {
  public:
   SurfaceDepth(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model)
       : finder_(make_surface_finder<D>(p, scene, model)) {}
 
-  /// Finds h_i and j for the granular particles (target()); false, computing nothing, when the
-  /// core did not provide the volume fraction.
+  /// The fields it reads.
+  static FieldUse fields() { return {{std::string(wcmps::fields::volume_fraction.name)}, {}}; }
+  void setup(ModelSetup<D>& setup) { phi_field_ = setup.read(wcmps::fields::volume_fraction); }
+
+  /// Finds h_i and j for the granular particles (target()); false, computing nothing, when an
+  /// input does not match the particles.
   bool compute(const StepContext<D>& ctx, const std::vector<std::uint8_t>& granular) noexcept {
     const auto& ps = ctx.particles;
-    phi_ = volume_fraction(ps);
+    phi_ = phi_field_.span();
     if (phi_.size() != ps.size()) return false;
     granular_masks(ps, granular, phi_, target_, &candidate_);
     depth_.resize(ps.size());
@@ -184,12 +168,13 @@ class SurfaceDepth {
   std::span<const Real> phi() const noexcept { return phi_; }
   std::span<const Real> depth() const noexcept { return depth_; }
   std::span<const Index> surface() const noexcept { return surface_; }
-  const mps::GranularSurface<D>& finder() const noexcept { return finder_; }
+  const GranularSurface<D>& finder() const noexcept { return finder_; }
   /// g = |gravity| (gravity lies along the finder's vertical axis).
   Real g(const SceneContext<D>& scene) const noexcept { return std::abs(scene.gravity[finder_.vertical_axis()]); }
 
  private:
-  mps::GranularSurface<D> finder_;
+  GranularSurface<D> finder_;
+  FieldHandle<const Real> phi_field_;
   std::span<const Real> phi_;
   std::vector<std::uint8_t> target_, candidate_;
   std::vector<Real> depth_;

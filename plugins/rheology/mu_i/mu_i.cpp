@@ -8,11 +8,7 @@
 #include "viscoplastic/drucker_prager.hpp"
 #include "viscoplastic/regularisation.hpp"
 
-#include "wcmps/base/errors.hpp"
-#include "wcmps/plugin/plugin_api.hpp"
-#include "wcmps/plugin/registry.hpp"
-
-#include <fmt/format.h>
+#include "wcmps/sdk.hpp"
 
 namespace {
 
@@ -44,14 +40,19 @@ class MuI final : public RheologyModel {
       const Real p_raw = b.effective_pressure ? b.effective_pressure[i] : 0.0;
       const Real p = p_raw < 0.0 ? 0.0 : p_raw;  // p' clamped at >= 0, as for Drucker-Prager
       const Real mu = mu_of_inertial_number(mu_s_, mu_2_, I0_, grain_diameter_, grain_density_, 2.0 * s, p);
-      b.viscosity[i] = capped(eta_0_ + mu * p * exponential_factor(m_, s), eta_max_);
+      const Real eta = capped(eta_0_ + mu * p * exponential_factor(m_, s), eta_max_);
+      b.viscosity[i] = eta;
       // The static yield stress: Drucker-Prager without cohesion, mu_s p'.
-      if (b.yield_stress) b.yield_stress[i] = drucker_prager_yield_stress(0.0, mu_s_, p);
+      const Real tau_y = drucker_prager_yield_stress(0.0, mu_s_, p);
+      if (b.yield_stress) b.yield_stress[i] = tau_y;
+      if (b.yielded) b.yielded[i] = yielded(eta, s, tau_y) ? 1 : 0;
     }
   }
 
-  std::vector<std::string> required_fields() const override { return {"strain_rate", "effective_pressure"}; }
-  std::vector<std::string> provided_fields() const override { return {"yield_stress"}; }
+  FieldUse fields() const override {
+    return {{std::string(wcmps::fields::strain_rate.name), std::string(wcmps::fields::effective_pressure.name)},
+            {std::string(wcmps::fields::yield_stress.name), std::string(wcmps::fields::yielded.name)}};
+  }
   Real viscosity_bound() const noexcept override { return eta_max_; }
 
  private:
@@ -73,7 +74,7 @@ void register_models(Registry& registry) {
          "viscosity cap, above eta_0 (the regularised viscosity grows like m mu_s p' / 2 as ||E'|| -> 0)");
   t.real("eta_0", "Pa s", 1e-3, Range::positive(),
          "base viscosity added to eta so that eta > 0 where p' = 0 (not in Jop et al.; water's 1e-3 by default)");
-  registry.add_rheology<MuI>("mu_i", "mu(I) granular rheology (Jop, Forterre & Pouliquen 2006), exponential regularisation",
+  registry.add<MuI>("mu_i", "mu(I) granular rheology (Jop, Forterre & Pouliquen 2006), exponential regularisation",
                              std::move(t));
 }
 

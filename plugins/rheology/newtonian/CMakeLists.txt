@@ -1,1 +1,1 @@
-wcmps_add_plugin(wcmps_newtonian newtonian.cpp)
+wcmps_builtin_plugin(wcmps_newtonian newtonian.cpp)

@@ -1,6 +1,5 @@
 // Newtonian rheology: a constant viscosity eta = eta_f (Eq. ev, fluid phase).
-#include "wcmps/plugin/plugin_api.hpp"
-#include "wcmps/plugin/registry.hpp"
+#include "wcmps/sdk.hpp"
 
 #include <algorithm>
 
@@ -22,7 +21,7 @@ class Newtonian final : public RheologyModel {
 void register_models(Registry& registry) {
   ParameterTable t;
   t.real("viscosity", "Pa s", std::nullopt, Range::non_negative(), "dynamic viscosity eta (water: 1e-3)");
-  registry.add_rheology<Newtonian>("newtonian", "constant viscosity (Newtonian fluid)", std::move(t));
+  registry.add<Newtonian>("newtonian", "constant viscosity (Newtonian fluid)", std::move(t));
 }
 
 }  // namespace

@@ -1,1 +1,1 @@
-wcmps_add_plugin(wcmps_viscoplastic viscoplastic.cpp)
+wcmps_builtin_plugin(wcmps_viscoplastic viscoplastic.cpp)

@@ -1,6 +1,6 @@
 #pragma once
-// The Drucker-Prager (extended von Mises) yield stress of Sec. 2.2, tau_y = c + mu_s p', and the
-// friction coefficient mu_s from a friction (repose) angle theta_r.
+// The Drucker-Prager (extended von Mises) yield stress of Sec. 2.2, tau_y = c + mu_s p', the
+// friction coefficient mu_s from a friction (repose) angle theta_r, and the yield criterion.
 #include "wcmps/base/real.hpp"
 
 #include <cmath>
@@ -22,5 +22,8 @@ inline Real friction_coefficient(Real angle_deg, FrictionLaw law) noexcept {
 inline Real drucker_prager_yield_stress(Real cohesion, Real mu_s, Real effective_pressure) noexcept {
   return cohesion + mu_s * (effective_pressure < 0.0 ? 0.0 : effective_pressure);
 }
+
+// The yield criterion of Eq. (H-B): the material has yielded where ||tau|| = 2 eta ||E'|| > tau_y.
+inline bool yielded(Real eta, Real strain_rate_norm, Real tau_y) noexcept { return 2 * eta * strain_rate_norm > tau_y; }
 
 }  // namespace wcmps::rheology

@@ -4,11 +4,7 @@
 #include "drucker_prager.hpp"
 #include "regularisation.hpp"
 
-#include "wcmps/base/errors.hpp"
-#include "wcmps/plugin/plugin_api.hpp"
-#include "wcmps/plugin/registry.hpp"
-
-#include <fmt/format.h>
+#include "wcmps/sdk.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -88,11 +84,11 @@ class Viscoplastic : public RheologyModel {
       });
   }
 
-  std::vector<std::string> required_fields() const override {
-    if (s_.mu_s > 0) return {"strain_rate", "effective_pressure"};
-    return {"strain_rate"};
+  FieldUse fields() const override {
+    std::vector<std::string> reads{std::string(wcmps::fields::strain_rate.name)};
+    if (s_.mu_s > 0) reads.emplace_back(wcmps::fields::effective_pressure.name);
+    return {reads, {std::string(wcmps::fields::yield_stress.name), std::string(wcmps::fields::yielded.name)}};
   }
-  std::vector<std::string> provided_fields() const override { return {"yield_stress"}; }
 
   // The cap when there is one; else, for the exponential Bingham law with a constant yield stress
   // (mu_s = 0), its value at ||E'|| = 0, eta_0 + m c / 2 (PAPER_NOTES), computed by the same
@@ -113,8 +109,10 @@ class Viscoplastic : public RheologyModel {
     const Real* p = s_.mu_s > 0 ? b.effective_pressure : nullptr;
     for (std::size_t i = 0; i < b.count; ++i) {
       const Real tau_y = drucker_prager_yield_stress(s_.cohesion, s_.mu_s, p ? p[i] : 0.0);
-      b.viscosity[i] = law(b.strain_rate_norm[i], tau_y);
+      const Real eta = law(b.strain_rate_norm[i], tau_y);
+      b.viscosity[i] = eta;
       if (b.yield_stress) b.yield_stress[i] = tau_y;
+      if (b.yielded) b.yielded[i] = yielded(eta, b.strain_rate_norm[i], tau_y) ? 1 : 0;
     }
   }
 
@@ -158,10 +156,10 @@ ParameterTable viscoplastic_table(bool herschel_bulkley) {
 }
 
 void register_models(Registry& registry) {
-  registry.add_rheology<HerschelBulkley>(
+  registry.add<HerschelBulkley>(
       "herschel_bulkley", "Herschel-Bulkley viscoplastic law, exponential or bi-viscous, Drucker-Prager yield stress",
       viscoplastic_table(true));
-  registry.add_rheology<Bingham>("bingham",
+  registry.add<Bingham>("bingham",
                                  "Bingham plastic (Herschel-Bulkley with beta = 1), Drucker-Prager yield stress",
                                  viscoplastic_table(false));
 }

@@ -156,7 +156,7 @@ TEST_CASE("driver bad scene: a plugin for another API version in plugin_paths is
   Json scene = tiny();
   scene["plugin_paths"] = Json::array({wcmps::testing::test_plugin_dir("bad_api_version_plugin").string()});
   wcmps::testing::write_json(tmp / "scene.json", scene);
-  expect_bad_run(tmp / "scene.json", {}, {"libbad_api_version_plugin.so", "API version 999", "API version 1"});
+  expect_bad_run(tmp / "scene.json", {}, {"libbad_api_version_plugin.so", "API version 999", "API version 2"});
 }
 
 TEST_CASE("driver bad scene: a typo in a model parameter and a choice") {

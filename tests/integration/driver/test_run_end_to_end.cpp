@@ -211,13 +211,14 @@ TEST_CASE("driver end to end: the CSV snapshot has the documented leading column
   CHECK(fs::is_regular_file(run.out / "snapshots" / "snapshot_000004.csv"));
 }
 
-TEST_CASE("driver end to end: diagnostics.csv counts DPC collisions only when numerics.collision_distance is set") {
+TEST_CASE("driver end to end: diagnostics.csv counts DPC collisions only when the particle_collision hook runs") {
   const Run off({"--quiet"});
-  const Run on({"--quiet", "--set", "numerics.collision_distance=1"});
+  const Run on({"--quiet", "--set", "hooks=[{\"model\":\"particle_collision\",\"distance\":1}]"});
   REQUIRE(off.result.exit_code == 0);
   REQUIRE(on.result.exit_code == 0);
   const Csv a = read_csv(off.out / "diagnostics.csv"), b = read_csv(on.out / "diagnostics.csv");
-  for (const auto& row : a.rows) CHECK(std::stol(row[a.column("collisions")]) == 0);
+  // Without the hook the scene has no such figure: the column is not there.
+  CHECK(std::find(a.header.begin(), a.header.end(), "collisions") == a.header.end());
   long previous = 0;
   for (const auto& row : b.rows) {
     const long n = std::stol(row[b.column("collisions")]);
@@ -226,7 +227,15 @@ TEST_CASE("driver end to end: diagnostics.csv counts DPC collisions only when nu
   }
   // The column settles under gravity onto the floor's ghosts: some pairs close in below dl.
   CHECK(previous > 0);
-  CHECK(read_json(on.out / "resolved_scene.json")["numerics"]["collision_distance"] == 1.0);
+  const Json hooks = read_json(on.out / "resolved_scene.json")["hooks"];
+  REQUIRE(hooks.size() == 1);
+  CHECK(hooks[0]["model"] == "particle_collision");
+  CHECK(hooks[0]["distance"] == 1.0);
+  // The figure sits after wall_crossings, before the solver's columns, as the core's own did.
+  const auto at = std::find(b.header.begin(), b.header.end(), "collisions");
+  REQUIRE(at != b.header.end());
+  CHECK(*(at - 1) == "wall_crossings");
+  CHECK(*(at + 1) == "cg_iterations_per_solve");
 }
 
 TEST_CASE("driver end to end: diagnostics.csv has the documented columns and one row per output") {
@@ -239,7 +248,7 @@ TEST_CASE("driver end to end: diagnostics.csv has the documented columns and one
   REQUIRE(csv.header.size() > leading.size());
   CHECK(std::vector<std::string>(csv.header.begin(), csv.header.begin() + 8) == leading);
   CHECK(csv.header.back() == "wall_seconds");
-  for (const char* c : {"mach", "max_density_error", "wall_crossings", "collisions"}) {
+  for (const char* c : {"mach", "max_density_error", "wall_crossings", "cg_iterations_per_solve", "cg_max_residual"}) {
     CAPTURE(c);
     CHECK(std::find(csv.header.begin(), csv.header.end(), c) != csv.header.end());
   }
@@ -369,8 +378,9 @@ TEST_CASE("driver: plugins with an unknown name exits 2 with the known models an
   const DriverResult r = run_driver({"plugins", "nosuch"});
   CHECK(r.exit_code == 2);
   WCMPS_CHECK_CONTAINS(r.err, "no model named 'nosuch'");
-  WCMPS_CHECK_CONTAINS(r.err, "known models: bingham, gate, herschel_bulkley, mu_i, newtonian, periodic, smoothed_dynamic, "
-                              "static, submerged_dynamic, submerged_static, wall");
+  WCMPS_CHECK_CONTAINS(r.err, "known models: artificial_viscosity, bingham, coulomb_wall_friction, gate, herschel_bulkley, "
+                              "mu_i, newtonian, particle_collision, periodic, smoothed_dynamic, static, submerged_dynamic, "
+                              "submerged_static, wall");
   const DriverResult near = run_driver({"plugins", "wal"});
   CHECK(near.exit_code == 2);
   WCMPS_CHECK_CONTAINS(near.err, "no model named 'wal' (did you mean 'wall'?)");

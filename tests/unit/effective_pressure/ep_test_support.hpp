@@ -46,8 +46,8 @@ using wcmps::testing::ThreadCount;
 
 /// The two phases: water (fluid) and sand (granular; submerged: pores filled with the water).
 inline std::vector<PhaseInfo> phases(bool submerged) {
-  PhaseInfo water{"water", "fluid", rho_f, 0, 0, 0};
-  PhaseInfo sand{"sand", "granular", bulk_density(submerged), rho_g, phi0, submerged ? rho_f : 0.0};
+  PhaseInfo water{"water", PhaseKind::fluid, rho_f, 0, 0, 0};
+  PhaseInfo sand{"sand", PhaseKind::granular, bulk_density(submerged), rho_g, phi0, submerged ? rho_f : 0.0};
   return {water, sand};
 }
 
@@ -185,13 +185,27 @@ std::unique_ptr<EffectivePressureModel<D>> make_model(const std::string& name, c
                                                       const Json& params = Json::object()) {
   const ModelEntry& e = registry().find(ModelKind::effective_pressure, name);
   const ParameterValues values = e.parameters.validate(params, "effective_pressure", "test", D);
-  if constexpr (D == 2) return e.effective_pressure2(values, scene);
-  else return e.effective_pressure3(values, scene);
+  return e.create<ModelKind::effective_pressure, D>(values, scene);
 }
 
-/// Runs the model on the bed: the output starts as `sentinel` everywhere.
+/// The scene's numerics of the beds: the defaults.
+inline const NumericsSpec& numerics() {
+  static const NumericsSpec n;
+  return n;
+}
+
+/// Sets the model up on the bed, as the core does before the first step (it takes its handles:
+/// the fields it reads must exist, e.g. the bed's volume fraction).
 template <int D>
-std::vector<Real> evaluate(const EffectivePressureModel<D>& model, const Bed<D>& bed) {
+void setup(EffectivePressureModel<D>& model, const Bed<D>& bed) {
+  ModelSetup<D> s(bed.scene, numerics(), 0.0, *bed.ps, "effective_pressure");
+  model.setup(s);
+}
+
+/// Sets the model up and runs it on the bed: the output starts as `sentinel` everywhere.
+template <int D>
+std::vector<Real> evaluate(EffectivePressureModel<D>& model, const Bed<D>& bed) {
+  setup<D>(model, bed);
   std::vector<Real> out(bed.size(), sentinel);
   model.evaluate(bed.context(), out);
   return out;

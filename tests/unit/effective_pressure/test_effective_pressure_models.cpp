@@ -90,9 +90,9 @@ TEST_CASE("effective pressure: the plugin registers the four models and their re
   auto bed = lattice_bed<2>(12, 4, 2, true);
   for (const char* name : {"static", "submerged_static", "submerged_dynamic"}) {
     CAPTURE(name);
-    CHECK(make_model<2>(name, bed->scene)->required_fields() == std::vector<std::string>{"volume_fraction"});
+    CHECK(make_model<2>(name, bed->scene)->fields().reads == std::vector<std::string>{"volume_fraction"});
   }
-  CHECK(make_model<2>("smoothed_dynamic", bed->scene)->required_fields().empty());
+  CHECK(make_model<2>("smoothed_dynamic", bed->scene)->fields().reads.empty());
   const auto& sd = registry().find(ModelKind::effective_pressure, "smoothed_dynamic");
   REQUIRE(sd.parameters.find("normalisation") != nullptr);
   CHECK(sd.parameters.find("normalisation")->choices == std::vector<std::string>{"kernel_sum", "n0"});
@@ -479,18 +479,20 @@ TEST_CASE("effective pressure: the surface models refuse a gravity off the coord
   CHECK_NOTHROW(make_model<2>("smoothed_dynamic", scene));  // no surface, no vertical needed
 }
 
-TEST_CASE("effective pressure: a model that needs volume_fraction writes NaN when the core gave none") {
-  // The contract: the core registers volume_fraction before evaluate. Without it the models must
-  // not crash or guess: the granular entries become NaN (the solver's guards report it).
+TEST_CASE("effective pressure: a model that reads volume_fraction cannot be set up without it") {
+  // The contract: the core allocates and computes every field a model declares it reads before the
+  // model's set-up; a field that is not there is a broken contract, found at set-up, not a NaN later.
   auto bed = lattice_bed<2>(12, 4, 2, true);
   set_submerged_hydrostatic(*bed);
   for (const char* name : {"static", "submerged_static", "submerged_dynamic"}) {
     CAPTURE(name);
-    const std::vector<Real> out = evaluate<2>(name, *bed);
-    int nan = 0;
-    for (std::size_t i = 0; i < bed->size(); ++i)
-      if (bed->granular(i) && std::isnan(out[i])) ++nan;
-    CHECK(nan == 48);
-    check_untouched(*bed, out);
+    const auto model = make_model<2>(name, bed->scene);
+    CHECK_THROWS_WITH_AS(setup<2>(*model, *bed), doctest::Contains("volume_fraction"), std::logic_error);
+  }
+  bed->set_volume_fraction();
+  for (const char* name : {"static", "submerged_static", "submerged_dynamic"}) {
+    CAPTURE(name);
+    const auto model = make_model<2>(name, bed->scene);
+    CHECK_NOTHROW(setup<2>(*model, *bed));
   }
 }

@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "unit/effective_pressure/ep_test_support.hpp"
-#include "wcmps/mps/granular_surface.hpp"
+#include "granular_surface.hpp"  // plugins/effective_pressure/effective_pressure/
 
 using wcmps::Index;
 using wcmps::Real;
 using wcmps::Vec;
 using wcmps::ep_test::brute_force_surface;
-using wcmps::mps::GranularSurface;
+using wcmps::effective_pressure::GranularSurface;
 
 namespace {
 

@@ -278,7 +278,7 @@ TEST_CASE("gate: a water column is held while the gate rests and released when i
   // column: measured largest displacement while held 1.5 mm with it, 4.6 mm without (and the
   // same, bitwise, against a fixed wall box: see the next test).
   Json scene = dam_with_gate(gate);
-  scene["numerics"]["artificial_viscosity"] = 0.1;
+  scene["hooks"] = Json::parse(R"([{ "model": "artificial_viscosity", "alpha": 0.1 }])");
   auto sim = make_simulation<2>(scene, b, "gate.json");
   REQUIRE(sim->generation().phase_particles == 200);
   const PhaseState<2> s0 = phase_state(*sim);

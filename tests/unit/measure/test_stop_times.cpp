@@ -1,7 +1,7 @@
 // The two stop times of deposit.csv (collapse_recorder.hpp): by the kinetic energy against its
 // peak, and by the front against its final place (at rest for min_rest), on hand-made histories
 // whose answers are known.
-#include "wcmps/simulation/collapse_recorder.hpp"
+#include "wcmps/measure/collapse_recorder.hpp"
 
 #include <doctest/doctest.h>
 

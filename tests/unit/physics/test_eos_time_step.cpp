@@ -100,7 +100,8 @@ TEST_CASE("physics: Simulation time_step_limit uses the scene sound speed - visc
   const Builtins b;
   // The shipped hydrostatic column, without its artificial viscosity (which has a limit of its
   // own, nu_av = alpha_av c0 dl, checked below).
-  Json base = with_overrides(config("hydrostatic.json"), {"numerics.artificial_viscosity=0"});
+  Json base = config("hydrostatic.json");
+  base.erase("hooks");
   const Real dl = base["particle_spacing"].get<Real>();
   {
     auto sim = make_simulation<2>(base, b);
@@ -143,7 +144,7 @@ TEST_CASE("physics: Simulation time_step_limit uses the scene sound speed - visc
     // The artificial viscosity's own explicit limit: dl^2 / (2D nu_av) C_r, nu_av = alpha c0 dl.
     // With alpha_av = 1: nu_av = 19.8 * 0.005 = 0.099 m^2/s, limit 0.2 * 2.5e-5 / (4 * 0.099)
     // = 1.26e-5 s < acoustic 5.05e-5 s. It is reported as "viscous".
-    auto sim = make_simulation<2>(with_overrides(base, {"numerics.artificial_viscosity=1"}), b);
+    auto sim = make_simulation<2>(with_overrides(base, {"hooks=[{\"model\":\"artificial_viscosity\",\"alpha\":1}]"}), b);
     const Real nu_av = 1.0 * sim->sound_speed() * dl;
     const TimeStepLimit l = sim->time_step_limit();
     CHECK(l.limiter == "viscous");

@@ -52,7 +52,10 @@ std::vector<std::string> names_of(const std::vector<PluginInfo>& infos) {
 
 // A bare registry entry (no factories) for the registry's own tests.
 ModelEntry bare_entry(ModelKind kind, const std::string& name, const std::string& summary = "") {
-  ModelEntry e{kind, name, summary, ParameterTable{}, {}, {}, {}, {}, {}, {}, {}};
+  ModelEntry e;
+  e.kind = kind;
+  e.name = name;
+  e.summary = summary;
   return e;
 }
 
@@ -66,7 +69,9 @@ Json tiny_scene() {
 void write_json(const fs::path& path, const Json& j) { wcmps::testing::write_text_file(path, j.dump(2)); }
 
 // The built-in plugins, in the order of their files' names (the loader's order within a folder).
-const std::vector<std::string> builtin_plugin_names{"effective_pressure", "gate", "mu_i", "newtonian", "periodic", "viscoplastic", "wall"};
+const std::vector<std::string> builtin_plugin_names{"artificial_viscosity", "effective_pressure", "gate",
+                                                    "mu_i", "newtonian", "particle_collision",
+                                                    "periodic", "viscoplastic", "wall"};
 
 // A plugin found in an earlier search folder, then the built-in ones.
 std::vector<std::string> with_first(const std::string& name) {
@@ -95,6 +100,8 @@ TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and re
   CHECK(registry.names(ModelKind::boundary) == std::vector<std::string>{"gate", "periodic", "wall"});
   CHECK(registry.names(ModelKind::effective_pressure) ==
         std::vector<std::string>{"smoothed_dynamic", "static", "submerged_dynamic", "submerged_static"});
+  CHECK(registry.names(ModelKind::step_hook) ==
+        std::vector<std::string>{"artificial_viscosity", "coulomb_wall_friction", "particle_collision"});
 
   const ModelEntry& newtonian = registry.find(ModelKind::rheology, "newtonian");
   CHECK(newtonian.kind == ModelKind::rheology);
@@ -104,8 +111,7 @@ TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and re
   REQUIRE(newtonian.parameters.find("viscosity") != nullptr);
   CHECK(newtonian.parameters.find("viscosity")->required());
   CHECK(newtonian.parameters.find("viscosity")->unit == "Pa s");
-  REQUIRE(newtonian.rheology2);
-  REQUIRE(newtonian.rheology3);
+  REQUIRE(newtonian.factories);
 
   const ModelEntry& wall = registry.find(ModelKind::boundary, "wall");
   CHECK(wall.plugin.name == "wall");
@@ -114,13 +120,14 @@ TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and re
   const auto& shapes = wall.parameters.find("shape")->choices;
   CHECK(std::find(shapes.begin(), shapes.end(), "tank") != shapes.end());
   CHECK(std::find(shapes.begin(), shapes.end(), "box") != shapes.end());
-  CHECK(wall.boundary2);
-  CHECK(wall.boundary3);
+  CHECK(wall.factories);
+  CHECK_THROWS_AS((wall.create<ModelKind::rheology, 2>(wcmps::ParameterValues{}, wcmps::SceneContext<2>{})),
+                  std::logic_error);  // a boundary is not built as a rheology
   CHECK(registry.try_find(ModelKind::rheology, "wall") == nullptr);  // names are per kind
 
   // The factory behind the dlopen'ed code works: a Newtonian model fills eta = viscosity.
   const auto values = newtonian.parameters.validate(Json{{"viscosity", 0.25}}, "phases[0].rheology", "test");
-  const auto model = newtonian.rheology2(values, wcmps::SceneContext<2>{});
+  const auto model = newtonian.create<ModelKind::rheology, 2>(values, wcmps::SceneContext<2>{});
   REQUIRE(model);
   std::vector<double> strain{0.0, 1.0, 100.0}, eta(3, -1.0);
   wcmps::RheologyBlock block;
@@ -429,7 +436,9 @@ TEST_CASE("plugin loader: a user plugin named by a scene's plugin_paths relative
   CHECK(loader.loaded().front().name == "user_rheology");
   CHECK(loader.loaded().front().version == "2.3.4");
   CHECK(loader.loaded().front().path == user_path);
-  CHECK(names_of(loader.loaded()) == with_first("user_rheology"));
+  // The user's plugin has no manifest: it is opened to learn its models; of the built-in ones only
+  // the wall's, which the scene names (its rheology is the user's).
+  CHECK(names_of(loader.loaded()) == std::vector<std::string>{"user_rheology", "wall"});
   REQUIRE(s.plugin_paths.size() == 1);
   CHECK(s.plugin_paths[0].is_absolute());
   CHECK(fs::equivalent(s.plugin_paths[0], test_plugin_dir("user_rheology_plugin")));

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -31,8 +32,8 @@ struct BuiltinRheologies {
   std::unique_ptr<RheologyModel> make(const std::string& model, const Json& parameters) const {
     const ModelEntry& entry = registry.find(ModelKind::rheology, model);
     const ParameterValues values = entry.parameters.validate(parameters, rheology_path, "test.json", 2);
-    REQUIRE(entry.rheology2);
-    auto built = entry.rheology2(values, SceneContext<2>{});
+    REQUIRE(entry.factories);
+    auto built = entry.create<ModelKind::rheology, 2>(values, SceneContext<2>{});
     REQUIRE(built);
     return built;
   }
@@ -46,9 +47,11 @@ struct BuiltinRheologies {
 struct RheologyPoint {
   Real viscosity = std::numeric_limits<Real>::quiet_NaN();
   Real yield_stress = std::numeric_limits<Real>::quiet_NaN();
+  std::uint8_t yielded = 7;  // 0 or 1 once the model wrote it
 };
 
-/// Evaluates one particle with ||E'|| = s and p' = p (p' always passed, yield stress asked for).
+/// Evaluates one particle with ||E'|| = s and p' = p (p' always passed, yield stress and the
+/// yielded flag asked for).
 inline RheologyPoint evaluate_one(const RheologyModel& model, Real s, Real p) {
   RheologyPoint out;
   RheologyBlock b;
@@ -57,6 +60,7 @@ inline RheologyPoint evaluate_one(const RheologyModel& model, Real s, Real p) {
   b.effective_pressure = &p;
   b.viscosity = &out.viscosity;
   b.yield_stress = &out.yield_stress;
+  b.yielded = &out.yielded;
   model.evaluate(b);
   return out;
 }

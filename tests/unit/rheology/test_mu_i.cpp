@@ -91,7 +91,7 @@ TEST_CASE("rheology: mu_i limits at p' = 0 (I -> inf) and s = 0 (I = 0)") {
   // Above it the cap binds.
   CHECK(evaluate_one(*model, 0.0, 1e5).viscosity == 1e4);
   CHECK(model->viscosity_bound() == 1e4);
-  const auto fields = model->required_fields();
-  CHECK(fields == std::vector<std::string>{"strain_rate", "effective_pressure"});
-  CHECK(model->provided_fields() == std::vector<std::string>{"yield_stress"});
+  const auto fields = model->fields();
+  CHECK(fields.reads == std::vector<std::string>{"strain_rate", "effective_pressure"});
+  CHECK(fields.writes == std::vector<std::string>{"yield_stress", "yielded"});
 }

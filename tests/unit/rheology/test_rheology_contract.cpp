@@ -125,8 +125,9 @@ TEST_CASE("rheology: contract of every registered rheology model, over its sampl
     for (const Json& parameters : it->second) {
       CAPTURE(parameters.dump());
       const auto model = b.make(name, parameters);
-      const bool needs_p = contains(model->required_fields(), "effective_pressure");
-      const bool gives_yield = contains(model->provided_fields(), "yield_stress");
+      const bool needs_p = contains(model->fields().reads, "effective_pressure");
+      const bool gives_yield = contains(model->fields().writes, "yield_stress");
+      const bool gives_yielded = contains(model->fields().writes, "yielded");
       const Real bound = model->viscosity_bound();
 
       // Finite, positive, bounded viscosity; non-decreasing stress.
@@ -135,7 +136,10 @@ TEST_CASE("rheology: contract of every registered rheology model, over its sampl
         for (Real s : rates) {
           CAPTURE(p);
           CAPTURE(s);
-          const Real eta = wcmps::testing::evaluate_one(*model, s, p).viscosity;
+          const auto point = wcmps::testing::evaluate_one(*model, s, p);
+          const Real eta = point.viscosity;
+          // The yielded flag is the criterion ||tau|| = 2 eta ||E'|| > tau_y of the model's own tau_y.
+          if (gives_yielded) CHECK(point.yielded == (2 * eta * s > point.yield_stress ? 1 : 0));
           CHECK(std::isfinite(eta));
           CHECK(eta > 0);
           CHECK(eta <= bound);

@@ -205,7 +205,7 @@ TEST_CASE("rheology: Drucker-Prager yield stress tau_y = c + mu_s p' with p' cla
       CHECK(evaluate_one(*sin_m, 1.0, p).yield_stress == 30.0);
       CHECK(evaluate_one(*sin_m, 1.0, p).viscosity == evaluate_one(*sin_m, 1.0, 0.0).viscosity);
     }
-    const auto fields = sin_m->required_fields();
+    const auto fields = sin_m->fields().reads;
     CHECK(std::find(fields.begin(), fields.end(), "effective_pressure") != fields.end());
   }
   SUBCASE("mu_s given directly") {
@@ -219,7 +219,7 @@ TEST_CASE("rheology: Drucker-Prager yield stress tau_y = c + mu_s p' with p' cla
   SUBCASE("neither: a constant yield stress c, and p' is not required nor read") {
     const auto model = b.make("bingham", base);
     for (Real p : {0.0, 1e3, 1e6}) CHECK(evaluate_one(*model, 1.0, p).yield_stress == 30.0);
-    const auto fields = model->required_fields();
+    const auto fields = model->fields().reads;
     CHECK(fields == std::vector<std::string>{"strain_rate"});
     // The core passes no p' array when no model asks for it.
     Real s = 2.0, eta = -1.0;

@@ -40,7 +40,7 @@ TEST_CASE("scene: a granular phase derives rho_b from the grains and the pore fl
   const wcmps::Scene s = wcmps::validate_scene(two_phase_scene(), "two_phase.json", b.registry);
   REQUIRE(s.phases.size() == 2);
   const auto& g = s.phases[1];
-  CHECK(g.kind == "granular");
+  CHECK(g.kind == wcmps::PhaseKind::granular);
   CHECK(g.grain_density == 2500);
   CHECK(g.phi0 == 0.62);
   CHECK(g.pore_fluid_density == 1000);

@@ -166,12 +166,15 @@ TEST_CASE("scene: the validated scene holds every default") {
   CHECK(s.time.t_end == 0.02);
   CHECK(s.time.cfl == 0.2);
   CHECK_FALSE(s.time.dt_max.has_value());
-  CHECK(s.numerics.kernel == "spiky");
+  CHECK(s.numerics.kernel == wcmps::mps::KernelType::spiky);
   CHECK(s.numerics.re_over_spacing == 3.1);
   CHECK(s.numerics.alpha == 0.5);
-  CHECK(s.numerics.viscous_operator == "harmonic_mean");
+  CHECK(s.numerics.viscous_operator == wcmps::ViscousOperator::harmonic_mean);
+  CHECK(s.numerics.viscous_integration == wcmps::ViscousIntegration::automatic);
   CHECK(s.numerics.sort_interval == 10);
-  CHECK(s.numerics.collision_distance == 0.0);  // the DPC collision term is off unless asked for
+  CHECK(s.hooks.empty());  // no step hook (artificial viscosity, DPC, ...) unless asked for
+  CHECK_FALSE(s.output.front.has_value());  // no recorder unless asked for
+  CHECK_FALSE(s.output.profile.has_value());
   CHECK(s.numerics.eos.gamma == 7.0);
   CHECK_FALSE(s.numerics.eos.sound_speed.has_value());
   CHECK(s.numerics.eos.clamp_negative_pressure);
@@ -181,7 +184,7 @@ TEST_CASE("scene: the validated scene holds every default") {
   CHECK_FALSE(s.guards.max_pressure.has_value());
   CHECK(s.guards.dt_min == 1e-12);
   REQUIRE(s.phases.size() == 1);
-  CHECK(s.phases[0].kind == "fluid");
+  CHECK(s.phases[0].kind == wcmps::PhaseKind::fluid);
   CHECK(s.phases[0].rheology.model == "newtonian");
   REQUIRE(s.bodies.size() == 1);
   CHECK(s.bodies[0].velocity == std::vector<double>{0.0, 0.0});
@@ -284,8 +287,17 @@ TEST_CASE("scene: inconsistent sections are refused with the key path") {
   WCMPS_CHECK_CONTAINS(error("boundaries[0].model=walls"), "tiny.json: boundaries[0].model: unknown boundary model 'walls' (did you mean 'wall'?); known boundary models: gate, periodic, wall");
   WCMPS_CHECK_CONTAINS(error("boundaries[0].slip=freeslip"), "tiny.json: boundaries[0].slip: expected one of: no_slip, free_slip, found \"freeslip\" (did you mean 'free_slip'?)");
   WCMPS_CHECK_CONTAINS(error("effective_pressure={\"model\":\"mu_i\"}"), "tiny.json: effective_pressure.model: unknown effective_pressure model 'mu_i'");
-  WCMPS_CHECK_CONTAINS(error("numerics.collision_distance=-0.5"), "tiny.json: numerics.collision_distance: expected");
-  WCMPS_CHECK_CONTAINS(error("numerics.collision_distance=2"), "tiny.json: numerics.collision_distance: expected");
+  // The optional physics that became step hooks: the old keys say where they went.
+  WCMPS_CHECK_CONTAINS(error("numerics.collision_distance=1"),
+                       "tiny.json: numerics.collision_distance: the DPC collision term is a step hook now");
+  WCMPS_CHECK_CONTAINS(error("numerics.artificial_viscosity=0.1"),
+                       "tiny.json: numerics.artificial_viscosity: the artificial viscosity is a step hook now");
+  WCMPS_CHECK_CONTAINS(error("hooks=[{\"model\":\"particle_collision\",\"distance\":2}]"),
+                       "tiny.json: hooks[0].distance: expected");
+  WCMPS_CHECK_CONTAINS(error("hooks=[{\"model\":\"artificial_viscosty\"}]"),
+                       "tiny.json: hooks[0].model: unknown step_hook model 'artificial_viscosty' (did you mean "
+                       "'artificial_viscosity'?)");
+  WCMPS_CHECK_CONTAINS(error("hooks=[{\"model\":\"artificial_viscosity\"}]"), "tiny.json: hooks[0].alpha: missing required key");
   WCMPS_CHECK_CONTAINS(error("phases[0].rheology.viscosty=1"), "tiny.json: phases[0].rheology.viscosty: unknown key (did you mean 'viscosity'?)");
   {
     Json s = tiny_scene();
@@ -314,10 +326,12 @@ TEST_CASE("scene: load_scene reads the file, applies overrides in order and vali
   CHECK(s.numerics.alpha == 0.75);
   CHECK(s.resolved["time"]["t_end"] == 0.25);
   CHECK(s.source == file);
-  // The built-in folder only: every plugin file there, nothing else.
-  std::size_t builtin_files = 0;
-  for (const auto& entry : fs::directory_iterator(WCMPS_PLUGIN_DIR)) builtin_files += entry.path().extension() == ".so";
-  CHECK(loader.loaded().size() == builtin_files);
+  // The built-in folder only, and of it only the plugins of the models the scene names (the
+  // others have manifests: their models are known, their files are not opened).
+  std::vector<std::string> opened;
+  for (const auto& p : loader.loaded()) opened.push_back(p.name);
+  CHECK(opened == std::vector<std::string>{"newtonian", "wall"});
+  CHECK(registry.available(wcmps::ModelKind::rheology, "herschel_bulkley") != nullptr);
   const std::string msg = input_error_of([&] {
     wcmps::Registry r;
     wcmps::PluginLoader l(r);

@@ -4,12 +4,13 @@
 #include <doctest/doctest.h>
 
 #include "support/mps_test_support.hpp"
-#include "wcmps/stepping/particle_collision.hpp"
+#include "plugins/step_hook/particle_collision/particle_collision.hpp"
 
 #include <cmath>
 #include <vector>
 
 using namespace wcmps;
+using namespace wcmps::hooks;
 
 namespace {
 

@@ -26,7 +26,7 @@ Json tank3d() {
     "phases": [ { "name": "water", "density": 1000.0, "rheology": { "model": "newtonian", "viscosity": 0.001 } } ],
     "bodies": [ { "phase": "water", "shape": "box", "min": [0.0, 0.0, 0.0], "max": [0.08, 0.08, 0.08] } ],
     "boundaries": [ { "model": "wall", "shape": "tank", "min": [0.0, 0.0, 0.0], "max": [0.08, 0.08, 0.12] } ],
-    "numerics": { "artificial_viscosity": 0.1 },
+    "hooks": [ { "model": "artificial_viscosity", "alpha": 0.1 } ],
     "output": { "formats": ["csv"] }
   })");
 }

@@ -12,6 +12,7 @@
 #include "support/physics_support.hpp"
 #include "wcmps/base/errors.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <optional>
 
@@ -142,8 +143,10 @@ TEST_CASE("scene: friction_faces picks the ghosts by the direction of their wall
     limited += upward ? 1 : 0;
   }
   CHECK(limited == 40);  // two rows of 20
-  // Only "+x": no ghost of this floor is on such a face, so the scene has no Coulomb wall at all.
+  // Only "+x": no ghost of this floor is on such a face, so no ghost's coupling is ever scaled.
   Json side = incline_scene(20, 0.2);
   side["boundaries"][1]["friction_faces"] = {"+x", "-x"};
-  CHECK_FALSE(make_simulation<2>(side, b)->particles().has_field("wall_friction"));
+  const auto plain = make_simulation<2>(side, b);
+  const auto& scaled = plain->particles().field<std::uint8_t>("wall_coupling_scaled");
+  CHECK(std::count(scaled.begin(), scaled.end(), 1) == 0);
 }

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "support/physics_support.hpp"
-#include "wcmps/simulation/front_tracker.hpp"
+#include "wcmps/measure/front_tracker.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;
@@ -94,11 +94,12 @@ TEST_CASE("physics: dam break is bitwise identical on 1 and 2 threads") {
     same_on_1_and_2_threads(scene);
   }
   SUBCASE("with artificial viscosity and operator III") {
-    // The other code paths of the step: add_artificial_viscosity and the two-pass stress
+    // The other code paths of the step: the artificial viscosity hook and the two-pass stress
     // divergence; at dl = 5 mm (800 particles, a quarter of the cost): thread-count dependence
     // does not need many particles, only more than one per thread and per cell row.
     const Json scene = with_overrides(config("dam_break.json"),
-                                      {"particle_spacing=0.005", "numerics.artificial_viscosity=0.1",
+                                      {"particle_spacing=0.005",
+                                       "hooks=[{\"model\":\"artificial_viscosity\",\"alpha\":0.1}]",
                                        "numerics.viscous_operator=stress_divergence"});
     same_on_1_and_2_threads(scene);
   }

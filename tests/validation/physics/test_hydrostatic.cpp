@@ -69,7 +69,7 @@ TEST_CASE("physics: hydrostatic column settles to rho g (H - y) within 5 % RMS a
   const auto& body = sim->scene().bodies.at(0);
   const Real H = body.max.at(1) - body.min.at(1);
   REQUIRE(H == doctest::Approx(0.2));
-  REQUIRE(sim->scene().numerics.artificial_viscosity > 0);  // the shipped scene's damping (see above)
+  REQUIRE(sim->hook_names() == std::vector<std::string>{"artificial_viscosity"});  // the shipped damping (see above)
 
   // The particles counted: all but the top two initial rows (selected by id, so a particle keeps
   // its status as it moves).

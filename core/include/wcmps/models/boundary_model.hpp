@@ -1,7 +1,10 @@
 #pragma once
 // Boundary models (Sec. 3.3.3): walls of ghost particles, periodic axes, moving plates. A model
-// lays its ghost particles when the scene is built and updates them every step.
+// lays its ghost particles when the scene is built, sets their pressure and velocity every step,
+// and keeps the phase particles out of its region, block by block.
+#include "wcmps/models/field_use.hpp"
 #include "wcmps/models/model_context.hpp"
+#include "wcmps/models/model_setup.hpp"
 
 #include <array>
 #include <optional>
@@ -16,6 +19,36 @@ template <int D>
 struct GhostLayer {
   std::vector<Vec<D>> position;
   std::vector<Vec<D>> normal;  // unit normal of the wall at the ghost, pointing into the flow
+  /// A scalar field the boundary gives its ghosts (one value per ghost of this layer), e.g. a
+  /// wall's friction coefficient; every other particle gets `fill`.
+  struct Field {
+    std::string name;
+    Real fill = 0;
+    std::vector<Real> values;
+  };
+  std::vector<Field> fields;
+};
+
+/// What a boundary may change of its own ghosts (the spans cover every particle; only the entries
+/// of the listed ghosts may be written).
+template <int D>
+struct GhostAccess {
+  std::span<const Index> ghosts;
+  std::span<Vec<D>> position;
+  std::span<Vec<D>> velocity;
+  std::span<Real> pressure;
+  std::span<const Vec<D>> normal;  // the ghosts' wall normals (fields::wall_normal)
+};
+
+/// The particles [begin, end) after the position update r^{t+dt} = r^t + dt u^{t+dt}: only those
+/// with is_phase[i] are kept out of the boundary.
+template <int D>
+struct ConstrainBlock {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  std::span<const std::uint8_t> is_phase;
+  std::span<Vec<D>> position;
+  std::span<Vec<D>> velocity;
 };
 
 template <int D>
@@ -26,20 +59,29 @@ class BoundaryModel {
   virtual GhostLayer<D> generate(const SceneContext<D>& scene) const { (void)scene; return {}; }
   /// The axis this boundary makes periodic, if any (the grid then wraps it).
   virtual std::optional<int> periodic_axis() const { return std::nullopt; }
-  /// Coulomb friction coefficient mu_w of this wall at a ghost with this wall normal
-  /// (stepping/wall_friction.hpp): its shear stress on a granular particle is at most mu_w p'.
-  /// None: no limit there (plain no-slip or free-slip).
-  virtual std::optional<Real> wall_friction(const Vec<D>& normal) const { (void)normal; return std::nullopt; }
-  /// Prescribed motion of this boundary's ghosts at time t (moving gate); default: fixed.
-  virtual void move(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept { (void)ctx; (void)ghosts; }
-  /// Sets pressure and velocity of this boundary's ghosts (indices in ghosts) from the flow.
-  virtual void update_ghosts(const StepContext<D>& ctx, std::span<const Index> ghosts) const noexcept {
+  /// The particle fields the boundary reads and writes besides its ghosts' core fields.
+  virtual FieldUse fields() const { return {}; }
+  /// Step hooks (by registered name) this boundary needs, e.g. a wall law; each named hook is made
+  /// once per scene, whichever boundaries name it, and runs before the scene's own hooks.
+  virtual std::vector<std::string> step_hooks() const { return {}; }
+  /// Once the particles exist, before the first step: fields of its own, handles.
+  virtual void setup(ModelSetup<D>& setup) { (void)setup; }
+  /// Whether move() moves the ghosts (the core skips the call otherwise).
+  virtual bool moves() const { return false; }
+  /// Prescribed motion of this boundary's ghosts at ctx.time (a moving gate).
+  virtual void move(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept { (void)ctx; (void)ghosts; }
+  /// Sets pressure and velocity of this boundary's ghosts from the flow (at t, and again at t + dt
+  /// before the correction).
+  virtual void update_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept {
     (void)ctx; (void)ghosts;
   }
-  /// After the position update: keeps phase particle i out of the wall. Returns false when the
-  /// particle had crossed it (the core counts these and reports them). Gather-only.
-  virtual bool constrain(const SceneContext<D>& scene, Vec<D>& position, Vec<D>& velocity) const noexcept {
-    (void)scene; (void)position; (void)velocity; return true;
+  /// Whether constrain() can move a particle (the core skips the call otherwise).
+  virtual bool constrains() const { return false; }
+  /// After the position update: keeps the phase particles of the block out of the boundary and
+  /// returns how many had crossed into it (the core counts these and reports them). Particle i
+  /// writes only its own position and velocity.
+  virtual Index constrain(const SceneContext<D>& scene, const ConstrainBlock<D>& block) const noexcept {
+    (void)scene; (void)block; return 0;
   }
 };
 

@@ -1,11 +1,11 @@
 #pragma once
-// Effective-pressure models (Sec. 3.3.1): the normal stress p' that sets the yield stress of the
+// Effective-pressure models (Sec. 3.2.1): the normal stress p' that sets the yield stress of the
 // granular phase. Called once per step for the whole particle set (the model loops over blocks).
+#include "wcmps/models/field_use.hpp"
 #include "wcmps/models/model_context.hpp"
+#include "wcmps/models/model_setup.hpp"
 
 #include <span>
-#include <string>
-#include <vector>
 
 namespace wcmps {
 
@@ -13,11 +13,14 @@ template <int D>
 class EffectivePressureModel {
  public:
   virtual ~EffectivePressureModel() = default;
+  /// The fields the model reads besides the core ones (e.g. "volume_fraction"); it writes
+  /// "effective_pressure" (the core hands it that field as `out`).
+  virtual FieldUse fields() const { return {}; }
+  /// Once the particles exist: take the handles of the declared fields.
+  virtual void setup(ModelSetup<D>& setup) { (void)setup; }
   /// Writes p'_i for every granular particle i into out (out has one entry per particle; other
   /// entries are left as they are). Gather-only; noexcept.
   virtual void evaluate(const StepContext<D>& ctx, std::span<Real> out) const noexcept = 0;
-  /// Particle fields the model needs the core to compute first ("volume_fraction", ...).
-  virtual std::vector<std::string> required_fields() const { return {}; }
 };
 
 }  // namespace wcmps

@@ -1,9 +1,12 @@
 #pragma once
-// What a model sees of the simulation. Models receive the particle set and the cell grid through
-// this context; they are called once per block of particles, never once per particle.
+// What a model sees of the simulation: the constants of the scene, and per step the particles, the
+// cell grid and the time. Models are called once per block of particles, never once per particle.
 #include "wcmps/base/real.hpp"
+#include "wcmps/scene/options.hpp"
 
 #include <array>
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,13 +21,13 @@ struct Kernel;
 /// One phase as models see it (Sec. 3.2: each phase has its own density and rheology).
 struct PhaseInfo {
   std::string name;
-  std::string kind;   // "fluid" or "granular"
+  PhaseKind kind = PhaseKind::fluid;
   Real density = 0;   // rho_f for a fluid phase, bulk rho_b for a granular phase [kg/m^3]
   // Granular phases (Sec. 3.2): rho_b = phi0 rho_g + (1 - phi0) rho_f.
   Real grain_density = 0;       // rho_g [kg/m^3]; 0 when the scene gives only the bulk density
   Real phi0 = 0;                // initial (uniform) grain volume fraction; 0 when not given
   Real pore_fluid_density = 0;  // rho_f of the fluid in the pores [kg/m^3]; 0 for a dry material
-  bool granular() const { return kind == "granular"; }
+  bool granular() const { return kind == PhaseKind::granular; }
 };
 
 /// Constants fixed when the scene is built (spacing, kernel, lattice constants, gravity, phases).
@@ -43,15 +46,20 @@ struct SceneContext {
   std::array<bool, D> periodic{};
 };
 
-/// The state of one time step as a model may use it: particles, neighbour grid, kernel, time.
+/// The state of one time step as a model sees it: the particles (read-only: a model writes only
+/// through the field handles it declared, or the spans the core hands it), the neighbour grid,
+/// the kernel, the time.
 template <int D>
 struct StepContext {
   const SceneContext<D>& scene;
-  ParticleSet<D>& particles;
+  const ParticleSet<D>& particles;
   const mps::CellGrid<D>& grid;
   const mps::Kernel& kernel;
   Real time = 0;
   Real dt = 0;
+  /// 1 for the phase (moving) particles, 0 for ghosts; one entry per particle (empty only in
+  /// hand-made contexts of tests).
+  std::span<const std::uint8_t> is_phase = {};
 };
 
 }  // namespace wcmps

@@ -4,6 +4,7 @@
 // (viscosity, effective_pressure, ...). Sorting particles permutes every registered field.
 #include "wcmps/base/real.hpp"
 #include "wcmps/particles/field.hpp"
+#include "wcmps/particles/field_handle.hpp"
 
 #include <fmt/format.h>
 
@@ -37,6 +38,15 @@ class ParticleSet {
   template <class T> const std::vector<T>& field(const std::string& name) const;
   bool has_field(const std::string& name) const;
   const std::vector<std::unique_ptr<FieldBase>>& fields() const { return fields_; }
+
+  /// Typed handles (field_handle.hpp), for code that reaches a field every step: add() adds the
+  /// field (or returns the existing one of the same type); handle() finds it and throws
+  /// std::out_of_range naming it if absent; find() returns an invalid handle instead.
+  template <class T> FieldHandle<T> add(FieldName<T> name) { return FieldHandle<T>(register_field<T>(std::string(name.name))); }
+  template <class T> FieldHandle<T> handle(FieldName<T> name);
+  template <class T> FieldHandle<const T> handle(FieldName<T> name) const;
+  template <class T> FieldHandle<T> find(FieldName<T> name) noexcept;
+  template <class T> FieldHandle<const T> find(FieldName<T> name) const noexcept;
 
   // Core fields (Eq. numbers refer to the paper).
   std::vector<Vec<D>>& position() { return position_->data; }
@@ -105,6 +115,35 @@ template <int D>
 template <class T>
 const std::vector<T>& ParticleSet<D>::field(const std::string& name) const {
   return const_cast<ParticleSet*>(this)->field<T>(name);
+}
+
+template <int D>
+template <class T>
+FieldHandle<T> ParticleSet<D>::find(FieldName<T> name) noexcept {
+  for (auto& f : fields_)
+    if (f->name() == name.name)
+      if (auto* typed = dynamic_cast<Field<T>*>(f.get())) return FieldHandle<T>(typed);
+  return {};
+}
+
+template <int D>
+template <class T>
+FieldHandle<const T> ParticleSet<D>::find(FieldName<T> name) const noexcept {
+  return const_cast<ParticleSet*>(this)->find<T>(name);
+}
+
+template <int D>
+template <class T>
+FieldHandle<T> ParticleSet<D>::handle(FieldName<T> name) {
+  const FieldHandle<T> h = find<T>(name);
+  if (!h) throw std::out_of_range(fmt::format("no particle field '{}' of the requested type", name.name));
+  return h;
+}
+
+template <int D>
+template <class T>
+FieldHandle<const T> ParticleSet<D>::handle(FieldName<T> name) const {
+  return const_cast<ParticleSet*>(this)->handle<T>(name);
 }
 
 extern template class ParticleSet<2>;

@@ -23,9 +23,19 @@ class PluginLoader {
   /// Opens the folders of a search path in order (earlier folders take precedence for a name).
   void load_search_path(const std::vector<std::filesystem::path>& folders);
 
+  /// Lists the models of every lib*.so of the folders, in the same order and with the same
+  /// precedence, without opening the plugins that have a manifest matching them (those are
+  /// opened by the registry when one of their models is looked up); a plugin without one is
+  /// opened now. What `wcmps run` and `wcmps check` do: a scene opens only the plugins it names.
+  void index_search_path(const std::vector<std::filesystem::path>& folders);
+
+  /// The plugins opened so far, in the order they were opened.
   const std::vector<PluginInfo>& loaded() const { return loaded_; }
 
  private:
+  /// The lib*.so files of a folder in name order; InputError if it cannot be listed.
+  static std::vector<std::filesystem::path> plugin_files(const std::filesystem::path& folder);
+
   Registry& registry_;
   std::vector<PluginInfo> loaded_;
 };

@@ -8,7 +8,7 @@
 #include <cstdint>
 
 /// Bumped whenever the descriptor, the registry or a model interface changes incompatibly.
-#define WCMPS_PLUGIN_API_VERSION 1u
+#define WCMPS_PLUGIN_API_VERSION 2u
 
 namespace wcmps {
 class Registry;

@@ -2,7 +2,9 @@
 // The scene: everything one simulation needs, read from one JSON file, validated strictly, with
 // every default filled in. Dimension-free: vectors are std::vector<Real> of length D.
 #include "wcmps/measure/bingham_poiseuille.hpp"
+#include "wcmps/mps/kernel.hpp"
 #include "wcmps/plugin/parameters.hpp"
+#include "wcmps/scene/options.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -21,7 +23,7 @@ struct ModelChoice {
 
 struct PhaseSpec {
   std::string name;
-  std::string kind;   // "fluid" | "granular"
+  PhaseKind kind = PhaseKind::fluid;
   Real density = 0;   // rho_f, or the bulk rho_b of a granular phase (given or derived) [kg/m^3]
   Real grain_density = 0;       // rho_g (granular; 0 when not given) [kg/m^3]
   Real phi0 = 0;                // initial grain volume fraction (granular; 0 when not given)
@@ -41,7 +43,7 @@ struct VelocityProfile {
 struct BodySpec {
   std::string phase;
   int phase_index = 0;
-  std::string shape;  // "box" | "polygon"
+  BodyShape shape = BodyShape::box;
   std::vector<Real> min, max;                  // box
   std::vector<std::vector<Real>> vertices;     // polygon (2-D)
   std::vector<Real> velocity;                  // initial velocity [m/s]
@@ -67,22 +69,19 @@ struct ImplicitSpec {
 };
 
 struct NumericsSpec {
-  std::string kernel;            // "spiky" | "koshizuka"
+  mps::KernelType kernel = mps::KernelType::spiky;
   Real re_over_spacing = 0;      // r_e / dl
   Real alpha = 0;                // relaxation factor of Algorithm 1
-  std::string viscous_operator;  // "target_viscosity" (I) | "harmonic_mean" (II) | "stress_divergence" (III)
+  ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;
   Index sort_interval = 0;       // steps between reorderings of particles by cell
-  Real artificial_viscosity = 0; // alpha_av (0: off)
   EosSpec eos;
-  std::string viscous_integration = "auto";  // "auto" | "explicit" | "implicit"
+  ViscousIntegration viscous_integration = ViscousIntegration::automatic;
   ImplicitSpec implicit;
-  Real collision_distance = 0;   // l_c / dl of the DPC collision term (0: off)
 };
 
-/// output.front: track the flow front of a phase into front.csv.
-/// output.front: the front, height, surface profile and deposit of a phase's main body (front.csv,
-/// profiles/, deposit.csv). origin, base, l0 and h0 are derived from the initial body when unset
-/// (Simulation's constructor fills them in).
+/// output.front, the collapse recorder (measure/collapse_recorder.hpp): the front, height, surface
+/// profile and deposit of a phase's main body (front.csv, profiles/, deposit.csv). origin, base,
+/// l0 and h0 are derived from the initial body when unset (the set-up stage fills them in).
 struct FrontSpec {
   std::string phase;
   int axis = 0;
@@ -131,6 +130,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   std::vector<ModelChoice> boundaries;
   std::optional<ModelChoice> effective_pressure;
+  std::vector<ModelChoice> hooks;      // step hooks, run in this order at their points of the step
   NumericsSpec numerics;
   OutputSpec output;
   GuardSpec guards;

@@ -1,6 +1,7 @@
 #pragma once
-// From a scene file to a validated Scene: read the JSON, apply the --set overrides, load the
-// plugins of the search path (the scene's plugin_paths first), validate against every table.
+// From a scene file to a validated Scene: read the JSON, apply the --set overrides, index the
+// plugins of the search path (the scene's plugin_paths first), validate against every table
+// (which opens the plugins of the models the scene names, and no other).
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/scene/scene.hpp"
 

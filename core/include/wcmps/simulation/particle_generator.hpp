@@ -18,14 +18,9 @@ struct GenerationReport {
   std::size_t removed_duplicates = 0;     // lattice points of two bodies (kept by the first)
 };
 
-/// Lattice points of a box body [min, max) (half-open, so adjacent boxes do not overlap).
-template <int D>
-std::vector<Vec<D>> lattice_points_in_box(const Vec<D>& min, const Vec<D>& max, Real spacing);
-/// Lattice points inside a 2-D polygon (even-odd rule).
-std::vector<Vec<2>> lattice_points_in_polygon(const std::vector<std::vector<Real>>& vertices, Real spacing);
-
 /// Fills `particles` (empty) with the bodies and the boundaries' ghosts; adds the field
-/// "wall_normal" when there are ghosts. Phase particles that fall on a ghost are removed.
+/// "wall_normal" and the boundaries' own ghost fields (GhostLayer::fields). Phase particles that
+/// fall on a ghost are removed.
 template <int D>
 GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& context,
                                     const std::vector<std::unique_ptr<BoundaryModel<D>>>& boundaries,

@@ -1,13 +1,17 @@
 #pragma once
-// One simulation: the scene's models, the particle set, the neighbour grid and the fractional
-// step of Algorithm 1. Everything that persists between steps lives in the particle set's
-// registered fields (plus time and step count), so the state can be checkpointed.
+// One simulation: the scene's models and hooks, the particle set, the neighbour grid and the
+// fractional step of Algorithm 1, as a short sequence of named stages (simulation.cpp). The
+// set-up stage (setup.cpp) resolves the scene into models, fields and grid before the first step.
+// Everything that persists between steps lives in the particle set's registered fields (plus
+// time and step count), so the state can be checkpointed.
 #include "wcmps/models/boundary_model.hpp"
 #include "wcmps/models/effective_pressure_model.hpp"
 #include "wcmps/models/rheology_model.hpp"
+#include "wcmps/models/step_hook.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/kernel.hpp"
 #include "wcmps/output/point_cloud.hpp"
+#include "wcmps/particles/field_handle.hpp"
 #include "wcmps/particles/particle_set.hpp"
 #include "wcmps/plugin/registry.hpp"
 #include "wcmps/scene/scene.hpp"
@@ -18,9 +22,11 @@
 #include "wcmps/stepping/time_step.hpp"
 #include "wcmps/stepping/viscous_term.hpp"
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wcmps {
@@ -40,13 +46,20 @@ struct Diagnostics {
   Real max_speed = 0;         // [m/s]
   Real max_density_error = 0; // max |n/n0 - 1| over phase particles
   Index wall_crossings = 0;   // particles pushed back out of a wall so far
-  Index collisions = 0;       // particle-steps with a DPC collision correction so far
+  std::vector<HookDiagnostic> hooks;  // the hooks' own figures, in the order of the hooks
+};
+
+/// A per-particle array the simulation holds, for tests and benchmarks (memory_use()).
+struct ArrayUse {
+  std::string name;    // a particle field's name, or "scratch: <what>"
+  std::size_t bytes = 0;
 };
 
 template <int D>
 class Simulation {
  public:
-  /// Builds the models, the particles and the neighbour grid. InputError on an inconsistent scene.
+  /// The set-up stage (setup.cpp): builds the models and hooks, the particles, the fields the
+  /// scene needs and the neighbour grid. InputError on an inconsistent scene, before anything runs.
   Simulation(const Scene& scene, const Registry& registry);
   ~Simulation();
 
@@ -74,7 +87,9 @@ class Simulation {
   const GenerationReport& generation() const { return generation_; }
   /// Plugins whose models this scene uses.
   std::vector<PluginInfo> plugins_used() const { return plugins_used_; }
-  /// Time spent per phase of the step so far.
+  /// The scene's step hooks in the order they run (a boundary's first, then the scene's own), by name.
+  const std::vector<std::string>& hook_names() const { return hook_names_; }
+  /// Time spent per stage of the step, and per hook, so far.
   const StepTimers& timers() const { return timers_; }
   StepTimers& timers() { return timers_; }
   /// Particles pushed back out of a wall in the last step.
@@ -88,32 +103,60 @@ class Simulation {
   SolverStats take_solver_stats();
   /// Names of the particle fields written to the output.
   const std::vector<std::string>& output_fields() const { return output_fields_; }
+  /// Every per-particle array held now: the particle fields and the step's scratch.
+  std::vector<ArrayUse> memory_use() const;
 
  private:
-  void reorder();
-  void rebuild_index_lists();
+  // Set-up (setup.cpp).
+  void build_models(const Registry& registry);
+  void resolve_fields();
+  void build_grid();
+  void derive_sound_speed();
+  void choose_viscous_integration();
+  void setup_models();
+
+  // The stages of one step, in the order step() runs them (simulation.cpp).
+  void move_boundaries();
+  void find_neighbours();
   void update_ghosts(Real time);
   void compute_viscosity();
-  StepContext<D> step_context(Real time, Real dt);
+  void compute_forces();
+  Real choose_time_step(Real dt_cap);
+  void predict(Real dt);
+  void predict_implicit(Real dt);
+  void update_pressure();
+  void correct(Real dt);
+  void move_particles(Real dt);
+  void run_hooks(HookPoint point, Real time, Real dt);
+
+  void reorder();
+  void rebuild_index_lists();
+  StepContext<D> step_context(Real time, Real dt) const;
+  GhostAccess<D> ghost_access(std::size_t boundary);
+  ViscousInput<D> viscous_input();
 
   Scene scene_;
   SceneContext<D> context_;
   mps::Kernel kernel_;
   TaitEos eos_;
-  ViscousOperator viscous_operator_;
   std::vector<std::unique_ptr<RheologyModel>> rheology_;           // one per phase
   std::unique_ptr<EffectivePressureModel<D>> effective_pressure_;  // may be null
   std::vector<std::unique_ptr<BoundaryModel<D>>> boundaries_;
+  std::vector<std::unique_ptr<StepHook<D>>> hooks_;                // in the order they run
+  std::vector<std::string> hook_names_;
+  std::vector<std::string> hook_paths_;                            // where each hook comes from in the scene
+  std::array<std::vector<std::size_t>, hook_point_count> hooks_at_;  // per point, indices into hooks_
   std::vector<PluginInfo> plugins_used_;
   ParticleSet<D> particles_;
   mps::CellGrid<D> grid_;
   GenerationReport generation_;
 
-  // Which optional fields this scene computes (only what some model or the output needs).
-  bool need_strain_rate_ = false;
-  bool need_yield_stress_ = false;
-  bool need_volume_fraction_ = false;
-  bool need_yielded_ = false;
+  // The fields this scene computes (invalid handles for the ones it does not).
+  FieldHandle<Real> viscosity_, strain_rate_, volume_fraction_, effective_pressure_field_, yield_stress_;
+  FieldHandle<std::uint8_t> yielded_;
+  FieldHandle<const Vec<D>> wall_normal_;
+  FieldHandle<const Real> wall_scale_;
+  FieldHandle<const std::uint8_t> wall_scaled_;
   std::vector<std::string> output_fields_;
 
   // Index lists rebuilt after every reordering.
@@ -121,26 +164,25 @@ class Simulation {
   std::vector<std::vector<Index>> ghost_members_;   // per boundary
   std::vector<std::uint8_t> phase_mask_;            // 1 for phase particles
   std::vector<std::uint8_t> wall_mask_;             // 1 for ghosts
-  std::vector<std::uint8_t> granular_mask_;         // 1 for particles of a granular phase
+  std::vector<std::uint8_t> granular_mask_;         // 1 for particles of a granular phase (volume fraction only)
+  std::vector<std::size_t> moving_, constraining_;  // the boundaries that move, that constrain
 
-  // Scratch of one step (recomputed every step, never permuted).
+  // Scratch of one step (recomputed every step, never permuted; sized only where used).
   std::vector<Mat<D>> strain_tensor_, stress_;
-  std::vector<Vec<D>> viscous_force_, pressure_gradient_, old_position_, collision_du_;
-  bool coulomb_walls_ = false;                 // a wall has a friction coefficient (wall_friction.hpp)
-  std::vector<Real> coulomb_normal_stress_;    // p'_i of granular particles, -1 for the others
+  std::vector<Vec<D>> viscous_force_, pressure_gradient_, old_position_;
   std::vector<Real> block_in_, block_p_, block_eta_, block_tau_;
+  std::vector<std::uint8_t> block_yielded_;
   mutable std::vector<std::int32_t> output_phase_;  // phase index as written (walls after the phases)
 
   Real time_ = 0;
   Index steps_ = 0;
   TimeStepLimit last_dt_;
   Real max_mach_ = 0;
-  Real nu_av_ = 0;  // artificial kinematic viscosity alpha_av c0 dl [m^2/s]
   Index wall_crossings_ = 0;
-  Index collisions_ = 0;
   Index last_step_crossings_ = 0;
   StepTimers timers_;
   bool implicit_ = false;
+  WallCouplingScale wall_coupling_;  // valid when a wall law writes the scale
   ImplicitViscousOperator<D> implicit_operator_;
   ImplicitSolveReport last_solve_;
   SolverStats solver_stats_;

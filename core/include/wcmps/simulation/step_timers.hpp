@@ -1,47 +1,79 @@
 #pragma once
-// Wall-clock time spent in each phase of a time step, accumulated over a run (for `bench/` and
-// the run summary). Timing is per phase, not per particle, so it costs nothing measurable.
+// Wall-clock time spent in each stage of a time step and in each step hook, accumulated over a
+// run (for `bench/`, the run summary and the benchmark of optional passes). Timing is per stage,
+// not per particle, so it costs nothing measurable.
 #include "wcmps/base/real.hpp"
 
 #include <array>
 #include <chrono>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace wcmps {
 
-enum class StepPhase : int {
-  neighbours,      // cell grid builds and reordering
-  boundaries,      // moving walls, ghost pressure and velocity
-  viscosity,       // strain rate, effective pressure, rheology
-  viscous_term,    // div tau (Eq. SS1-3) and artificial viscosity
-  pressure_gradient,
-  number_density_eos,
-  update,          // predictor, corrector, wall constraints
+/// The stages of one step (Algorithm 1), in the order they run.
+enum class Stage : int {
+  boundaries,   // prescribed motion of moving boundaries
+  neighbours,   // cell grid builds and reordering
+  ghosts,       // ghost pressure and velocity
+  viscosity,    // strain rate, volume fraction, effective pressure, rheology
+  forces,       // div tau (Eq. SS1-3) and the pressure gradient at t
+  predictor,    // u*, r* (explicit, or the implicit viscous solve)
+  pressure,     // n* at r*, the EOS pressure
+  correction,   // the pressure gradient at t + dt and u^{t+dt}
+  constraints,  // r^{t+dt}, boundaries keep the particles out, periodic wrap
   count
 };
 
-/// Name of a phase for tables ("neighbours", ...).
-std::string_view step_phase_name(StepPhase phase);
+/// Name of a stage for tables ("neighbours", ...).
+std::string_view stage_name(Stage stage);
 
 class StepTimers {
  public:
   using Clock = std::chrono::steady_clock;
-  /// Adds the time since `start` to the phase and returns the current time.
-  Clock::time_point lap(StepPhase phase, Clock::time_point start) {
-    const auto now = Clock::now();
-    seconds_[static_cast<std::size_t>(phase)] += std::chrono::duration<Real>(now - start).count();
-    return now;
+  void add(Stage stage, Real seconds) { seconds_[static_cast<std::size_t>(stage)] += seconds; }
+  Real seconds(Stage stage) const { return seconds_[static_cast<std::size_t>(stage)]; }
+  /// The hooks' own timers, one per hook of the scene (in the order they run), by name.
+  void set_hooks(std::vector<std::string> names) {
+    hook_names_ = std::move(names);
+    hook_seconds_.assign(hook_names_.size(), 0);
   }
-  Real seconds(StepPhase phase) const { return seconds_[static_cast<std::size_t>(phase)]; }
+  void add_hook(std::size_t k, Real seconds) { hook_seconds_[k] += seconds; }
+  const std::vector<std::string>& hook_names() const { return hook_names_; }
+  Real hook_seconds(std::size_t k) const { return hook_seconds_[k]; }
+  /// Every stage and every hook.
   Real total() const {
     Real t = 0;
     for (Real s : seconds_) t += s;
+    for (Real s : hook_seconds_) t += s;
     return t;
   }
-  void reset() { seconds_.fill(0); }
+  void reset() {
+    seconds_.fill(0);
+    hook_seconds_.assign(hook_names_.size(), 0);
+  }
 
  private:
-  std::array<Real, static_cast<std::size_t>(StepPhase::count)> seconds_{};
+  std::array<Real, static_cast<std::size_t>(Stage::count)> seconds_{};
+  std::vector<std::string> hook_names_;
+  std::vector<Real> hook_seconds_;
+};
+
+/// Adds the time from its construction to its destruction to one stage.
+class ScopedStageTimer {
+ public:
+  ScopedStageTimer(StepTimers& timers, Stage stage) : timers_(timers), stage_(stage), start_(StepTimers::Clock::now()) {}
+  ~ScopedStageTimer() {
+    timers_.add(stage_, std::chrono::duration<Real>(StepTimers::Clock::now() - start_).count());
+  }
+  ScopedStageTimer(const ScopedStageTimer&) = delete;
+  ScopedStageTimer& operator=(const ScopedStageTimer&) = delete;
+
+ private:
+  StepTimers& timers_;
+  Stage stage_;
+  StepTimers::Clock::time_point start_;
 };
 
 }  // namespace wcmps

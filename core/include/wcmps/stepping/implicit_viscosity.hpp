@@ -4,7 +4,7 @@
 //   rho_i u_i / dt - sum_j c_ij (u_j - u_i) = rho_i b_i / dt,
 //   c_ij = 4 D / (lambda n0) * eta_i eta_j / (eta_i + eta_j) * W_ij   (symmetric in i, j),
 // where b_i = u_i^n + dt / rho_i (other forces) and wall (ghost) velocities enter the right-hand
-// side (scaled by the Coulomb limit of wall_friction.hpp where a wall has one). The matrix is
+// side (scaled where a wall law scales them, viscous_term.hpp WallCouplingScale). The matrix is
 // symmetric positive definite; it is assembled once per solve in CSR form
 // and solved by conjugate gradients with a Jacobi preconditioner, warm-started from the guess.
 // All reductions run over fixed blocks in a fixed order, so results do not depend on threads.

@@ -5,11 +5,13 @@
 //   III stress_divergence (Eq. SS3): tau_i = D/n0 sum eta_ij W/r^2 (u_ij x r_ij + r_ij x u_ij),
 //                                     then (D/n0) sum (tau_j - tau_i) r_ij / r^2 W_ij
 // Wall (ghost) particles carry no viscosity of their own: a pair (i, ghost j) uses eta_j = eta_i.
-// Operator II also takes Coulomb walls (wall_friction.hpp); the others reject them.
+// Operator II also takes a scaled wall coupling (WallCouplingScale): the hook of a wall law (the
+// wall plugin's Coulomb friction) may scale particle i's couplings with some ghosts; the other
+// operators refuse it.
 #include "wcmps/base/real.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/kernel.hpp"
-#include "wcmps/stepping/wall_friction.hpp"
+#include "wcmps/scene/options.hpp"
 
 #include <cstdint>
 #include <span>
@@ -23,9 +25,24 @@ inline Real pair_viscosity(Real eta_i, Real eta_j) noexcept {
   return eta_i + eta_j > 0 ? eta_i * eta_j / (eta_i + eta_j) : Real(0);
 }
 
-enum class ViscousOperator { target_viscosity, harmonic_mean, stress_divergence };
-/// From the scene's name; throws std::invalid_argument for an unknown one.
-ViscousOperator viscous_operator_from_name(const std::string& name);
+/// A per-particle scale of the viscous coupling with some ghosts (operator II, explicit and
+/// implicit): the coupling c_ig of particle i with a ghost g that has scaled[g] != 0 is multiplied
+/// by scale[i] where scale[i] >= 0; where scale[i] < 0 it is left as it is. A wall law sets the
+/// scale after the viscosity of the step is known (a step hook), so that, e.g., the wall's shear
+/// stress on i stays below a limit. Both spans are indexed by particle.
+struct WallCouplingScale {
+  std::span<const Real> scale;
+  std::span<const std::uint8_t> scaled;
+  /// Whether the coupling of particle i with ghost g is scaled.
+  bool applies(std::size_t i, std::size_t g) const noexcept { return scaled[g] && scale[i] >= 0; }
+};
+
+/// The sums over particle i's scaled ghost couplings.
+template <int D>
+struct ScaledCoupling {
+  Real coupling = 0;             // sum c_ig
+  Vec<D> flux = Vec<D>::Zero();  // sum c_ig u_g
+};
 
 template <int D>
 struct ViscousInput {
@@ -37,7 +54,7 @@ struct ViscousInput {
   const mps::Kernel& kernel;
   Real n0 = 0;
   Real lambda = 0;
-  const WallFriction<D>* wall_friction = nullptr;  // Coulomb walls (operator II only); null: none
+  const WallCouplingScale* wall_scale = nullptr;  // a wall law's scaled couplings (operator II only); null: none
 };
 
 /// (div tau)_i for every phase particle i (walls: zero). `stress` is scratch space of size N

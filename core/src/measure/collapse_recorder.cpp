@@ -1,8 +1,8 @@
-// The collapse measurements of output.front (see collapse_recorder.hpp).
-#include "wcmps/simulation/collapse_recorder.hpp"
+// The collapse recorder of output.front (see collapse_recorder.hpp).
+#include "wcmps/measure/collapse_recorder.hpp"
 
 #include "wcmps/base/errors.hpp"
-#include "wcmps/simulation/front_tracker.hpp"
+#include "wcmps/measure/front_tracker.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -17,9 +17,8 @@ namespace {
 
 // The kinetic energy of one phase, sum 1/2 rho dl^D |u|^2 [J] (per metre of depth in 2-D).
 template <int D>
-Real phase_kinetic_energy(const Simulation<D>& sim, int phase) {
-  const auto& ps = sim.particles();
-  const Real volume = std::pow(sim.scene().spacing, D);
+Real phase_kinetic_energy(const ParticleSet<D>& ps, int phase, Real spacing) {
+  const Real volume = std::pow(spacing, D);
   Real ke = 0;
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (!ps.is_wall(i) && ps.phase()[i] == phase) ke += 0.5 * ps.density()[i] * volume * ps.velocity()[i].squaredNorm();
@@ -54,22 +53,46 @@ std::optional<Real> front_stop_time(std::span<const CollapseSample> history, Rea
 }
 
 template <int D>
-CollapseRecorder<D>::CollapseRecorder(const Simulation<D>& sim) : spec_(sim.scene().output.front) {
-  if (spec_) time_scale_ = std::sqrt(*spec_->h0 / sim.context().gravity.norm());
+void resolve_front_reference(Scene& scene, const ParticleSet<D>& particles, const SceneContext<D>& context) {
+  auto& f = scene.output.front;
+  if (!f) return;
+  const Real dl = scene.spacing;
+  const FrontMeasure m = measure_front<D>(particles, f->phase_index, f->axis, f->link_over_spacing * dl,
+                                          context.domain_min, context.domain_max);
+  if (m.members.empty())
+    throw InputError(fmt::format("{}: output.front.phase: phase \"{}\" has no particles to measure",
+                                 scene.source.string(), f->phase));
+  Real back = std::numeric_limits<Real>::infinity(), bottom = back;
+  for (std::size_t i : m.members) {
+    back = std::min(back, particles.position()[i][f->axis]);
+    bottom = std::min(bottom, particles.position()[i][D - 1]);
+  }
+  if (!f->origin) f->origin = back - 0.5 * dl;
+  if (!f->base) f->base = bottom - 0.5 * dl;
+  if (!f->l0) f->l0 = m.front + 0.5 * dl - *f->origin;
+  if (!f->h0) f->h0 = m.max_height + 0.5 * dl - *f->base;
+  auto& r = scene.resolved["output"]["front"];
+  r["origin"] = *f->origin;
+  r["base"] = *f->base;
+  r["l0"] = *f->l0;
+  r["h0"] = *f->h0;
 }
 
 template <int D>
-void CollapseRecorder<D>::record(const Simulation<D>& sim, output::RunOutput& out) {
-  if (!spec_) return;
-  const Real dl = sim.scene().spacing;
-  const FrontMeasure m = measure_front<D>(sim.particles(), spec_->phase_index, spec_->axis, spec_->link_over_spacing * dl,
-                                          sim.context().domain_min, sim.context().domain_max);
-  const Real t = sim.time(), T = t / time_scale_;
-  const Real L = m.front + 0.5 * dl - *spec_->origin, H = m.max_height + 0.5 * dl - *spec_->base;
-  const Real ke = phase_kinetic_energy(sim, spec_->phase_index);
+CollapseRecorder<D>::CollapseRecorder(const FrontSpec& spec, Real spacing, Real g)
+    : spec_(spec), spacing_(spacing), time_scale_(std::sqrt(*spec.h0 / g)) {}
+
+template <int D>
+void CollapseRecorder<D>::record(const RecordInput<D>& in, output::RunOutput& out) {
+  const Real dl = spacing_;
+  const FrontMeasure m = measure_front<D>(in.particles, spec_.phase_index, spec_.axis, spec_.link_over_spacing * dl,
+                                          in.scene.domain_min, in.scene.domain_max);
+  const Real t = in.time, T = t / time_scale_;
+  const Real L = m.front + 0.5 * dl - *spec_.origin, H = m.max_height + 0.5 * dl - *spec_.base;
+  const Real ke = phase_kinetic_energy(in.particles, spec_.phase_index, dl);
   out.table("front.csv", {"t", "T", "front", "runout", "height", "bulk_particles", "kinetic_energy"})
-      .add_row({t, T, L, (L - *spec_->l0) / *spec_->l0, H, static_cast<Index>(m.bulk_size), ke});
-  last_profile_ = surface_profile<D>(sim.particles(), m.members, spec_->axis, *spec_->origin, *spec_->base, dl);
+      .add_row({t, T, L, (L - *spec_.l0) / *spec_.l0, H, static_cast<Index>(m.bulk_size), ke});
+  last_profile_ = surface_profile<D>(in.particles, m.members, spec_.axis, *spec_.origin, *spec_.base, dl);
   const std::string file = fmt::format("surface_{:06d}.csv", profiles_written_++);
   output::CsvTable profile({"x", "h"}, "profiles/" + file);
   for (const SurfacePoint& p : last_profile_) profile.add_row({p.x, p.h});
@@ -84,22 +107,22 @@ void CollapseRecorder<D>::record(const Simulation<D>& sim, output::RunOutput& ou
 }
 
 template <int D>
-void CollapseRecorder<D>::finish(const Simulation<D>& sim, output::RunOutput& out) const {
-  if (!spec_ || history_.empty()) return;
-  const Real dl = sim.scene().spacing;
-  const std::optional<Real> t_stop = energy_stop_time(history_, spec_->stop_fraction);
+void CollapseRecorder<D>::finish(const RecordInput<D>& in, output::RunOutput& out) {
+  if (history_.empty()) return;
+  const Real dl = spacing_;
+  const std::optional<Real> t_stop = energy_stop_time(history_, spec_.stop_fraction);
   // At rest for half a tau_c: a front slower than a spacing per half tau_c is taken as stopped.
   const std::optional<Real> t_front_stop = front_stop_time(history_, dl, 0.5 * time_scale_);
-  const Real area = profile_area(last_profile_, dl), initial = *spec_->l0 * *spec_->h0;
+  const Real area = profile_area(last_profile_, dl), initial = *spec_.l0 * *spec_.h0;
   const Real nan = std::numeric_limits<Real>::quiet_NaN();
-  const Real runout = (last_.first - *spec_->l0) / *spec_->l0;
+  const Real runout = (last_.first - *spec_.l0) / *spec_.l0;
   std::vector<output::CsvValue> row;
-  for (Real v : {sim.time(), t_stop.value_or(nan), t_stop ? *t_stop / time_scale_ : nan, t_front_stop.value_or(nan),
+  for (Real v : {in.time, t_stop.value_or(nan), t_stop ? *t_stop / time_scale_ : nan, t_front_stop.value_or(nan),
                  t_front_stop ? *t_front_stop / time_scale_ : nan, last_.first, runout, last_.second, area, initial,
                  area / initial})
     row.emplace_back(v);
-  out.table("deposit.csv", {"t_end", "t_stop", "T_stop", "t_front_stop", "T_front_stop", "L", "runout", "H", "area", "initial_area",
-                           "area_ratio"})
+  out.table("deposit.csv", {"t_end", "t_stop", "T_stop", "t_front_stop", "T_front_stop", "L", "runout", "H", "area",
+                            "initial_area", "area_ratio"})
       .add_row(std::move(row));
   out.flush_tables();
   spdlog::info("deposit: runout (L - l0)/l0 = {:.4g}, height {:.4g} m, area {:.3f} of the column's; front {}; {}",
@@ -108,11 +131,13 @@ void CollapseRecorder<D>::finish(const Simulation<D>& sim, output::RunOutput& ou
                                           *t_front_stop / time_scale_)
                             : std::string("still moving at the end"),
                t_stop ? fmt::format("kinetic energy below {:g} of its peak from t = {:.4g} s ([T] = {:.3g})",
-                                    spec_->stop_fraction, *t_stop, *t_stop / time_scale_)
-                      : fmt::format("kinetic energy still above {:g} of its peak at the end", spec_->stop_fraction));
+                                    spec_.stop_fraction, *t_stop, *t_stop / time_scale_)
+                      : fmt::format("kinetic energy still above {:g} of its peak at the end", spec_.stop_fraction));
 }
 
 template class CollapseRecorder<2>;
 template class CollapseRecorder<3>;
+template void resolve_front_reference<2>(Scene&, const ParticleSet<2>&, const SceneContext<2>&);
+template void resolve_front_reference<3>(Scene&, const ParticleSet<3>&, const SceneContext<3>&);
 
 }  // namespace wcmps

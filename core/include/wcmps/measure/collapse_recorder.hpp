@@ -1,14 +1,13 @@
 #pragma once
-// The collapse measurements of output.front (issue "Granular collapse"): at every output a row of
+// The collapse recorder of output.front (issue "Granular collapse"): at every output a row of
 // front.csv (t, T = t / sqrt(h0/g), the main body's extent L from the column's back, (L - l0)/l0,
 // its height H, its particle count, the phase's kinetic energy) and the surface profile
 // profiles/surface_NNNNNN.csv (listed in profiles/index.csv); at the end deposit.csv (L, runout,
 // H, area against the column's, when the kinetic energy fell below stop_fraction of its peak, and
 // when the front stopped: L within one spacing of its final value from then on, for at least
 // half a tau_c before the end).
+#include "wcmps/measure/recorder.hpp"
 #include "wcmps/measure/surface_profile.hpp"
-#include "wcmps/output/run_output.hpp"
-#include "wcmps/simulation/simulation.hpp"
 
 #include <optional>
 #include <span>
@@ -31,18 +30,24 @@ std::optional<Real> energy_stop_time(std::span<const CollapseSample> history, Re
 /// confirmed long enough; a front creeping less than tolerance per output is not yet stopped).
 std::optional<Real> front_stop_time(std::span<const CollapseSample> history, Real tolerance, Real min_rest);
 
+/// Fills in what output.front leaves unset from the initial main body of its phase (origin: its
+/// back, base: its bottom, l0, h0), and records them under output.front of the resolved scene.
+/// InputError when the phase has no particles to measure.
 template <int D>
-class CollapseRecorder {
+void resolve_front_reference(Scene& scene, const ParticleSet<D>& particles, const SceneContext<D>& context);
+
+template <int D>
+class CollapseRecorder final : public Recorder<D> {
  public:
-  explicit CollapseRecorder(const Simulation<D>& sim);
-  /// One output: a row of front.csv and a surface profile (nothing without output.front).
-  void record(const Simulation<D>& sim, output::RunOutput& out);
-  /// deposit.csv from the last profile and the kinetic-energy history.
-  void finish(const Simulation<D>& sim, output::RunOutput& out) const;
+  /// spec: with origin, base, l0 and h0 resolved (resolve_front_reference); g = |gravity|.
+  CollapseRecorder(const FrontSpec& spec, Real spacing, Real g);
+  void record(const RecordInput<D>& in, output::RunOutput& out) override;
+  void finish(const RecordInput<D>& in, output::RunOutput& out) override;
 
  private:
-  std::optional<FrontSpec> spec_;
-  Real time_scale_ = 1;                          // sqrt(h0 / g)
+  FrontSpec spec_;
+  Real spacing_ = 0;
+  Real time_scale_ = 1;                          // tau_c = sqrt(h0 / g)
   std::vector<CollapseSample> history_;
   std::vector<SurfacePoint> last_profile_;
   std::pair<Real, Real> last_{0, 0};             // L, H
@@ -51,5 +56,7 @@ class CollapseRecorder {
 
 extern template class CollapseRecorder<2>;
 extern template class CollapseRecorder<3>;
+extern template void resolve_front_reference<2>(Scene&, const ParticleSet<2>&, const SceneContext<2>&);
+extern template void resolve_front_reference<3>(Scene&, const ParticleSet<3>&, const SceneContext<3>&);
 
 }  // namespace wcmps

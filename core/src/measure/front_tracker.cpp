@@ -1,5 +1,5 @@
 // The flow front of the main body of a phase (see front_tracker.hpp).
-#include "wcmps/simulation/front_tracker.hpp"
+#include "wcmps/measure/front_tracker.hpp"
 
 #include "wcmps/mps/cell_grid.hpp"
 

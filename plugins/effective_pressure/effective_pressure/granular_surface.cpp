@@ -1,7 +1,7 @@
 // The granular surface finder: columns of width >= dl along the horizontal axes, each column's
 // candidates sorted by height; every target walks the 3 (3 x 3) columns around its own from the
 // top (see the header for the cost and the tie rule).
-#include "wcmps/mps/granular_surface.hpp"
+#include "granular_surface.hpp"
 
 #include <fmt/format.h>
 
@@ -10,7 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace wcmps::mps {
+namespace wcmps::effective_pressure {
 
 namespace {
 
@@ -301,4 +301,4 @@ void GranularSurface<D>::find(std::span<const Vec<D>> x, std::span<const std::ui
 template class GranularSurface<2>;
 template class GranularSurface<3>;
 
-}  // namespace wcmps::mps
+}  // namespace wcmps::effective_pressure

@@ -28,7 +28,7 @@
 
 #include "wcmps/base/real.hpp"
 
-namespace wcmps::mps {
+namespace wcmps::effective_pressure {
 
 template <int D>
 class GranularSurface {
@@ -115,4 +115,4 @@ class GranularSurface {
 extern template class GranularSurface<2>;
 extern template class GranularSurface<3>;
 
-}  // namespace wcmps::mps
+}  // namespace wcmps::effective_pressure

@@ -1,0 +1,29 @@
+#pragma once
+// The typed options of a scene: every choice the scene makes by name is turned into one of these
+// enums once, when the scene is validated (scene.cpp), so the set-up and the step compare enums,
+// never strings.
+#include <string_view>
+
+namespace wcmps {
+
+/// The divergence of the shear stress (Sec. 3.3.2): I target_viscosity (Eq. SS1), II harmonic_mean
+/// (Eq. SS2), III stress_divergence (Eq. SS3).
+enum class ViscousOperator { target_viscosity, harmonic_mean, stress_divergence };
+
+/// The viscous part of the predictor: explicit (the paper's forward step), implicit (backward
+/// Euler with operator II), or automatic: implicit where the explicit viscous limit would bind.
+enum class ViscousIntegration { automatic, explicit_step, implicit_step };
+
+/// A phase is a fluid (Omega^f) or a granular material (Omega^g), Sec. 3.2.
+enum class PhaseKind { fluid, granular };
+
+/// The shape of a body of particles.
+enum class BodyShape { box, polygon };
+
+/// The scene's name of each option (what the validation reads back).
+std::string_view option_name(ViscousOperator v) noexcept;
+std::string_view option_name(ViscousIntegration v) noexcept;
+std::string_view option_name(PhaseKind v) noexcept;
+std::string_view option_name(BodyShape v) noexcept;
+
+}  // namespace wcmps

@@ -1,0 +1,16 @@
+// Names of the hook points (see step_hook.hpp).
+#include "wcmps/models/step_hook.hpp"
+
+namespace wcmps {
+
+std::string_view hook_point_name(HookPoint point) noexcept {
+  switch (point) {
+    case HookPoint::after_viscosity: return "after_viscosity";
+    case HookPoint::on_forces: return "on_forces";
+    case HookPoint::after_pressure: return "after_pressure";
+    case HookPoint::after_correction: return "after_correction";
+  }
+  return "?";
+}
+
+}  // namespace wcmps

@@ -1,0 +1,28 @@
+// The scene's names of the typed options (see options.hpp).
+#include "wcmps/scene/options.hpp"
+
+namespace wcmps {
+
+std::string_view option_name(ViscousOperator v) noexcept {
+  switch (v) {
+    case ViscousOperator::target_viscosity: return "target_viscosity";
+    case ViscousOperator::harmonic_mean: return "harmonic_mean";
+    case ViscousOperator::stress_divergence: return "stress_divergence";
+  }
+  return "?";
+}
+
+std::string_view option_name(ViscousIntegration v) noexcept {
+  switch (v) {
+    case ViscousIntegration::automatic: return "auto";
+    case ViscousIntegration::explicit_step: return "explicit";
+    case ViscousIntegration::implicit_step: return "implicit";
+  }
+  return "?";
+}
+
+std::string_view option_name(PhaseKind v) noexcept { return v == PhaseKind::granular ? "granular" : "fluid"; }
+
+std::string_view option_name(BodyShape v) noexcept { return v == BodyShape::polygon ? "polygon" : "box"; }
+
+}  // namespace wcmps
