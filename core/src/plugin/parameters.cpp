@@ -299,7 +299,121 @@ ParameterValues ParameterTable::validate(const Json& object, const std::string& 
     auto it = object.find(key);
     if (it != object.end()) resolved[key] = *it;
   }
+  check_rules(resolved, path, source, dimension);
   return ParameterValues(std::move(resolved), path);
+}
+
+ParameterTable& ParameterTable::add_rule(ParameterRule rule) {
+  for (const auto& k : rule.keys)
+    if (!find(k)) throw std::logic_error(fmt::format("parameter rule names '{}', which the table does not declare", k));
+  if (!rule.other.empty() && !find(rule.other))
+    throw std::logic_error(fmt::format("parameter rule names '{}', which the table does not declare", rule.other));
+  rules_.push_back(std::move(rule));
+  return *this;
+}
+
+ParameterTable& ParameterTable::one_of(std::vector<std::string> keys, bool required, std::string why) {
+  ParameterRule r;
+  r.kind = ParameterRule::Kind::one_of;
+  r.keys = std::move(keys);
+  r.required = required;
+  r.why = std::move(why);
+  return add_rule(std::move(r));
+}
+
+ParameterTable& ParameterTable::required_if(std::string key, std::string other, std::vector<std::string> values,
+                                            std::string why) {
+  return add_rule({ParameterRule::Kind::required_if, {std::move(key)}, std::move(other), std::move(values), false,
+                   std::move(why)});
+}
+
+ParameterTable& ParameterTable::only_if(std::string key, std::string other, std::vector<std::string> values,
+                                        std::string why) {
+  return add_rule({ParameterRule::Kind::only_if, {std::move(key)}, std::move(other), std::move(values), false,
+                   std::move(why)});
+}
+
+ParameterTable& ParameterTable::needs(std::string key, std::string other, std::string why) {
+  return add_rule({ParameterRule::Kind::needs, {std::move(key)}, std::move(other), {}, false, std::move(why)});
+}
+
+namespace {
+// A key counts as given when present, not null and not an empty list.
+bool given(const Json& resolved, const std::string& key) {
+  auto it = resolved.find(key);
+  return it != resolved.end() && !it->is_null() && !(it->is_array() && it->empty());
+}
+std::string quoted_list(const std::vector<std::string>& values) {
+  std::vector<std::string> q;
+  for (const auto& v : values) q.push_back("\"" + v + "\"");
+  return join(q, " or ");
+}
+std::string why_suffix(const std::string& why) { return why.empty() ? "" : fmt::format(" ({})", why); }
+}  // namespace
+
+std::string ParameterRule::describe() const {
+  switch (kind) {
+    case Kind::one_of:
+      return fmt::format("{} of {}", required ? "exactly one" : "at most one", join(keys, ", "));
+    case Kind::required_if: return fmt::format("{} is required when {} is {}", keys[0], other, quoted_list(values));
+    case Kind::only_if: return fmt::format("{} is used only when {} is {}", keys[0], other, quoted_list(values));
+    case Kind::needs: return fmt::format("{} needs {}", keys[0], other);
+  }
+  return "?";
+}
+
+void ParameterTable::check_rules(const Json& resolved, const std::string& path, const std::string& source,
+                                 int dimension) const {
+  auto value_of = [&](const std::string& key) -> std::string {
+    const Json& v = resolved.at(key);
+    return v.is_string() ? v.get<std::string>() : show_value(v);
+  };
+  auto matches = [&](const ParameterRule& r) {
+    const std::string v = value_of(r.other);
+    return std::find(r.values.begin(), r.values.end(), v) != r.values.end();
+  };
+  for (const auto& r : rules_) {
+    const std::string& key = r.keys.front();
+    switch (r.kind) {
+      case ParameterRule::Kind::one_of: {
+        std::vector<std::string> present;
+        for (const auto& k : r.keys)
+          if (given(resolved, k)) present.push_back(k);
+        if (present.size() > 1) {
+          std::vector<std::string> found;
+          for (const auto& k : present) found.push_back(fmt::format("{} = {}", k, show_value(resolved.at(k))));
+          const std::string either = r.keys.size() == 2 ? fmt::format("either {} or {}", r.keys[0], r.keys[1])
+                                                        : fmt::format("only one of {}", join(r.keys));
+          fail(source, child_path(path, present[1]),
+               fmt::format("give {}, not both{} (found {})", either, why_suffix(r.why), join(found)));
+        }
+        if (present.empty() && r.required)
+          fail(source, path, fmt::format("missing required key: give one of {}{}", join(r.keys), why_suffix(r.why)));
+        break;
+      }
+      case ParameterRule::Kind::required_if:
+        if (!given(resolved, key) && matches(r)) {
+          const ParameterSpec& spec = *find(key);
+          std::string expected = spec.expected();
+          if (spec.type == ParameterType::vector && spec.length < 0)
+            expected = fmt::format("an array of {} real numbers{}", dimension, unit_suffix(spec.unit));
+          fail(source, child_path(path, key),
+               fmt::format("missing required key for {} \"{}\": expected {}{}", r.other, value_of(r.other), expected,
+                           why_suffix(r.why)));
+        }
+        break;
+      case ParameterRule::Kind::only_if:
+        if (given(resolved, key) && !matches(r))
+          fail(source, child_path(path, key),
+               fmt::format("not used by {} \"{}\" (only by {}){}; remove it (found {})", r.other, value_of(r.other),
+                           quoted_list(r.values), why_suffix(r.why), show_value(resolved.at(key))));
+        break;
+      case ParameterRule::Kind::needs:
+        if (given(resolved, key) && !given(resolved, r.other))
+          fail(source, child_path(path, key), fmt::format("given without {}{}", r.other, why_suffix(r.why)));
+        break;
+    }
+  }
 }
 
 std::string ParameterTable::describe() const {
@@ -315,6 +429,10 @@ std::string ParameterTable::describe() const {
     out += fmt::format("  {:<26} {:<10} {:<10} {:<14} {:<16} {}\n", s.name, type_name(s.type),
                        s.unit.empty() ? "-" : s.unit, def, range, s.doc);
   }
+  if (!rules_.empty()) {
+    out += "  rules:\n";
+    for (const auto& r : rules_) out += fmt::format("    {}{}\n", r.describe(), why_suffix(r.why));
+  }
   return out;
 }
 
@@ -328,6 +446,7 @@ Json ParameterTable::to_json() const {
     if (!unbounded(s.range)) j["range"] = s.range.describe();
     out.push_back(std::move(j));
   }
+  for (const auto& r : rules_) out.push_back({{"rule", r.describe()}, {"why", r.why}});
   return out;
 }
 

@@ -38,13 +38,7 @@ class Gate final : public BoundaryModel<D> {
     clamp_ = scene.clamp_negative_pressure;
     start_ = p.real("start_time");
     remove_after_ = p.optional_real("remove_after");
-    const auto require = [&](const char* key) {
-      if (p.json(key).is_null())
-        throw InputError(fmt::format("{}.{}: missing required key for shape \"box\": expected an array of {} real numbers [m]",
-                                     path_, key, D));
-      return p.vector(key);
-    };
-    const auto lo = require("min"), hi = require("max");
+    const auto lo = p.vector("min"), hi = p.vector("max");
     for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
     for (int a = 0; a < D; ++a)
       if (!(max_[a] > min_[a]))
@@ -52,11 +46,7 @@ class Gate final : public BoundaryModel<D> {
                                      max_[a], a));
 
     const Json& v = p.json("velocity");
-    const Json& path = p.json("path");
-    if (!v.is_null() && !path.is_null())
-      throw InputError(fmt::format("{}.path: give either velocity (a constant velocity) or path (a piecewise-linear "
-                                   "motion), not both; found velocity {} and path {}",
-                                   path_, show_value(v), show_value(path)));
+    const Json& path = p.json("path");  // velocity or path: the table's rule
     velocity_ = Vec<D>::Zero();
     if (!v.is_null()) {
       const auto vel = p.vector("velocity");
@@ -261,7 +251,10 @@ void register_models(Registry& registry) {
       .choice("slip", {"no_slip", "free_slip"}, "no_slip",
               "tangential condition relative to the plate: mirrored (no-slip) or copied (free-slip)")
       .integer("layers", 0, Range::closed(0, 20),
-               "ghost layers kept inside the plate from each face (0: enough to fill r_e, ceil(r_e / dl))");
+               "ghost layers kept inside the plate from each face (0: enough to fill r_e, ceil(r_e / dl))")
+      .required_if("min", "shape", {"box"})
+      .required_if("max", "shape", {"box"})
+      .one_of({"velocity", "path"}, false, "a constant velocity, or a piecewise-linear motion");
   registry.add<Gate>("gate", "moving plate of ghost particles (constant velocity or piecewise-linear path)",
                               std::move(t));
 }

@@ -28,12 +28,8 @@ class Wall final : public BoundaryModel<D> {
     segment_ = shape == "segment";
     slip_ = p.string("slip") == "free_slip" ? WallSlip::free_slip : WallSlip::no_slip;
     open_top_ = p.boolean("open_top");
-    friction_ = p.optional_real("friction");
-    if (friction_ && slip_ != WallSlip::no_slip)
-      throw InputError(fmt::format("{}.friction: a Coulomb limit applies to a no-slip wall; a free-slip wall carries no shear stress", p.path()));
+    friction_ = p.optional_real("friction");  // no-slip walls only, friction_faces only with it: the table's rules
     const auto faces = p.string_list("friction_faces");
-    if (!faces.empty() && !friction_)
-      throw InputError(fmt::format("{}.friction_faces: given without friction (the Coulomb coefficient it applies)", p.path()));
     static const char* const names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
     for (std::size_t k = 0; k < faces.size(); ++k) {
       int face = -1;
@@ -48,15 +44,9 @@ class Wall final : public BoundaryModel<D> {
     }
     all_faces_ = faces.empty();
     clamp_ = scene.clamp_negative_pressure;
-    const auto require = [&](const char* key) {
-      if (p.json(key).is_null())
-        throw InputError(fmt::format("{}.{}: missing required key for shape \"{}\": expected an array of {} real numbers [m]",
-                                     p.path(), key, shape, D));
-      return p.vector(key);
-    };
     if (segment_) {
       if (D != 2) throw InputError(fmt::format("{}.shape: segment walls are 2-D; use a box or a tank in 3-D", p.path()));
-      const auto a = require("start"), b = require("end");
+      const auto a = p.vector("start"), b = p.vector("end");
       for (int k = 0; k < D; ++k) start_[k] = a[static_cast<std::size_t>(k)], end_[k] = b[static_cast<std::size_t>(k)];
       length_ = (end_ - start_).norm();
       if (!(length_ > 0)) throw InputError(fmt::format("{}: start and end of a segment must differ", p.path()));
@@ -65,7 +55,7 @@ class Wall final : public BoundaryModel<D> {
       inward_[0] = -tangent_[1];  // the left normal: the flow side
       inward_[1] = tangent_[0];
     } else {
-      const auto lo = require("min"), hi = require("max");
+      const auto lo = p.vector("min"), hi = p.vector("max");
       for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
       for (int a = 0; a < D; ++a)
         if (!(max_[a] > min_[a]))
@@ -218,7 +208,18 @@ void register_wall(Registry& registry) {
       .string_list("friction_faces", std::vector<std::string>{},
                    "the faces the friction applies to, by the direction of their normal into the flow (+x, -x, +y, "
                    "-y, +z, -z; a tank's back wall at x = min is +x, its floor +y in 2-D); empty: all faces")
-      .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: enough to fill r_e, ceil(r_e / dl))");
+      .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: enough to fill r_e, ceil(r_e / dl))")
+      .required_if("min", "shape", {"tank", "box"})
+      .required_if("max", "shape", {"tank", "box"})
+      .only_if("min", "shape", {"tank", "box"})
+      .only_if("max", "shape", {"tank", "box"})
+      .required_if("start", "shape", {"segment"})
+      .required_if("end", "shape", {"segment"})
+      .only_if("start", "shape", {"segment"})
+      .only_if("end", "shape", {"segment"})
+      .only_if("friction", "slip", {"no_slip"}, "a Coulomb limit applies to a no-slip wall; a free-slip wall carries "
+               "no shear stress")
+      .needs("friction_faces", "friction", "the Coulomb coefficient it applies");
   registry.add<Wall>("wall", "solid wall of fixed ghost particles (tank, box or segment)", std::move(t));
 }
 

@@ -34,22 +34,9 @@ Settings read_settings(const ParameterValues& p, Real beta) {
   s.beta = beta;
   s.cohesion = p.real("cohesion");
 
-  const std::optional<Real> m = p.optional_real("m");
-  if (s.biviscous && m)
-    throw InputError(fmt::format("{}.m: not used by regularisation \"biviscous\" (found {}); remove it or set "
-                                 "regularisation to \"exponential\"",
-                                 path, *m));
-  if (!s.biviscous && !m)
-    throw InputError(fmt::format("{}.m: missing required key for regularisation \"exponential\": expected a real "
-                                 "number in (0, inf) [s] (Papanastasiou's growth parameter m)",
-                                 path));
-  s.m = m.value_or(0);
-
+  // m and eta_max by the regularisation, mu_s or the angle: the table's rules (viscoplastic_table).
+  s.m = p.optional_real("m").value_or(0);
   const std::optional<Real> eta_max = p.optional_real("eta_max");
-  if (!eta_max && s.biviscous)
-    throw InputError(fmt::format("{}.eta_max: missing required key for regularisation \"biviscous\": expected a real "
-                                 "number in (0, inf) [Pa s] (the viscosity of the unyielded material)",
-                                 path));
   if (!eta_max && beta < 1)
     throw InputError(fmt::format("{}.eta_max: missing required key when beta < 1 (found beta = {}): eta_0 "
                                  "||E'||^(beta - 1) has no bound as ||E'|| -> 0; expected a real number in (0, inf) "
@@ -62,10 +49,6 @@ Settings read_settings(const ParameterValues& p, Real beta) {
 
   const std::optional<Real> mu_s = p.optional_real("mu_s");
   const std::optional<Real> angle = p.optional_real("friction_angle_deg");
-  if (mu_s && angle)
-    throw InputError(fmt::format("{}.friction_angle_deg: give either mu_s or friction_angle_deg, not both (found "
-                                 "mu_s = {}, friction_angle_deg = {})",
-                                 path, *mu_s, *angle));
   if (mu_s) s.mu_s = *mu_s;
   if (angle) s.mu_s = friction_coefficient(*angle, p.string("friction_law") == "tan" ? FrictionLaw::tan : FrictionLaw::sin);
   return s;
@@ -152,6 +135,10 @@ ParameterTable viscoplastic_table(bool herschel_bulkley) {
                   "friction (repose) angle theta_r giving mu_s by friction_law; not together with mu_s");
   t.choice("friction_law", {"sin", "tan"}, std::string("sin"),
            "mu_s = sin(theta_r) (the paper, plane strain) or tan(theta_r); used with friction_angle_deg");
+  t.required_if("m", "regularisation", {"exponential"}, "Papanastasiou's growth parameter m")
+      .only_if("m", "regularisation", {"exponential"})
+      .required_if("eta_max", "regularisation", {"biviscous"}, "the viscosity of the unyielded material")
+      .one_of({"mu_s", "friction_angle_deg"}, false);
   return t;
 }
 

@@ -337,3 +337,70 @@ TEST_CASE("parameter tables: an integer that does not fit a 64-bit Index is refu
         std::numeric_limits<std::int64_t>::max());
   CHECK(t.validate(Json{{"n", -4}}, "sec", "f").integer("n") == -4);
 }
+
+namespace {
+
+// A table with one rule of each kind: a gate-like motion (velocity or path), a regularisation
+// whose parameter depends on it, and a coefficient with a list that needs it.
+ParameterTable rule_table() {
+  ParameterTable t;
+  t.optional_vector("velocity", "m/s", -1, Range::any(), "a constant velocity")
+      .array("path", false, "a piecewise-linear path")
+      .choice("regularisation", {"exponential", "biviscous"}, std::string("exponential"), "a choice")
+      .optional_real("m", "s", Range::positive(), "the exponential's parameter")
+      .optional_real("friction", "-", Range::non_negative(), "a coefficient")
+      .string_list("faces", std::vector<std::string>{}, "where the coefficient applies");
+  t.one_of({"velocity", "path"}, false, "a constant velocity, or a path")
+      .required_if("m", "regularisation", {"exponential"}, "Papanastasiou's m")
+      .only_if("m", "regularisation", {"exponential"})
+      .needs("faces", "friction", "the coefficient it applies");
+  return t;
+}
+
+std::string rule_error(const Json& object) {
+  return input_error_of([&] { (void)rule_table().validate(object, "model", "scene.json", 2); });
+}
+
+}  // namespace
+
+TEST_CASE("parameter tables: rules across keys (one of, required if, only if, needs) name the key and the rule") {
+  // Every rule met: nothing thrown, the values as given.
+  const ParameterValues ok = rule_table().validate(Json{{"velocity", {1.0, 0.0}}, {"m", 50.0}}, "model", "scene.json", 2);
+  CHECK(ok.real("m") == 50.0);
+  CHECK_NOTHROW(rule_table().validate(Json{{"path", Json::array()}, {"regularisation", "biviscous"}}, "model", "s", 2));
+  // one_of: both given.
+  const std::string both = rule_error(Json{{"velocity", {1.0, 0.0}}, {"path", {{0, 0, 0}, {1, 0, 1}}}, {"m", 1.0}});
+  WCMPS_CHECK_CONTAINS(both, "scene.json: model.path: give either velocity or path, not both (a constant velocity, or a "
+                             "path) (found velocity = [1.0,0.0], path = [[0,0,0],[1,0,1]])");
+  // required_if: m missing with the exponential; the expected value with the scene's dimension.
+  WCMPS_CHECK_CONTAINS(rule_error(Json::object()),
+                       "scene.json: model.m: missing required key for regularisation \"exponential\": expected a real "
+                       "number in (0, inf) [s] (Papanastasiou's m)");
+  // only_if: m given with the bi-viscous law.
+  WCMPS_CHECK_CONTAINS(rule_error(Json{{"regularisation", "biviscous"}, {"m", 5.0}}),
+                       "scene.json: model.m: not used by regularisation \"biviscous\" (only by \"exponential\"); remove "
+                       "it (found 5.0)");
+  // needs: the list without the coefficient; an empty list counts as not given.
+  WCMPS_CHECK_CONTAINS(rule_error(Json{{"m", 1.0}, {"faces", {"+x"}}}),
+                       "scene.json: model.faces: given without friction (the coefficient it applies)");
+  CHECK_NOTHROW(rule_table().validate(Json{{"m", 1.0}, {"faces", Json::array()}}, "model", "s", 2));
+  CHECK_NOTHROW(rule_table().validate(Json{{"m", 1.0}, {"faces", {"+x"}}, {"friction", 0.3}}, "model", "s", 2));
+  // A required one_of.
+  ParameterTable t;
+  t.optional_real("a", "-", Range::any(), "a").optional_real("b", "-", Range::any(), "b").one_of({"a", "b"}, true);
+  WCMPS_CHECK_CONTAINS(input_error_of([&] { (void)t.validate(Json::object(), "x", "s.json"); }),
+                       "s.json: x: missing required key: give one of a, b");
+  CHECK_NOTHROW(t.validate(Json{{"b", 1.0}}, "x", "s.json"));
+  // A rule over an undeclared key is a bug of the table, found when it is declared.
+  ParameterTable bad;
+  bad.optional_real("a", "-", Range::any(), "a");
+  CHECK_THROWS_AS(bad.needs("a", "nosuch"), std::logic_error);
+  // The rules are part of `wcmps plugins NAME` and of the JSON for the docs.
+  const std::string text = rule_table().describe();
+  WCMPS_CHECK_CONTAINS(text, "rules:");
+  WCMPS_CHECK_CONTAINS(text, "at most one of velocity, path (a constant velocity, or a path)");
+  WCMPS_CHECK_CONTAINS(text, "m is required when regularisation is \"exponential\"");
+  WCMPS_CHECK_CONTAINS(text, "m is used only when regularisation is \"exponential\"");
+  WCMPS_CHECK_CONTAINS(text, "faces needs friction");
+  CHECK(rule_table().to_json().back()["rule"] == "faces needs friction");
+}

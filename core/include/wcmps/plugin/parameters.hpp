@@ -52,6 +52,25 @@ struct ParameterSpec {
   std::string expected() const;
 };
 
+/// A rule across the keys of one table, checked after every key's own check (what a table cannot
+/// say key by key). A key counts as given when it is present and neither null nor an empty list.
+struct ParameterRule {
+  enum class Kind {
+    one_of,       // keys: alternatives; at most one given (exactly one when `required`)
+    required_if,  // keys[0] must be given when `other` has one of `values`
+    only_if,      // keys[0] may be given only when `other` has one of `values`
+    needs,        // keys[0] given needs `other` given
+  };
+  Kind kind = Kind::one_of;
+  std::vector<std::string> keys;
+  std::string other;
+  std::vector<std::string> values;
+  bool required = false;  // one_of
+  std::string why;        // appended to the message, e.g. what the key is for
+  /// The rule in words, for `wcmps plugins NAME` and the docs.
+  std::string describe() const;
+};
+
 /// The validated values of one JSON object against a table, with every default filled in.
 class ParameterValues {
  public:
@@ -97,6 +116,16 @@ class ParameterTable {
   ParameterTable& object(std::string name, bool required, std::string doc);
   ParameterTable& array(std::string name, bool required, std::string doc);
 
+  /// Rules across keys (ParameterRule), checked by validate() in the order they are added.
+  /// one_of: at most one of the keys (exactly one when required) may be given.
+  ParameterTable& one_of(std::vector<std::string> keys, bool required, std::string why = "");
+  /// required_if: `key` must be given when `other` (a choice or string) has one of `values`.
+  ParameterTable& required_if(std::string key, std::string other, std::vector<std::string> values, std::string why = "");
+  /// only_if: `key` may be given only when `other` has one of `values`.
+  ParameterTable& only_if(std::string key, std::string other, std::vector<std::string> values, std::string why = "");
+  /// needs: `key` may be given only together with `other`.
+  ParameterTable& needs(std::string key, std::string other, std::string why = "");
+
   /// Validates `object` (at JSON path `path`, in file `source`) against the table: unknown keys
   /// (with a did-you-mean), wrong types, out-of-range values and missing required keys throw
   /// InputError naming the path, the expected type/range/unit and the value found.
@@ -105,16 +134,21 @@ class ParameterTable {
                            const std::vector<std::string>& ignored = {}) const;
 
   const std::vector<ParameterSpec>& specs() const { return specs_; }
+  const std::vector<ParameterRule>& rules() const { return rules_; }
   const ParameterSpec* find(const std::string& name) const;
   /// Names of all parameters, sorted.
   std::vector<std::string> names() const;
-  /// A plain-text table (name, type, unit, default, range, doc) for `wcmps plugins NAME`.
+  /// A plain-text table (name, type, unit, default, range, doc) and the rules, for `wcmps plugins NAME`.
   std::string describe() const;
   /// The table as JSON, for generated docs.
   Json to_json() const;
 
  private:
+  ParameterTable& add_rule(ParameterRule rule);
+  void check_rules(const Json& resolved, const std::string& path, const std::string& source, int dimension) const;
+
   std::vector<ParameterSpec> specs_;
+  std::vector<ParameterRule> rules_;
 };
 
 /// Levenshtein distance, for did-you-mean suggestions.
