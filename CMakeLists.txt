@@ -55,9 +55,23 @@ endif()
 include(cmake/wcmps_add_plugin.cmake)
 
 add_subdirectory(core)
-add_subdirectory(plugins)
 add_subdirectory(drivers)
+add_subdirectory(plugins)
 add_subdirectory(bench)
+
+# The SDK: `cmake --install` puts the driver, the core, the built-in plugins (with manifests
+# written by the installed driver), the headers and a CMake package for find_package(wcmps).
+include(CMakePackageConfigHelpers)
+file(STRINGS core/include/wcmps/plugin/plugin_api.hpp api_line REGEX "#define WCMPS_PLUGIN_API_VERSION")
+string(REGEX MATCH "[0-9]+" WCMPS_PLUGIN_API_VERSION "${api_line}")
+set(WCMPS_CMAKE_DIR lib/cmake/wcmps)
+install(EXPORT wcmpsTargets NAMESPACE wcmps:: DESTINATION ${WCMPS_CMAKE_DIR} FILE wcmpsTargets.cmake)
+configure_package_config_file(cmake/wcmpsConfig.cmake.in ${PROJECT_BINARY_DIR}/wcmpsConfig.cmake
+  INSTALL_DESTINATION ${WCMPS_CMAKE_DIR} PATH_VARS WCMPS_PLUGIN_SUBDIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/wcmpsConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/wcmpsConfig.cmake ${PROJECT_BINARY_DIR}/wcmpsConfigVersion.cmake
+  cmake/wcmps_add_plugin.cmake DESTINATION ${WCMPS_CMAKE_DIR})
+wcmps_install_manifests(bin/wcmps)
 
 if(WCMPS_BUILD_TESTS)
   enable_testing()

@@ -15,6 +15,6 @@ target_compile_definitions(wcmps_core PRIVATE
   WCMPS_GIT_REVISION="${WCMPS_GIT_REVISION}"
   WCMPS_PLUGIN_SUBDIR="${WCMPS_PLUGIN_SUBDIR}"
   WCMPS_GRANULAR_PASSES=$<BOOL:${WCMPS_GRANULAR_PASSES}>)
-set_target_properties(wcmps_core PROPERTIES OUTPUT_NAME wcmps_core VERSION ${PROJECT_VERSION})
-install(TARGETS wcmps_core LIBRARY DESTINATION lib)
+set_target_properties(wcmps_core PROPERTIES OUTPUT_NAME wcmps_core VERSION ${PROJECT_VERSION} EXPORT_NAME core)
+install(TARGETS wcmps_core EXPORT wcmpsTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)

@@ -71,3 +71,10 @@ add_test(NAME "report script: plots and table from a synthetic collapse run"
 set_tests_properties("report script: plots and table from a synthetic collapse run" PROPERTIES
   LABELS integration SKIP_RETURN_CODE 77 TIMEOUT ${WCMPS_TEST_TIMEOUT_integration}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The plugin SDK end to end: install into a temporary prefix, build examples/custom_rheology
+# against it, run its scene through plugin_paths and check the result against the law.
+add_test(NAME "plugin SDK: the out-of-tree example builds against the installed wcmps and runs by the law"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sdk_example.sh ${PROJECT_BINARY_DIR})
+set_tests_properties("plugin SDK: the out-of-tree example builds against the installed wcmps and runs by the law"
+  PROPERTIES LABELS integration TIMEOUT ${WCMPS_TEST_TIMEOUT_integration} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -3,5 +3,6 @@ add_executable(wcmps ${WCMPS_DRIVER_SOURCES})
 add_executable(wcmps::wcmps ALIAS wcmps)
 target_link_libraries(wcmps PRIVATE wcmps::core wcmps_warnings)
 # Find libwcmps_core.so next to the executable's install tree: bin/../lib.
-set_target_properties(wcmps PROPERTIES INSTALL_RPATH "$ORIGIN/../lib" BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
+set_target_properties(wcmps PROPERTIES INSTALL_RPATH "$ORIGIN/../lib" BUILD_RPATH "${PROJECT_BINARY_DIR}/lib"
+  EXPORT_NAME wcmps)
 install(TARGETS wcmps EXPORT wcmpsTargets RUNTIME DESTINATION bin)

@@ -7,6 +7,11 @@
 
 #include <cstdint>
 
+// std::isfinite must keep working for the run-time NaN guards, in the core and in every plugin.
+#if defined(__FAST_MATH__)
+#error "wcmps and its plugins must not be built with -ffast-math or -Ofast (the NaN guards would go blind)"
+#endif
+
 /// Bumped whenever the descriptor, the registry or a model interface changes incompatibly.
 #define WCMPS_PLUGIN_API_VERSION 2u
 
