@@ -23,3 +23,12 @@ set_target_properties(wcmps_preconditioner_bench PROPERTIES BUILD_RPATH "${PROJE
 if(wcmps_bench_builtin_plugins)
   add_dependencies(wcmps_preconditioner_bench ${wcmps_bench_builtin_plugins})
 endif()
+
+# What each optional pass of the step costs, per scenario (bench/optional_passes.cpp).
+add_executable(wcmps_optional_passes optional_passes.cpp)
+target_link_libraries(wcmps_optional_passes PRIVATE wcmps::core wcmps_warnings)
+set_target_properties(wcmps_optional_passes PROPERTIES BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
+target_compile_definitions(wcmps_optional_passes PRIVATE WCMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(wcmps_bench_builtin_plugins)
+  add_dependencies(wcmps_optional_passes ${wcmps_bench_builtin_plugins})
+endif()

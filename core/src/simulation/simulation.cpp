@@ -65,15 +65,21 @@ void Simulation<D>::compute_viscosity() {
   const auto& x = particles_.position();
   if constexpr (granular_passes) {
     if (strain_rate_) {  // Eq. (srt, erratum 6): E_i, then ||E'_i||
+      ScopedPassTimer pass(timers_, Pass::strain_rate);
       mps::strain_rate<D>(grid_, x, kernel_, context_.n0, particles_.velocity(), strain_tensor_, phase_mask_);
       mps::strain_rate_norm<D>(strain_tensor_, strain_rate_.span(), phase_mask_);
     }
-    if (volume_fraction_)  // Eq. (vf), before the effective pressure that may read it
+    if (volume_fraction_) {  // Eq. (vf), before the effective pressure that may read it
+      ScopedPassTimer pass(timers_, Pass::volume_fraction);
       mps::volume_fraction<D>(grid_, x, kernel_, context_.n0, granular_mask_, wall_mask_, volume_fraction_.span(),
                               phase_mask_);
-    if (effective_pressure_)
+    }
+    if (effective_pressure_) {
+      ScopedPassTimer pass(timers_, Pass::effective_pressure);
       effective_pressure_->evaluate(step_context(time_, last_dt_.dt), effective_pressure_field_.span());
+    }
   }
+  ScopedPassTimer pass(timers_, Pass::rheology);
   // Eq. (ev): the rheology of each phase, per block of its particles, the inputs gathered
   // contiguously, one call per block.
   const Real* strain = strain_rate_ ? strain_rate_.span().data() : nullptr;

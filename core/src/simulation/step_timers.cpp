@@ -1,4 +1,4 @@
-// Names of the step's stages (see step_timers.hpp).
+// Names of the step's stages and passes (see step_timers.hpp).
 #include "wcmps/simulation/step_timers.hpp"
 
 namespace wcmps {
@@ -15,6 +15,17 @@ std::string_view stage_name(Stage stage) {
     case Stage::correction: return "correction";
     case Stage::constraints: return "constraints";
     case Stage::count: break;
+  }
+  return "?";
+}
+
+std::string_view pass_name(Pass pass) {
+  switch (pass) {
+    case Pass::strain_rate: return "strain_rate";
+    case Pass::volume_fraction: return "volume_fraction";
+    case Pass::effective_pressure: return "effective_pressure";
+    case Pass::rheology: return "rheology";
+    case Pass::count: break;
   }
   return "?";
 }
