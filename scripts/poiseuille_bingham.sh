@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper's viscoplastic Poiseuille validation (Sec. 4.1; VALIDATION.md section 1) for its three
+# The paper's viscoplastic Poiseuille validation (Sec. 4.1; docs/reference_data.md section 1) for its three
 # yield stresses tau_y = 1.0, 0.6, 0.0: runs configs/poiseuille_bingham.json for each to t = 2 and
 # prints a markdown table of the RMSE of u/u0 against the analytic profile, the plug half-width
 # (from the yielded flags) against y0 = tau_y / f_p, steps and wall time. Each run's folder keeps

@@ -13,7 +13,7 @@ files and OUT/deposit.csv (the formats are described in README.md's output table
 REPORT_DIR (default OUT/report/):
   surface_profiles.png  h/l0 against x/l0 at the profiles nearest T = 0, 1, 2, 3, 4, 5 and the
                         last one, the initial column, and for D1/D2 the final-length band (on the
-                        bed) and the final-height reference of VALIDATION.md section 3
+                        bed) and the final-height reference of docs/reference_data.md section 3
   runout.png            (L - l0)/l0 against T with the planar runout laws at a = h0/l0 and, for
                         dry setups, Lajeunesse's stop time 2.5 to 3 tau_c
   height.png            H/h0 against T
@@ -22,7 +22,7 @@ REPORT_DIR (default OUT/report/):
                         (pass / outside), and the figures
 The setup is --setup, else guessed from the scene file's name (dry_collapse_d1 -> D1, ...,
 submerged_collapse_s2 -> S2), else the report is generic (no references). Lengths are normalised
-by l0 and time by tau_c = sqrt(h0/g) (PAPER_NOTES.md, "Normalisation in the results").
+by l0 and time by tau_c = sqrt(h0/g) (docs/paper_notes.md, "Normalisation of results").
 
 Exit status: 0 report written; 1 bad input (missing OUT or front.csv, malformed CSV or JSON);
 2 bad command line; 3 a Python package is missing.
@@ -41,24 +41,24 @@ import sys
 # ---------------------------------------------------------------------------------------------
 REFERENCES = {
     "setups": {
-        # VALIDATION.md section 3, table: D1 (a = 0.60, truncated deposit). L_inf is the band of the
+        # docs/reference_data.md section 3, table: D1 (a = 0.60, truncated deposit). L_inf is the band of the
         # planar laws, 0.6 (about a) to 1.08 (1.8 a) in (L_inf - l0)/l0.
         "D1": {"kind": "dry", "l0": 0.102, "h0": 0.061, "a": 0.60, "tau_c": 0.079,
                "L_inf": (0.163, 0.212),
-               # VALIDATION.md section 3: "the deposit is truncated (H_inf = h0) for a <~ 0.7"
+               # docs/reference_data.md section 3: "the deposit is truncated (H_inf = h0) for a <~ 0.7"
                "H_inf": "truncated"},
-        # VALIDATION.md section 3, table: D2 (a = 2.39); L_inf band 2.4 (about a) to 4.3 (1.8 a).
+        # docs/reference_data.md section 3, table: D2 (a = 2.39); L_inf band 2.4 (about a) to 4.3 (1.8 a).
         "D2": {"kind": "dry", "l0": 0.056, "h0": 0.134, "a": 2.39, "tau_c": 0.117,
                "L_inf": (0.190, 0.298),
-               # VALIDATION.md section 3, table: H_inf 0.075 to 0.080 m
+               # docs/reference_data.md section 3, table: H_inf 0.075 to 0.080 m
                "H_inf": (0.075, 0.080)},
-        # VALIDATION.md section 4 gives no geometry for S1/S2 ("similar to D1 and D2"); these are
-        # the paper's Table 1 (table:geo): S1 l0 = 0.098, h0 = 0.060; S2 l0 = 0.048, h0 = 0.117.
+        # docs/reference_data.md section 4: the paper's Table 1 (table:geo): S1 l0 = 0.098, h0 = 0.060;
+        # S2 l0 = 0.048, h0 = 0.117.
         # "dry" names the dry setup whose stop time the submerged one is compared with.
         "S1": {"kind": "submerged", "l0": 0.098, "h0": 0.060, "a": 0.6, "dry": "D1"},
         "S2": {"kind": "submerged", "l0": 0.048, "h0": 0.117, "a": 2.4, "dry": "D2"},
     },
-    # VALIDATION.md section 3, "Planar runout laws": (L_inf - l0)/l0 = coef * a^exponent. "low"
+    # docs/reference_data.md section 3, "Planar runout laws": (L_inf - l0)/l0 = coef * a^exponent. "low"
     # applies for a <= a_max, "high" for a >= a_min; between the two, both values form a band.
     "laws": [
         {"key": "lube", "label": "Lube et al. 2005",
@@ -74,17 +74,17 @@ REFERENCES = {
         {"key": "mpm", "label": "MPM, plane strain (2.28 a)",
          "low": {"coef": 2.28, "exponent": 1.0, "a_max": math.inf}},    # material point 2.28 a
     ],
-    # VALIDATION.md section 3 (Lajeunesse): "stops at about 2.5 to 3 tau_c".
+    # docs/reference_data.md section 3 (Lajeunesse): "stops at about 2.5 to 3 tau_c".
     "stop_T_lajeunesse": (2.5, 3.0),
     # Issue 6's acceptance band for D1's stop time (2 to 4 tau_c), around Lajeunesse's 2.5 to 3.
     "stop_T_acceptance": (2.0, 4.0),
-    # VALIDATION.md section 3: "Deposit area is within about 10 % of the initial column area".
+    # docs/reference_data.md section 3: "Deposit area is within about 10 % of the initial column area".
     "area_ratio": (0.9, 1.1),
-    # VALIDATION.md section 4: submerged collapse has "about 2.5 times longer time scale"; issue 6
+    # docs/reference_data.md section 4: "the time scale is about 2.5 times longer" submerged; issue 6
     # asks for a stop time at least twice the dry case's.
     "submerged_stop_factor": 2.0,
-    # Not from VALIDATION.md (the report's choice): a point law is met within +-20 % of its value.
-    # VALIDATION.md section 3 says to read the laws as a band; the band row is the criterion that
+    # Not from docs/reference_data.md (the report's choice): a point law is met within +-20 % of its value.
+    # docs/reference_data.md section 3 says to read the laws as a band; the band row is the criterion that
     # matters, the per-law rows say where the run sits among them.
     "point_law_tolerance": 0.20,
     # Issue 6's acceptance: a truncated deposit's height H_inf = h0 is met within 5 % of h0.
@@ -480,23 +480,23 @@ def speed_row(run, dry):
     rho = grain_density_of_front_phase(run)
     rows = [r for r in run.front if r["T"] >= SPEED_FROM_T]
     if rho is None or run.deposit is None or not rows or not run.deposit["initial_area"] > 0:
-        return (name, reference, "VALIDATION.md §4", "n/a (needs the phase density, deposit.csv and T >= 1)", "—", "info")
+        return (name, reference, "docs/reference_data.md §4", "n/a (needs the phase density, deposit.csv and T >= 1)", "—", "info")
     top = max(rows, key=lambda r: r["kinetic_energy"])
     v = math.sqrt(2.0 * top["kinetic_energy"] / (rho * run.deposit["initial_area"]))
     measured = f"{fmt(v / math.sqrt(run.g * run.h0))} ({fmt(v)} m/s at T = {fmt(top['T'])})"
-    return (name, reference, "VALIDATION.md §4", measured, "—", "info")
+    return (name, reference, "docs/reference_data.md §4", measured, "—", "info")
 
 
 def shape_row(run, described):
     """The row that reports the final deposit's shape against the description of the references."""
     shape = deposit_shape(run)
     if shape is None:
-        return ("final deposit shape", described, "VALIDATION.md §3, §4", "n/a (no surface profile)", "—", "info")
+        return ("final deposit shape", described, "docs/reference_data.md §3, §4", "n/a (no surface profile)", "—", "info")
     T, top, x_top, x_flat, wall = shape
     measured = (f"top within {1 - SHAPE_FLAT_FRACTION:.0%} of its highest ({fmt(top / run.h0)} h0, at x = {fmt(x_top)} "
                 f"l0) out to x = {fmt(x_flat)} l0; h at the back wall {fmt(wall)} of the highest (last profile, "
                 f"T = {fmt(T)})")
-    return ("final deposit shape", described, "VALIDATION.md §3, §4", measured, "—", "info (a description)")
+    return ("final deposit shape", described, "docs/reference_data.md §3, §4", measured, "—", "info (a description)")
 
 
 def verdict(inside, provisional=False):
@@ -532,7 +532,7 @@ def build_rows(run, setup, m, dry_stop_T):
         lo, hi = (L / ref["l0"] - 1.0 for L in ref["L_inf"])
         rows.append(("final runout (L - l0)/l0, band of the laws",
                      f"{fmt(lo)} to {fmt(hi)} (L_inf = {ref['L_inf'][0]:g} to {ref['L_inf'][1]:g} m)",
-                     "VALIDATION.md §3 table", runout_measured,
+                     "docs/reference_data.md §3 table", runout_measured,
                      band_comparison(m.runout, lo, hi),
                      verdict(in_band(m.runout, lo, hi), prov)))
     tol = REFERENCES["point_law_tolerance"]
@@ -546,24 +546,24 @@ def build_rows(run, setup, m, dry_stop_T):
             reference = f"{fmt(lo)} to {fmt(hi)} ({formula})"
             comparison = f"ratio {fmt(m.runout / lo)} to {fmt(m.runout / hi)}"
             inside = in_band(m.runout, lo, hi)
-        rows.append((f"final runout vs {law['label']}", reference, "VALIDATION.md §3 (planar laws), a = "
+        rows.append((f"final runout vs {law['label']}", reference, "docs/reference_data.md §3 (planar laws), a = "
                      + fmt(a), fmt(m.runout), comparison,
                      verdict(inside, prov) if dry else "info (dry law)"))
     # Height.
     if dry and ref["H_inf"] == "truncated":
         tol_h = REFERENCES["truncated_height_tolerance_fraction"]
         rows.append(("final height H/h0 (truncated deposit)", f"1 ± {fmt(tol_h)} (H_inf = h0)",
-                     "VALIDATION.md §3 (a <~ 0.7); tolerance: issue 6", height_measured,
+                     "docs/reference_data.md §3 (a <~ 0.7); tolerance: issue 6", height_measured,
                      f"difference {fmt(m.H / run.h0 - 1.0)}", verdict(in_band(m.H / run.h0, 1 - tol_h, 1 + tol_h), prov)))
     elif dry:
         lo, hi = (H / ref["h0"] for H in ref["H_inf"])
         rows.append(("final height H/h0", f"{fmt(lo)} to {fmt(hi)} (H_inf = {ref['H_inf'][0]:g} to {ref['H_inf'][1]:g} m)",
-                     "VALIDATION.md §3 table", height_measured,
+                     "docs/reference_data.md §3 table", height_measured,
                      band_comparison(m.H / run.h0, lo, hi),
                      verdict(in_band(m.H / run.h0, lo, hi), prov)))
     else:
         shape = "trapezoidal, flat top" if ref["a"] < 1 else "triangular"
-        rows.append(("final height H/h0", f"— (deposit {shape})", "VALIDATION.md §4", height_measured, "—", "info"))
+        rows.append(("final height H/h0", f"— (deposit {shape})", "docs/reference_data.md §4", height_measured, "—", "info"))
     if dry:
         described = "truncated, flat top at h0" if ref["H_inf"] == "truncated" else "no flat top (not truncated)"
     else:
@@ -575,7 +575,7 @@ def build_rows(run, setup, m, dry_stop_T):
     for st in m.stops:
         name = f"stop time {st.label} [tau_c]"
         if dry:
-            for (lo, hi), against, source in ((REFERENCES["stop_T_lajeunesse"], "Lajeunesse", "VALIDATION.md §3 (Lajeunesse)"),
+            for (lo, hi), against, source in ((REFERENCES["stop_T_lajeunesse"], "Lajeunesse", "docs/reference_data.md §3 (Lajeunesse)"),
                                               (REFERENCES["stop_T_acceptance"], "acceptance",
                                                "issue 6 acceptance band" + (" (set for D1)" if setup != "D1" else ""))):
                 rows.append((f"{name} vs {against}", f"{lo:g} to {hi:g}", source, stop_text(m, st),
@@ -586,7 +586,7 @@ def build_rows(run, setup, m, dry_stop_T):
         option = "--dry-front-stop-T" if st.key == "front" else "--dry-stop-T"
         if dry_T is None:
             rows.append((f"{name} vs {factor:g} x dry ({ref['dry']})", f"not compared (no {option})",
-                         "VALIDATION.md §4; issue 6", stop_text(m, st), "—", "not compared"))
+                         "docs/reference_data.md §4; issue 6", stop_text(m, st), "—", "not compared"))
             continue
         need = factor * dry_T
         if math.isfinite(st.T):
@@ -596,14 +596,14 @@ def build_rows(run, setup, m, dry_stop_T):
         else:
             v, comp = "undetermined (run too short)", "—"
         rows.append((f"{name} vs {factor:g} x dry ({ref['dry']})", f">= {fmt(need)} ({factor:g} x {fmt(dry_T)})",
-                     "VALIDATION.md §4 (about 2.5 x); issue 6", stop_text(m, st), comp, v))
+                     "docs/reference_data.md §4 (about 2.5 x); issue 6", stop_text(m, st), comp, v))
     # Deposit area.
     lo, hi = REFERENCES["area_ratio"]
     if m.from_deposit:
-        rows.append(("deposit area / initial area", f"{lo:g} to {hi:g}", "VALIDATION.md §3" + ("" if dry else " (dry; applied here)"),
+        rows.append(("deposit area / initial area", f"{lo:g} to {hi:g}", "docs/reference_data.md §3" + ("" if dry else " (dry; applied here)"),
                      fmt(m.area_ratio), f"difference {fmt(m.area_ratio - 1.0)}", verdict(in_band(m.area_ratio, lo, hi))))
     else:
-        rows.append(("deposit area / initial area", f"{lo:g} to {hi:g}", "VALIDATION.md §3", "n/a (no deposit.csv)",
+        rows.append(("deposit area / initial area", f"{lo:g} to {hi:g}", "docs/reference_data.md §3", "n/a (no deposit.csv)",
                      "—", "n/a"))
     return rows
 
@@ -696,7 +696,7 @@ def plot_profiles(plt, run, setup, path):
         lo, hi = (L / ref["l0"] for L in ref["L_inf"])
         xmax = max(xmax, hi)
         ax.fill_between([lo, hi], 0, 0.06 * ytop, color="tab:red", alpha=0.35, lw=0,
-                        label=f"L_inf band ({ref['L_inf'][0]:g} to {ref['L_inf'][1]:g} m, VALIDATION.md §3)")
+                        label=f"L_inf band ({ref['L_inf'][0]:g} to {ref['L_inf'][1]:g} m, docs/reference_data.md §3)")
         if ref["H_inf"] == "truncated":
             tol = REFERENCES["truncated_height_tolerance_fraction"] * run.h0
             hlo, hhi = (run.h0 - tol) / l0, (run.h0 + tol) / l0
@@ -704,7 +704,7 @@ def plot_profiles(plt, run, setup, path):
         else:
             hlo, hhi = (H / ref["l0"] for H in ref["H_inf"])
             label = f"H_inf {ref['H_inf'][0]:g} to {ref['H_inf'][1]:g} m"
-        ax.axhspan(hlo, hhi, color="tab:orange", alpha=0.25, lw=0, label=label + " (VALIDATION.md §3)")
+        ax.axhspan(hlo, hhi, color="tab:orange", alpha=0.25, lw=0, label=label + " (docs/reference_data.md §3)")
         ytop = max(ytop, 1.1 * hhi)
     if not chosen:
         ax.text(0.5, 0.5, "no surface profiles in this run", transform=ax.transAxes, ha="center", color="grey")
@@ -765,11 +765,11 @@ def plot_height(plt, run, setup, m, path):
             **line_style(run.front))
     if ref and ref["kind"] == "dry":
         if ref["H_inf"] == "truncated":
-            ax.axhline(1.0, color="tab:orange", ls="--", label="H_inf = h0 (truncated, VALIDATION.md §3)")
+            ax.axhline(1.0, color="tab:orange", ls="--", label="H_inf = h0 (truncated, docs/reference_data.md §3)")
         else:
             lo, hi = (H / ref["h0"] for H in ref["H_inf"])
             ax.axhspan(lo, hi, color="tab:orange", alpha=0.3, lw=0,
-                       label=f"H_inf {ref['H_inf'][0]:g} to {ref['H_inf'][1]:g} m (VALIDATION.md §3)")
+                       label=f"H_inf {ref['H_inf'][0]:g} to {ref['H_inf'][1]:g} m (docs/reference_data.md §3)")
     draw_stops(ax, m)
     ax.set_xlabel("T = t / sqrt(h0 / g)")
     ax.set_ylabel("H / h0")
@@ -824,7 +824,7 @@ def write_report(run, setup, setup_source, m, rows, dry_stop_T, report_dir, figu
         f"tau_c = sqrt(h0/g) = {fmt(run.tau_c)} s" + (f", particle spacing {fmt(run.spacing)} m" if run.spacing else ""),
         f"- run: {len(run.front)} front.csv rows to T = {fmt(run.front[-1]['T'])} (t = {fmt(run.front[-1]['t'])} s), "
         f"{len(run.profiles)} surface profile(s), deposit.csv {'present' if run.deposit else 'missing'}",
-        "- normalisation (PAPER_NOTES.md): lengths by l0, T = t / sqrt(h0/g); a stop time in T is in units of tau_c",
+        "- normalisation (docs/paper_notes.md, Normalisation of results): lengths by l0, T = t / sqrt(h0/g); a stop time in T is in units of tau_c",
         "",
     ]
     notes = list(run.notes)
@@ -848,12 +848,12 @@ def write_report(run, setup, setup_source, m, rows, dry_stop_T, report_dir, figu
     lines += ["", f"{counts['pass']} pass, {counts['outside']} outside, {len(rows) - counts['pass'] - counts['outside']} "
               "other (information, not compared or not available).", ""]
     if ref and ref["kind"] == "dry":
-        lines += ["The planar laws are quoted through secondary sources that disagree (VALIDATION.md §3): the band row "
+        lines += ["The planar laws are quoted through secondary sources that disagree (docs/reference_data.md §3): the band row "
                   "is the criterion, the per-law rows (met within "
                   f"±{REFERENCES['point_law_tolerance']:.0%}, the report's tolerance) place the run among them.", ""]
     elif ref:
-        lines += ["The planar laws are those of dry collapse (VALIDATION.md §3), shown for comparison only; a "
-                  "submerged column runs out less the denser its packing (Rondon et al. 2011, VALIDATION.md §4).", ""]
+        lines += ["The planar laws are those of dry collapse (docs/reference_data.md §3), shown for comparison only; a "
+                  "submerged column runs out less the denser its packing (Rondon et al. 2011, docs/reference_data.md §4).", ""]
     lines += ["## Plots", ""]
     for title, name in figures:
         lines += [f"### {title}", "", f"![{title}]({name})", ""]

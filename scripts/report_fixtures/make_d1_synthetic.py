@@ -2,7 +2,7 @@
 """Writes scripts/report_fixtures/d1_synthetic/: a SYNTHETIC wcmps run folder, for testing
 scripts/report.py only (no solver is run; nothing in it is a simulation result).
 
-A D1-like column (l0 = 0.102 m, h0 = 0.061 m, VALIDATION.md section 3) spreads, with a smooth
+A D1-like column (l0 = 0.102 m, h0 = 0.061 m, docs/reference_data.md section 3) spreads, with a smooth
 ramp in time, into a truncated trapezoidal deposit (flat top at 0.99 h0, toe at L_inf = 0.185 m,
 area 2 % above the initial one); the kinetic energy is a bump that falls below 1 % of its peak
 near T = 2.8. The files follow the formats of README.md's output table: resolved_scene.json,

@@ -111,7 +111,7 @@ expect_ok noscene "$d"; has noscene "resolved_scene.json\` is missing"; has nosc
 
 expect_ok s1 "$fixture" --setup S1; has s1 "not compared (no --dry-stop-T)"; has s1 "not compared (no --dry-front-stop-T)"
 expect_ok s1dry "$fixture" --setup s1 --dry-stop-T 1.2 --dry-front-stop-T 1.0
-has s1dry "| >= 2.4 (2 x 1.2) |"; has s1dry "| >= 2 (2 x 1) | VALIDATION.md §4 (about 2.5 x); issue 6 | 2.6 (from deposit.csv) | 2.6 x dry | pass |"
+has s1dry "| >= 2.4 (2 x 1.2) |"; has s1dry "| >= 2 (2 x 1) | docs/reference_data.md §4 (about 2.5 x); issue 6 | 2.6 (from deposit.csv) | 2.6 x dry | pass |"
 
 # A submerged run that left no deposit.csv: its verdicts are provisional.
 d=$(variant s1nodep); rm "$d/deposit.csv"
@@ -125,13 +125,13 @@ else fail "zero dry stop: exit $rc: $(cat "$tmp/zero.log")"; fi
 # 5 % of it (>= 0.05795 m) out to x = 0.5 l0, 0.058 / 0.061 = 0.951 of it at the back wall.
 d=$(variant shape); printf 'x,h\n0.0051,0.058\n0.0255,0.061\n0.051,0.059\n0.0765,0.04\n0.102,0.02\n' >"$d/profiles/surface_000012.csv"
 expect_ok shape "$d"
-has shape "| final deposit shape | truncated, flat top at h0 | VALIDATION.md §3, §4 | top within 5% of its highest (1 h0, at x = 0.25 l0) out to x = 0.5 l0; h at the back wall 0.951 of the highest (last profile, T = 6) |"
+has shape "| final deposit shape | truncated, flat top at h0 | docs/reference_data.md §3, §4 | top within 5% of its highest (1 h0, at x = 0.25 l0) out to x = 0.5 l0; h at the back wall 0.951 of the highest (last profile, T = 6) |"
 expect_ok shapes2 "$d" --setup S2; has shapes2 "| final deposit shape | triangular, concave top, as dry |"
 
 # The peak-grain-speed row: n/a without the phase's density; with it (rho_b = 1575), the fixture's
 # largest kinetic energy from T = 1 on (1.20012 J/m at T = 1.4) over A0 = 0.006222 m^2 gives
 # v = sqrt(2 x 1.20012 / (1575 x 0.006222)) = 0.4949 m/s, / sqrt(9.81 x 0.061) = 0.640.
-has full "| peak grain speed sqrt(2 KE / (rho_b A0)) from T = 1, / sqrt(g h0) | — | VALIDATION.md §4 | n/a (needs the phase density"
+has full "| peak grain speed sqrt(2 KE / (rho_b A0)) from T = 1, / sqrt(g h0) | — | docs/reference_data.md §4 | n/a (needs the phase density"
 d=$(variant speed)
 "$python" - "$d/resolved_scene.json" <<'PY'
 import json, sys

@@ -89,7 +89,7 @@ std::map<std::string, ParameterTable> make_tables() {
       .choice("across", {"x", "y", "z"}, "y", "the axis across the channel (the bins)")
       .optional_real("bin", "m", Range::positive(), "bin width (unset: one particle spacing)")
       .object("reference", false,
-              "analytic Bingham Poiseuille profile to compare with (PAPER_NOTES erratum 5): {force, eta_0, "
+              "analytic Bingham Poiseuille profile to compare with (docs/paper_notes.md, erratum 5): {force, eta_0, "
               "yield_stress, half_width, centre}; profile_summary.json then holds the RMSE of u/u0");
   t["profile_reference"]
       .real("force", "N/m^3", std::nullopt, Range::positive(), "driving force per unit volume f_p")

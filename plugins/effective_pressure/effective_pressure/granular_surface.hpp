@@ -1,5 +1,5 @@
 #pragma once
-// The granular surface above each particle (Sec. 3.2.1, static effective pressure; PAPER_NOTES
+// The granular surface above each particle (Sec. 3.2.1, static effective pressure; docs/paper_notes.md,
 // "Static effective pressure"): the depth
 //   h_i = max(y_j) - y_i  over the granular j with |x_j - x_i| < dl (horizontal) and phi_j > 0.5,
 // and the surface particle j that attains the maximum (the submerged dynamic effective pressure

@@ -1,5 +1,5 @@
 // Static effective pressure of a dry granular material (Sec. 3.2.1): p'_i = rho_b g h_i, with h_i
-// the depth of i below the granular surface (Eq. h_i, PAPER_NOTES "Static effective pressure").
+// the depth of i below the granular surface (Eq. h_i, docs/paper_notes.md, "Static effective pressure").
 #include "depth_pressure.hpp"
 
 namespace wcmps::effective_pressure {

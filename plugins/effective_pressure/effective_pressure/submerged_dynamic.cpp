@@ -1,4 +1,4 @@
-// Dynamic effective pressure of a submerged granular material (Sec. 3.2.1, Eq. ep; PAPER_NOTES
+// Dynamic effective pressure of a submerged granular material (Sec. 3.2.1, Eq. ep; docs/paper_notes.md,
 // "Submerged dynamic effective pressure"): the pore pressure is removed from the smoothed EOS
 // pressure, p'_i = (<p>_i - p_s) Delta rho_i / rho_i, p_s = p_j - rho_b g dl / 2 the pressure at
 // the grain-fluid interface above i (j: the surface particle of Eq. h_i, rho_b its bulk density),

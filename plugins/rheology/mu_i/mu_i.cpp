@@ -1,7 +1,7 @@
 // The mu(I) rheology (Jop, Forterre & Pouliquen 2006) as an effective viscosity: the shear
 // stress is mu(I) p', regularised the Papanastasiou way (Eq. exponential of Sec. 2.2),
 //   eta = min(eta_max, eta_0 + mu(I) p' (1 - exp(-m s)) / (2 s)),  s = ||E'||, gdot = 2 s
-// (simple shear: ||E'|| = |du/dy| / 2, PAPER_NOTES erratum 5). eta_0 is a small base viscosity, not
+// (simple shear: ||E'|| = |du/dy| / 2, docs/paper_notes.md, erratum 5). eta_0 is a small base viscosity, not
 // in Jop et al.: it keeps eta > 0 where p' = 0 (free surface, a grain column's top) so the viscous
 // operators never see a zero viscosity. The yield stress it reports is mu_s p'.
 #include "mu_i_law.hpp"

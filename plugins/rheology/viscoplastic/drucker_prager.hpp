@@ -9,7 +9,7 @@
 namespace wcmps::rheology {
 
 /// How mu_s follows from the angle: sin (the paper's plane-strain choice, exact for plane-strain
-/// Mohr-Coulomb with the 2-D mean stress and sqrt(J2); PAPER_NOTES) or tan (used by some codes).
+/// Mohr-Coulomb with the 2-D mean stress and sqrt(J2); docs/paper_notes.md, "Yield stress") or tan (used by some codes).
 enum class FrictionLaw { sin, tan };
 
 // Sec. 2.2, cohesionless material: mu_s = sin(theta_r) (or tan(theta_r)), theta_r in degrees.

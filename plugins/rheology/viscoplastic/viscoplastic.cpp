@@ -74,7 +74,7 @@ class Viscoplastic : public RheologyModel {
   }
 
   // The cap when there is one; else, for the exponential Bingham law with a constant yield stress
-  // (mu_s = 0), its value at ||E'|| = 0, eta_0 + m c / 2 (PAPER_NOTES), computed by the same
+  // (mu_s = 0), its value at ||E'|| = 0, eta_0 + m c / 2 (docs/paper_notes.md, "Regularised viscosity"), computed by the same
   // function as evaluate() so that eta <= bound holds exactly; else (tau_y grows with p' and no
   // cap) +inf: the core then treats the bound as unknown (numerics.viscous_integration "auto"
   // turns implicit, and the explicit limit uses the largest viscosity of the field each step).

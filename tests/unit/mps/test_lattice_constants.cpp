@@ -1,4 +1,4 @@
-// n0 and lambda on the initial lattice: PAPER_NOTES.md's table (2-D) and an independent 3-D sum.
+// n0 and lambda on the initial lattice: the table of docs/paper_notes.md ("Lattice constants") (2-D) and an independent 3-D sum.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -48,7 +48,7 @@ LatticeConstants shell_sum(const Kernel& w, Real l0) {
 
 }  // namespace
 
-TEST_CASE("mps lattice constants: 2-D square lattice matches PAPER_NOTES.md's table") {
+TEST_CASE("mps lattice constants: 2-D square lattice matches the table of docs/paper_notes.md, Lattice constants") {
   const Row table[] = {
       {KernelType::spiky, 2.1, 0.7146, 1.1967},      {KernelType::spiky, 3.1, 2.2414, 1.8441},
       {KernelType::spiky, 4.0, 4.1983, 2.7345},      {KernelType::koshizuka, 2.1, 6.5397, 1.3884},

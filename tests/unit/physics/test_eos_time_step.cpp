@@ -1,5 +1,5 @@
 // Tait's equation of state (paper Eq. EOS) and the time-step limit (Eq. CFL), as closed forms:
-//   p = rho c0^2 / gamma ((n / n0)^gamma - 1), clamped at 0 by default (PAPER_NOTES "Gaps"),
+//   p = rho c0^2 / gamma ((n / n0)^gamma - 1), clamped at 0 by default (docs/paper_notes.md, "Negative pressure"),
 //   dt = C_r min(dl / (c0 + |u|max), rho dl^2 / (2 D eta_max)), capped by time.dt_max.
 // Tolerances: the closed forms are evaluated here with the same operations in a possibly
 // different order (pow, products), so they agree to a few ulps; 1e-14 relative covers that and
@@ -105,7 +105,7 @@ TEST_CASE("physics: Simulation time_step_limit uses the scene sound speed - visc
   const Real dl = base["particle_spacing"].get<Real>();
   {
     auto sim = make_simulation<2>(base, b);
-    // c0 derived as 10 sqrt(2 g H) with H the column height (0.2 m) (PAPER_NOTES).
+    // c0 derived as 10 sqrt(2 g H) with H the column height (0.2 m) (docs/paper_notes.md, "Sound speed").
     CHECK(sim->sound_speed() == rel(10 * std::sqrt(2 * 9.81 * 0.2), 1e-12));
     const TimeStepLimit l = sim->time_step_limit();
     CHECK(l.limiter == "acoustic");

@@ -1,5 +1,5 @@
 // The mu(I) plugin, loaded through the real loader, against the law of Jop, Forterre & Pouliquen
-// 2006 with the glass-bead constants of VALIDATION.md section 5 (mu_s = 0.3819, mu_2 = 0.6435,
+// 2006 with the glass-bead constants of docs/reference_data.md section 5 (mu_s = 0.3819, mu_2 = 0.6435,
 // I0 = 0.279) and the beads of section 3 (d = 1.15 mm, rho_g = 2500 kg/m^3).
 #include <doctest/doctest.h>
 

@@ -39,7 +39,7 @@ const std::map<std::string, std::vector<Json>>& samples() {
   static const std::map<std::string, std::vector<Json>> table{
       {"newtonian", {{{"viscosity", 1e-3}}, {{"viscosity", 50.0}}}},
       {"herschel_bulkley",
-       {// The paper's dry reference material (PAPER_NOTES).
+       {// The paper's dry reference material (docs/paper_notes.md, "Dry reference model").
         {{"eta_0", 1.5}, {"beta", 0.4}, {"m", 50.0}, {"eta_max", 3000.0}, {"friction_angle_deg", 22.0}},
         {{"regularisation", "biviscous"}, {"eta_0", 1.5}, {"beta", 0.4}, {"eta_max", 3000.0}, {"cohesion", 10.0},
          {"mu_s", 0.4}},
@@ -52,7 +52,7 @@ const std::map<std::string, std::vector<Json>>& samples() {
         {{"regularisation", "biviscous"}, {"eta_0", 0.25}, {"eta_max", 100.0}},
         {{"eta_0", 1e-3}, {"m", 50.0}, {"friction_angle_deg", 22.0}, {"friction_law", "tan"}, {"eta_max", 1e4}}}},
       {"mu_i",
-       {// VALIDATION.md section 5 (Jop et al. 2006) with the beads of section 3.
+       {// docs/reference_data.md section 5 (Jop et al. 2006) with the beads of section 3.
         {{"mu_s", 0.3819}, {"mu_2", 0.6435}, {"I0", 0.279}, {"grain_diameter", 1.15e-3}, {"grain_density", 2500.0},
          {"m", 50.0}, {"eta_max", 1e4}},
         {{"mu_s", 0.3819}, {"mu_2", 0.6435}, {"I0", 0.279}, {"grain_diameter", 1.15e-3}, {"grain_density", 2500.0},

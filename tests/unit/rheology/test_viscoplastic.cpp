@@ -50,7 +50,7 @@ void check_capped_law(const wcmps::RheologyModel& model, Real p_eff, Real cap, c
   CHECK(uncapped >= 3);
 }
 
-// The paper's viscoplastic Poiseuille case (PAPER_NOTES, Gaps): eta_0 = 0.25, m = 200, tau_y = c = 1.
+// The paper's viscoplastic Poiseuille case (docs/paper_notes.md, "Poiseuille case"): eta_0 = 0.25, m = 200, tau_y = c = 1.
 Json poiseuille_bingham() { return Json{{"eta_0", 0.25}, {"m", 200.0}, {"cohesion", 1.0}}; }
 
 // Reference, long double: the exponential Herschel-Bulkley viscosity (Eq. exponential), uncapped.
@@ -132,7 +132,7 @@ TEST_CASE("rheology: herschel_bulkley with beta 1 is bingham, bit for bit") {
 
 TEST_CASE("rheology: herschel_bulkley beta 0.4 exponential is min(eta_max, the regularised law)") {
   const BuiltinRheologies b;
-  // The paper's dry reference material (PAPER_NOTES): eta_0 = 1.5 Pa s^0.4, beta = 0.4, m = 50 s,
+  // The paper's dry reference material (docs/paper_notes.md, "Dry reference model"): eta_0 = 1.5 Pa s^0.4, beta = 0.4, m = 50 s,
   // Drucker-Prager with theta_r = 22 deg (sin); the cap 1000 Pa s.
   const Json p{{"eta_0", 1.5}, {"beta", 0.4}, {"m", 50.0}, {"friction_angle_deg", 22.0}, {"eta_max", 1000.0}};
   const auto model = b.make("herschel_bulkley", p);

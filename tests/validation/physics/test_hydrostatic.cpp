@@ -12,7 +12,7 @@
 // acceptance bounds at every 5 ms sample of the last 0.1 s (21 samples, 2.5 acoustic periods): a
 // column that is still ringing, or drifting, fails at some sample even if the last one is lucky.
 //
-// Measures (VALIDATION.md section 2), over the particles below the top two initial layers (the
+// Measures (docs/reference_data.md section 2), over the particles below the top two initial layers (the
 // free surface is p = 0 by the clamp and has a truncated neighbourhood, n < n0, by construction):
 //   RMS error: sqrt(mean (p_i - rho g (H - y_i))^2) / (rho g H) < 5 %,
 //   density:   max |n_i / n0 - 1| < 1 %,

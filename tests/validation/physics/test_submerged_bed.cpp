@@ -1,4 +1,4 @@
-// A granular bed at rest under water (configs/submerged_bed.json; VALIDATION.md section 2): once
+// A granular bed at rest under water (configs/submerged_bed.json; docs/reference_data.md section 2): once
 // settled, the effective pressure of both submerged models is p' = phi_g (rho_g - rho_f) g (h_bed - y)
 // within 5 % RMS (the tolerance), normalised by its value at the bed's foot; and how the
 // hydrostatic pore pressure of submerged_dynamic departs from it.

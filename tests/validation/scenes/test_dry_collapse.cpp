@@ -2,7 +2,7 @@
 // d_p = 1.5 d_g = 1.725 mm, the middle one of the paper's particle sizes (its Sec. "Scalability":
 // 1.0, 1.5 and 2.0 d_g give the same profiles), so that it runs in CI (about 2 minutes on one
 // core). Run through the driver's run loop to t = 5 tau_c, it writes front.csv and deposit.csv,
-// whose figures are checked against VALIDATION.md section 3 with the tolerances of issue 6's
+// whose figures are checked against docs/reference_data.md section 3 with the tolerances of issue 6's
 // acceptance (the same as at d_p = d_g; docs/validation.md section 5 gives both resolutions).
 #include "support/csv_reader.hpp"
 #include "support/thread_count.hpp"
@@ -57,7 +57,7 @@ TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, front sto
   const auto d = [&](const std::string& name) { return cell(deposit, 0, name); };
   MESSAGE("runout " << d("runout") << ", H/h0 " << d("H") / h0 << ", front stop T " << d("T_front_stop")
                     << ", kinetic-energy stop T " << d("T_stop") << ", area ratio " << d("area_ratio"));
-  // VALIDATION.md section 3: the band of the planar runout laws at a = 0.6 is 0.6 (about a) to
+  // docs/reference_data.md section 3: the band of the planar runout laws at a = 0.6 is 0.6 (about a) to
   // 1.08 (1.8 a). Measured 0.81 (Lube's 1.2 a = 0.715).
   CHECK(d("runout") >= 0.6);
   CHECK(d("runout") <= 1.08);
@@ -69,7 +69,7 @@ TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, front sto
   // upper slope creeps: docs/validation.md section 5). Measured 2.93 (front.csv every 0.01 s).
   CHECK(d("T_front_stop") >= 2.0);
   CHECK(d("T_front_stop") <= 4.0);
-  // The deposit's area within 10 % of the column's (VALIDATION.md section 3). Measured 0.991.
+  // The deposit's area within 10 % of the column's (docs/reference_data.md section 3). Measured 0.991.
   CHECK(d("area_ratio") >= 0.9);
   CHECK(d("area_ratio") <= 1.1);
   // front.csv: one row per output, every 0.01 s from 0 to 0.4 s.

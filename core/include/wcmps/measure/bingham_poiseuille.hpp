@@ -1,6 +1,6 @@
 #pragma once
 // The analytic steady plane Poiseuille flow of an ideal Bingham plastic (Sec. 4.1, with erratum 5
-// of PAPER_NOTES.md): walls at y = centre +- h, driving force f per unit volume, plastic viscosity
+// of docs/paper_notes.md): walls at y = centre +- h, driving force f per unit volume, plastic viscosity
 // eta_0, yield stress tau_y; in simple shear tau_xy = tau_y + eta_0 du/dy.
 #include "wcmps/base/real.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The flow front (PAPER_NOTES, "Flow front"): the largest x of a particle of a phase that is
+// The flow front (docs/paper_notes.md, "Flow front"): the largest x of a particle of a phase that is
 // still connected to the main body through a chain of neighbours closer than link_distance
 // (about 1.5 dl). Isolated particles and splashes that left the bulk do not count.
 #include "wcmps/particles/particle_set.hpp"

@@ -7,7 +7,7 @@
 
 namespace wcmps::mps {
 
-/// The kernels on offer (PAPER_NOTES "Gaps", kernel):
+/// The kernels on offer (docs/paper_notes.md, "Kernel"):
 /// - spiky: the third-order polynomial spiky kernel of Shakibaeinia & Jin, W = (1 - r/r_e)^3,
 ///   the paper's choice;
 /// - koshizuka: Koshizuka & Oka's W = r_e/r - 1.

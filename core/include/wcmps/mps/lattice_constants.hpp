@@ -1,6 +1,6 @@
 #pragma once
 // The MPS normalisation constants n0 and lambda (paper Sec. 3.1), taken from the initial particle
-// lattice as the code computes them, not from the continuous integrals (PAPER_NOTES "Gaps").
+// lattice as the code computes them, not from the continuous integrals (docs/paper_notes.md, "Lattice constants").
 #include "wcmps/base/real.hpp"
 #include "wcmps/mps/kernel.hpp"
 

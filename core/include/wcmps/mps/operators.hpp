@@ -1,5 +1,5 @@
 #pragma once
-// The MPS operators of the paper's Sec. 3.1-3.2 (with the errata of PAPER_NOTES.md): number
+// The MPS operators of the paper's Sec. 3.1-3.2 (with the errata of docs/paper_notes.md): number
 // density, weighted average, gradient, pressure gradient, divergence, Laplacian, strain rate and
 // the normalised smoothing.
 //
