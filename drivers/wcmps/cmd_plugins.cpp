@@ -3,6 +3,7 @@
 
 #include "logging.hpp"
 #include "wcmps/base/errors.hpp"
+#include "wcmps/output/atomic_file.hpp"
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/manifest.hpp"
 
@@ -19,7 +20,7 @@ int plugins_command(const Options& o) {
     // it registered beside it, so that scenes open it only when they name one of its models.
     const PluginInfo info = loader.load_file(o.manifest_for);
     const PluginManifest m = make_manifest(info.path, info, registry);
-    write_manifest(info.path, m);
+    output::write_file_atomically(manifest_path(info.path), manifest_text(info.path, m));
     if (!o.quiet) fmt::print("{}: {} models, manifest {}\n", info.path, m.models.size(), manifest_path(info.path).string());
     return 0;
   }

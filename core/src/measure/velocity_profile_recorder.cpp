@@ -21,6 +21,8 @@ void VelocityProfileRecorder<D>::record(const RecordInput<D>&, output::RunOutput
 template <int D>
 void VelocityProfileRecorder<D>::finish(const RecordInput<D>& in, output::RunOutput& out) {
   const Real width = spec_.bin.value_or(spacing_);
+  BinghamPoiseuille exact;  // the analytic profile, when the scene gives one
+  if (const auto& r = spec_.reference) exact = {r->force, r->eta_0, r->yield_stress, r->half_width, r->centre};
   ProfileSpec bins{spec_.phase_index, spec_.along, spec_.across, 0, width, 0};
   if (spec_.reference) {
     bins.lower = spec_.reference->centre - spec_.reference->half_width;
@@ -41,17 +43,17 @@ void VelocityProfileRecorder<D>::finish(const RecordInput<D>& in, output::RunOut
   for (const ProfileBin& b : profile) {
     if (b.count == 0) continue;
     std::vector<output::CsvValue> row{b.position, b.velocity, static_cast<Index>(b.count)};
-    if (spec_.reference) row.emplace_back(spec_.reference->velocity(b.position));
+    if (spec_.reference) row.emplace_back(exact.velocity(b.position));
     if (have_yielded) row.emplace_back(b.yielded_fraction);
     table.add_row(std::move(row));
   }
   out.flush_tables();
   if (!spec_.reference) return;
-  const ProfileError e = profile_error(profile, *spec_.reference, width, have_yielded);
+  const ProfileError e = profile_error(profile, exact, width, have_yielded);
   Json summary{{"t", in.time},
                {"rmse_u_over_u0", e.rmse},
                {"u0", e.reference_velocity},
-               {"y0", spec_.reference->plug_half_width()},
+               {"y0", exact.plug_half_width()},
                {"bins", e.bins},
                {"bin_width", width}};
   summary["plug_half_width"] = e.plug_half_width;
@@ -62,7 +64,7 @@ void VelocityProfileRecorder<D>::finish(const RecordInput<D>& in, output::RunOut
                e.rmse, e.bins, e.reference_velocity, e.plug_half_width,
                e.unyielded_half_width ? fmt::format(", unyielded half-width {:.4g}", *e.unyielded_half_width)
                                       : std::string(),
-               spec_.reference->plug_half_width());
+               exact.plug_half_width());
 }
 
 template class VelocityProfileRecorder<2>;

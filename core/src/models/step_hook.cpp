@@ -1,7 +1,14 @@
-// Names of the hook points (see step_hook.hpp).
+// The step-hook interface, instantiated in the core for both dimensions, and the names of the hook
+// points (see step_hook.hpp).
 #include "wcmps/models/step_hook.hpp"
 
 namespace wcmps {
+
+template <int D>
+StepHook<D>::~StepHook() = default;
+
+template class StepHook<2>;
+template class StepHook<3>;
 
 std::string_view hook_point_name(HookPoint point) noexcept {
   switch (point) {

@@ -1,7 +1,6 @@
 // Plugin manifests (see manifest.hpp).
 #include "wcmps/plugin/manifest.hpp"
 
-#include "wcmps/output/atomic_file.hpp"
 #include "wcmps/plugin/plugin_api.hpp"
 
 #include <fstream>
@@ -52,7 +51,7 @@ PluginManifest make_manifest(const fs::path& plugin_file, const PluginInfo& info
   return m;
 }
 
-void write_manifest(const fs::path& plugin_file, const PluginManifest& m) {
+std::string manifest_text(const fs::path& plugin_file, const PluginManifest& m) {
   Json j = Json::object();
   j["wcmps_plugin_manifest"] = manifest_format;
   j["plugin"] = m.plugin;
@@ -65,7 +64,7 @@ void write_manifest(const fs::path& plugin_file, const PluginManifest& m) {
   j["models"] = Json::array();
   for (const auto& model : m.models)
     j["models"].push_back({{"kind", kind_name(model.kind)}, {"name", model.name}, {"summary", model.summary}});
-  output::write_file_atomically(manifest_path(plugin_file), j.dump(2) + "\n");
+  return j.dump(2) + "\n";
 }
 
 std::optional<PluginManifest> read_matching_manifest(const fs::path& plugin_file) {

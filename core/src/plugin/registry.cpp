@@ -13,7 +13,6 @@ namespace wcmps {
 
 const char* host_build_fingerprint() { return WCMPS_BUILD_FINGERPRINT; }
 
-Real RheologyModel::viscosity_bound() const noexcept { return std::numeric_limits<Real>::infinity(); }
 
 
 const char* kind_name(ModelKind kind) {

@@ -449,7 +449,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     Json r = pr.resolved();
     if (!pr.json("reference").empty()) {
       ParameterValues ref = scene_table("profile_reference").validate(pr.json("reference"), "output.profile.reference", src, D);
-      prof.reference = BinghamPoiseuille{ref.real("force"), ref.real("eta_0"), ref.real("yield_stress"),
+      prof.reference = PoiseuilleReference{ref.real("force"), ref.real("eta_0"), ref.real("yield_stress"),
                                          ref.real("half_width"), ref.real("centre")};
       if (prof.reference->yield_stress >= prof.reference->force * prof.reference->half_width)
         throw InputError(fmt::format("{}: output.profile.reference.yield_stress: expected tau_y < f_p h = {} (else "

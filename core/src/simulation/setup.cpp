@@ -82,6 +82,8 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   for (const auto& ph : scene.phases)
     context_.phases.push_back({ph.name, ph.kind, ph.density, ph.grain_density, ph.phi0, ph.pore_fluid_density});
   context_.clamp_negative_pressure = scene.numerics.eos.clamp_negative_pressure;
+  context_.kernel = scene.numerics.kernel;
+  context_.viscous_operator = scene.numerics.viscous_operator;
 
   build_models(registry);
   generation_ = generate_particles<D>(scene_, context_, boundaries_, particles_);
@@ -345,15 +347,15 @@ void Simulation<D>::setup_models() {
   const std::string src = scene_.source.string();
   const Real c0 = eos_.sound_speed;
   if (effective_pressure_) {
-    ModelSetup<D> s(context_, scene_.numerics, c0, particles_, "effective_pressure");
+    ModelSetup<D> s(context_, c0, particles_, "effective_pressure");
     with_source(src, [&] { effective_pressure_->setup(s); return 0; });
   }
   for (std::size_t b = 0; b < boundaries_.size(); ++b) {
-    ModelSetup<D> s(context_, scene_.numerics, c0, particles_, fmt::format("boundaries[{}]", b), ghost_members_[b]);
+    ModelSetup<D> s(context_, c0, particles_, fmt::format("boundaries[{}]", b), ghost_members_[b]);
     with_source(src, [&] { boundaries_[b]->setup(s); return 0; });
   }
   for (std::size_t k = 0; k < hooks_.size(); ++k) {
-    ModelSetup<D> s(context_, scene_.numerics, c0, particles_, hook_paths_[k]);
+    ModelSetup<D> s(context_, c0, particles_, hook_paths_[k]);
     with_source(src, [&] { hooks_[k]->setup(s); return 0; });
   }
 }

@@ -30,10 +30,10 @@ class CoulombWallFriction final : public StepHook<D> {
   }
 
   void setup(ModelSetup<D>& setup) override {
-    if (setup.numerics().viscous_operator != ViscousOperator::harmonic_mean)
+    if (setup.scene().viscous_operator != ViscousOperator::harmonic_mean)
       throw InputError(fmt::format("{}.friction: a Coulomb wall needs numerics.viscous_operator = \"harmonic_mean\" "
                                    "(operator II), found \"{}\"",
-                                   setup.path(), option_name(setup.numerics().viscous_operator)));
+                                   setup.path(), option_name(setup.scene().viscous_operator)));
     p_eff_ = setup.read(wcmps::fields::effective_pressure);
     eta_ = setup.read(wcmps::fields::viscosity);
     normal_ = setup.read(wcmps::fields::wall_normal<D>);

@@ -21,7 +21,7 @@ class ParticleCollision final : public StepHook<D> {
   FieldUse fields() const override { return {{std::string(fields::wall_normal<D>.name)}, {}}; }
 
   void setup(ModelSetup<D>& setup) override {
-    collision_ = CollisionInput{distance_over_spacing_ * spacing_, setup.numerics().kernel};
+    collision_ = CollisionInput{distance_over_spacing_ * spacing_, setup.scene().kernel};
     wall_normal_ = setup.read(fields::wall_normal<D>);
   }
 

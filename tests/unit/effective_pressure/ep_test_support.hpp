@@ -188,17 +188,11 @@ std::unique_ptr<EffectivePressureModel<D>> make_model(const std::string& name, c
   return e.create<ModelKind::effective_pressure, D>(values, scene);
 }
 
-/// The scene's numerics of the beds: the defaults.
-inline const NumericsSpec& numerics() {
-  static const NumericsSpec n;
-  return n;
-}
-
 /// Sets the model up on the bed, as the core does before the first step (it takes its handles:
 /// the fields it reads must exist, e.g. the bed's volume fraction).
 template <int D>
 void setup(EffectivePressureModel<D>& model, const Bed<D>& bed) {
-  ModelSetup<D> s(bed.scene, numerics(), 0.0, *bed.ps, "effective_pressure");
+  ModelSetup<D> s(bed.scene, 0.0, *bed.ps, "effective_pressure");
   model.setup(s);
 }
 

@@ -170,8 +170,7 @@ TEST_CASE("wall friction: the Coulomb hook of the wall plugin sets s_i = min(1, 
   const ModelEntry& e = registry.find(ModelKind::step_hook, "coulomb_wall_friction");
   const auto hook = e.create<ModelKind::step_hook, 2>(e.parameters.validate(Json::object(), "boundaries[0]", "test"), scene);
   CHECK(hook->points() == std::vector<HookPoint>{HookPoint::after_viscosity});
-  NumericsSpec numerics;  // operator II by default
-  ModelSetup<2> setup(scene, numerics, 10.0, ps, "boundaries[0]");
+  ModelSetup<2> setup(scene, 10.0, ps, "boundaries[0]");  // operator II by default
   hook->setup(setup);
   for (std::size_t i = 0; i < n; ++i) CHECK(scaled[i] == s.wall[i]);  // every ghost of the floor has mu_w
 
@@ -193,8 +192,8 @@ TEST_CASE("wall friction: the Coulomb hook of the wall plugin sets s_i = min(1, 
   CHECK(checked == 40);  // two rows of 20 granular particles
 
   // Another viscous operator is refused at set-up, naming the wall's friction.
-  numerics.viscous_operator = ViscousOperator::stress_divergence;
-  ModelSetup<2> op(scene, numerics, 10.0, ps, "boundaries[0]");
+  scene.viscous_operator = ViscousOperator::stress_divergence;
+  ModelSetup<2> op(scene, 10.0, ps, "boundaries[0]");
   CHECK_THROWS_WITH_AS(hook->setup(op), doctest::Contains("boundaries[0].friction"), InputError);
 }
 

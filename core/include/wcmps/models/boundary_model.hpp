@@ -54,7 +54,7 @@ struct ConstrainBlock {
 template <int D>
 class BoundaryModel {
  public:
-  virtual ~BoundaryModel() = default;
+  virtual ~BoundaryModel();
   /// Ghost particles on the lattice outside the flow region, enough layers to fill r_e.
   virtual GhostLayer<D> generate(const SceneContext<D>& scene) const { (void)scene; return {}; }
   /// The axis this boundary makes periodic, if any (the grid then wraps it).
@@ -84,5 +84,8 @@ class BoundaryModel {
     (void)scene; (void)block; return 0;
   }
 };
+
+extern template class BoundaryModel<2>;
+extern template class BoundaryModel<3>;
 
 }  // namespace wcmps

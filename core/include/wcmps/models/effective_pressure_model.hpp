@@ -12,7 +12,7 @@ namespace wcmps {
 template <int D>
 class EffectivePressureModel {
  public:
-  virtual ~EffectivePressureModel() = default;
+  virtual ~EffectivePressureModel();
   /// The fields the model reads besides the core ones (e.g. "volume_fraction"); it writes
   /// "effective_pressure" (the core hands it that field as `out`).
   virtual FieldUse fields() const { return {}; }
@@ -22,5 +22,8 @@ class EffectivePressureModel {
   /// entries are left as they are). Gather-only; noexcept.
   virtual void evaluate(const StepContext<D>& ctx, std::span<Real> out) const noexcept = 0;
 };
+
+extern template class EffectivePressureModel<2>;
+extern template class EffectivePressureModel<3>;
 
 }  // namespace wcmps

@@ -1,8 +1,8 @@
 #pragma once
 // What a model sees of the simulation: the constants of the scene, and per step the particles, the
 // cell grid and the time. Models are called once per block of particles, never once per particle.
+#include "wcmps/base/options.hpp"
 #include "wcmps/base/real.hpp"
-#include "wcmps/scene/options.hpp"
 
 #include <array>
 #include <cstdint>
@@ -16,6 +16,7 @@ template <int D> class ParticleSet;
 namespace mps {
 template <int D> class CellGrid;
 struct Kernel;
+enum class KernelType;  // mps/kernel.hpp
 }  // namespace mps
 
 /// One phase as models see it (Sec. 3.2: each phase has its own density and rheology).
@@ -42,6 +43,8 @@ struct SceneContext {
   Vec<D> domain_max = Vec<D>::Zero();
   std::vector<PhaseInfo> phases;
   bool clamp_negative_pressure = true;  // numerics.eos.clamp_negative_pressure
+  mps::KernelType kernel{};  // numerics.kernel (value 0: spiky, mps/kernel.hpp)
+  ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;   // numerics.viscous_operator
   /// Axes made periodic by a boundary model (set before any ghost is generated).
   std::array<bool, D> periodic{};
 };

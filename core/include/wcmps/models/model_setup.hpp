@@ -1,13 +1,12 @@
 #pragma once
 // What a model gets at set-up, once the particles exist and before the first step: the scene's
-// constants and numerics, a read-only view of the particles, its own ghosts (a boundary), and
+// constants (with its typed numerics), c0, a read-only view of the particles, its own ghosts (a boundary), and
 // typed handles to the fields it declared (models/field_use.hpp). A model takes its handles here
 // and keeps them; in the step it looks nothing up by name. It may also add fields of its own
 // (state that must move with the particles when they are sorted, and that a checkpoint keeps).
 #include "wcmps/models/model_context.hpp"
 #include "wcmps/particles/field_handle.hpp"
 #include "wcmps/particles/particle_set.hpp"
-#include "wcmps/scene/scene.hpp"
 
 #include <fmt/format.h>
 
@@ -20,14 +19,12 @@ namespace wcmps {
 template <int D>
 class ModelSetup {
  public:
-  ModelSetup(const SceneContext<D>& scene, const NumericsSpec& numerics, Real sound_speed, ParticleSet<D>& particles,
-             std::string path, std::span<const Index> ghosts = {})
-      : scene_(scene), numerics_(numerics), sound_speed_(sound_speed), particles_(particles), path_(std::move(path)),
-        ghosts_(ghosts) {}
+  ModelSetup(const SceneContext<D>& scene, Real sound_speed, ParticleSet<D>& particles, std::string path,
+             std::span<const Index> ghosts = {})
+      : scene_(scene), sound_speed_(sound_speed), particles_(particles), path_(std::move(path)), ghosts_(ghosts) {}
 
+  /// The scene's constants, with its kernel and viscous operator.
   const SceneContext<D>& scene() const { return scene_; }
-  /// The scene's numerics (kernel, operators, alpha, EOS), typed.
-  const NumericsSpec& numerics() const { return numerics_; }
   /// The numerical sound speed c0 [m/s] (given or derived).
   Real sound_speed() const { return sound_speed_; }
   /// The model's place in the scene, e.g. "hooks[0]" or "boundaries[1]" (for error messages).
@@ -73,11 +70,13 @@ class ModelSetup {
   }
 
   const SceneContext<D>& scene_;
-  const NumericsSpec& numerics_;
   Real sound_speed_;
   ParticleSet<D>& particles_;
   std::string path_;
   std::span<const Index> ghosts_;
 };
+
+extern template class ModelSetup<2>;
+extern template class ModelSetup<3>;
 
 }  // namespace wcmps

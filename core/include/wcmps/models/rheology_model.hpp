@@ -22,7 +22,7 @@ struct RheologyBlock {
 
 class RheologyModel {
  public:
-  virtual ~RheologyModel() = default;
+  virtual ~RheologyModel();
   /// Fills viscosity (and yield_stress, yielded where asked) for every particle of the block.
   virtual void evaluate(const RheologyBlock& block) const noexcept = 0;
   /// The fields the model reads ("strain_rate": the norm ||E'|| is computed only when some model

@@ -51,7 +51,7 @@ struct HookDiagnostic {
 template <int D>
 class StepHook {
  public:
-  virtual ~StepHook() = default;
+  virtual ~StepHook();
   /// The points the hook runs at.
   virtual std::vector<HookPoint> points() const = 0;
   /// The fields it reads and writes (models/field_use.hpp).
@@ -67,5 +67,8 @@ class StepHook {
   /// Figures for diagnostics.csv (the same names in every call), e.g. counts since the start.
   virtual std::vector<HookDiagnostic> diagnostics() const { return {}; }
 };
+
+extern template class StepHook<2>;
+extern template class StepHook<3>;
 
 }  // namespace wcmps

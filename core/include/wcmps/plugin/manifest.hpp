@@ -36,8 +36,8 @@ std::filesystem::path manifest_path(const std::filesystem::path& plugin_file);
 /// models it registered there, with the file's size and time as they are now.
 PluginManifest make_manifest(const std::filesystem::path& plugin_file, const PluginInfo& info, const Registry& registry);
 
-/// Writes the manifest beside its plugin (atomically); throws IoError.
-void write_manifest(const std::filesystem::path& plugin_file, const PluginManifest& manifest);
+/// The manifest as the JSON text written beside the plugin (at manifest_path; the driver writes it).
+std::string manifest_text(const std::filesystem::path& plugin_file, const PluginManifest& manifest);
 
 /// The plugin's manifest if one exists beside it, is well formed, and matches the file (its size
 /// and time); empty otherwise (the loader then opens the plugin).

@@ -1,10 +1,9 @@
 #pragma once
 // The scene: everything one simulation needs, read from one JSON file, validated strictly, with
 // every default filled in. Dimension-free: vectors are std::vector<Real> of length D.
-#include "wcmps/measure/bingham_poiseuille.hpp"
 #include "wcmps/mps/kernel.hpp"
 #include "wcmps/plugin/parameters.hpp"
-#include "wcmps/scene/options.hpp"
+#include "wcmps/base/options.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -94,13 +93,23 @@ struct FrontSpec {
   Real stop_fraction = 0.01;   // the flow has stopped once the phase's kinetic energy stays below this share of its peak
 };
 
+/// output.profile.reference: the analytic Bingham Poiseuille flow to compare with (erratum 5 of
+/// docs/paper_notes.md; measure/bingham_poiseuille.hpp evaluates it).
+struct PoiseuilleReference {
+  Real force = 0;         // f_p [N/m^3]
+  Real eta_0 = 0;         // plastic viscosity [Pa s]
+  Real yield_stress = 0;  // tau_y [Pa]
+  Real half_width = 0;    // h [m]
+  Real centre = 0;        // the channel's centre line [m]
+};
+
 /// output.profile: the velocity profile of a phase across a channel, written at the end of the run.
 struct ProfileOutputSpec {
   std::string phase;
   int along = 0;
   int across = 1;
   std::optional<Real> bin;                    // [m]; unset: the particle spacing
-  std::optional<BinghamPoiseuille> reference; // analytic profile to compare with
+  std::optional<PoiseuilleReference> reference; // analytic profile to compare with
   int phase_index = 0;
 };
 

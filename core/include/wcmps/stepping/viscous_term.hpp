@@ -11,7 +11,7 @@
 #include "wcmps/base/real.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/kernel.hpp"
-#include "wcmps/scene/options.hpp"
+#include "wcmps/base/options.hpp"
 
 #include <cstdint>
 #include <span>

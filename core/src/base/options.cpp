@@ -1,5 +1,5 @@
 // The scene's names of the typed options (see options.hpp).
-#include "wcmps/scene/options.hpp"
+#include "wcmps/base/options.hpp"
 
 namespace wcmps {
 
