@@ -18,6 +18,7 @@ const char* usage() {
          "  wcmps check SCENE.json [--set PATH=JSON]...\n"
          "  wcmps plugins [NAME]\n"
          "  wcmps plugins --write-manifest PLUGIN.so   (what wcmps_add_plugin runs after a build)\n"
+         "  wcmps plugins NAME --contract PARAMETERS_JSON   (checks a rheology model's contract)\n"
          "  wcmps --version\n"
          "exit codes: 0 done, 2 bad input, 3 numerical failure, 4 I/O failure\n";
 }
@@ -79,12 +80,14 @@ Options parse(int argc, char** argv) {
     } else if (a == "--quiet" || a == "-q") o.quiet = true;
     else if (a == "--overwrite") o.overwrite = true;
     else if (a == "--write-manifest" && o.command == "plugins") o.manifest_for = value();
+    else if (a == "--contract" && o.command == "plugins") o.contract = value();
     else if (!a.empty() && a[0] == '-') bad(fmt::format("unknown option '{}'", a));
     else positional.push_back(a);
   }
   if (o.command == "plugins") {
     if (positional.size() > 1) bad("plugins takes at most one model name");
     if (!o.manifest_for.empty() && !positional.empty()) bad("plugins --write-manifest takes no model name");
+    if (o.contract && positional.empty()) bad("plugins --contract needs the model's name: plugins NAME --contract JSON");
     if (!positional.empty()) o.plugin_name = positional[0];
     return o;
   }

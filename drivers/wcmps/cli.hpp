@@ -12,6 +12,7 @@ struct Options {
   std::string output;                  // run: -o OUT
   std::string plugin_name;             // plugins NAME
   std::string manifest_for;            // plugins --write-manifest PLUGIN.so
+  std::optional<std::string> contract; // plugins NAME --contract PARAMETERS_JSON
   std::vector<std::string> overrides;  // --set PATH=JSON
   std::optional<int> threads;
   std::optional<double> t_end;

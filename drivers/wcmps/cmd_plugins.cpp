@@ -4,12 +4,38 @@
 #include "logging.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/output/atomic_file.hpp"
+#include "wcmps/models/rheology_contract.hpp"
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/manifest.hpp"
 
 #include <fmt/format.h>
 
 namespace wcmps::cli {
+
+namespace {
+
+// `wcmps plugins NAME --contract JSON`: builds rheology NAME from the parameters (validated by
+// its table, as a scene would) and runs the rheology contract (models/rheology_contract.hpp) on
+// it. Exit 0: kept; 3: broken, each violation printed.
+int contract(const Registry& registry, const std::string& name, const std::string& text) {
+  const ModelEntry& e = registry.find(ModelKind::rheology, name, "plugins --contract");
+  Json parameters;
+  try {
+    parameters = Json::parse(text);
+  } catch (const Json::exception& x) {
+    throw InputError(fmt::format("plugins --contract: the parameters are not JSON: {}", x.what()));
+  }
+  const ParameterValues values = e.parameters.validate(parameters, "rheology", "--contract", 2);
+  const auto model = e.create<ModelKind::rheology, 2>(values, SceneContext<2>{});
+  const std::vector<std::string> violations = check_rheology_contract(*model);
+  fmt::print("rheology model '{}' from {} with {}:\n", name, e.plugin.path, values.resolved().dump());
+  for (const auto& v : violations) fmt::print("  BROKEN: {}\n", v);
+  fmt::print("  {}\n", violations.empty() ? "keeps the rheology contract (models/rheology_contract.hpp)"
+                                         : fmt::format("{} part(s) of the contract broken", violations.size()));
+  return violations.empty() ? exit_ok : exit_numerical;
+}
+
+}  // namespace
 
 int plugins_command(const Options& o) {
   setup_console_logging(o.log_level, o.quiet);
@@ -25,6 +51,7 @@ int plugins_command(const Options& o) {
     return 0;
   }
   loader.load_search_path(plugin_search_path({}));
+  if (o.contract) return contract(registry, o.plugin_name, *o.contract);
   if (o.plugin_name.empty()) {
     for (ModelKind kind : all_model_kinds) {
       fmt::print("{} models:\n", kind_name(kind));

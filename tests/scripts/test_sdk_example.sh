@@ -6,7 +6,9 @@
 #      with wcmps_add_plugin: the plugin and its manifest;
 #   3. the example's scene run by the installed driver with the plugin folder in plugin_paths,
 #      and its result checked against the Cross law (examples/custom_rheology/check_result.py);
-#   4. the same example configured with -ffast-math: refused at configure time.
+#   4. the rheology contract (wcmps plugins cross --contract): kept by the scene's parameters,
+#      broken (a stress that falls with the shear rate) by rate_index = 2 with eta_0 = 10 eta_inf;
+#   5. the same example configured with -ffast-math: refused at configure time.
 # Usage: tests/scripts/test_sdk_example.sh BUILD_DIR      (exit 0: all passed)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -39,6 +41,17 @@ out="$tmp/out"
 grep -q "libcross_rheology.so" "$out/resolved_scene.json" || fail "the run does not record the example plugin"
 python3 "$root/examples/custom_rheology/check_result.py" "$out" || fail "the result does not follow the Cross law"
 echo "ok: the installed driver runs the scene with the example plugin, and the result follows the law"
+
+WCMPS_PLUGIN_PATH="$example" "$prefix/bin/wcmps" plugins cross \
+  --contract '{"eta_0": 10, "eta_inf": 1, "time_constant": 0.1, "rate_index": 1}' > "$tmp/contract.log" 2>&1 ||
+  { cat "$tmp/contract.log"; fail "the example's law breaks the rheology contract"; }
+grep -q "keeps the rheology contract" "$tmp/contract.log" || { cat "$tmp/contract.log"; fail "no verdict of the contract"; }
+rc=0
+WCMPS_PLUGIN_PATH="$example" "$prefix/bin/wcmps" plugins cross \
+  --contract '{"eta_0": 10, "eta_inf": 1, "time_constant": 0.1, "rate_index": 2}' > "$tmp/broken.log" 2>&1 || rc=$?
+[ "$rc" = 3 ] || { cat "$tmp/broken.log"; fail "a falling flow curve passed the contract (exit $rc, expected 3)"; }
+grep -q "BROKEN: stress 2 eta ||E'|| non-decreasing" "$tmp/broken.log" || { cat "$tmp/broken.log"; fail "the violation is not named"; }
+echo "ok: the contract check passes the example's law and catches a falling flow curve"
 
 if cmake -S "$root/examples/custom_rheology" -B "$tmp/fast" -DCMAKE_PREFIX_PATH="$prefix" \
      -DCMAKE_CXX_FLAGS=-ffast-math > "$tmp/fast.log" 2>&1; then

@@ -1,29 +1,20 @@
-// The contract every rheology model must keep, run over every rheology the registry holds after
-// loading all built-in plugins. A model without sample parameters in the table below fails the
-// test, so a new built-in model cannot slip by: add its samples here.
-//
-// For each sample, over a sweep of ||E'|| (0, 1e-300, 1e-12 ... 1e6, 1e300) and p':
-// - the viscosity is finite and > 0 (the viscous operators and the time-step limit divide by it);
-// - the simple-shear stress 2 eta s is non-decreasing in s at fixed p' (a decreasing flow curve
-//   is ill-posed); compared exactly: the laws are strictly increasing and the samples are a
-//   decade apart, far more than rounding (1e-16 relative) can reverse;
-// - eta <= viscosity_bound() (the core's viscous time-step limit relies on it), exactly;
-// - a block of N particles gives the N single-particle results bit for bit, with and without the
-//   yield-stress output, and without p' when the model does not require it (the core passes no
-//   p' array then): the core's block size must not change results;
-// - blocks evaluated concurrently from 2 OpenMP threads give the serial results bit for bit.
+// The contract every rheology model must keep (models/rheology_contract.hpp), run over every
+// rheology the registry holds after loading all built-in plugins. A model without sample
+// parameters in the table below fails the test, so a new built-in model cannot slip by: add its
+// samples here. A user's plugin is checked the same way by `wcmps plugins NAME --contract JSON`.
+// Also: the contract catches a model that breaks it (a decreasing flow curve, a viscosity above its
+// bound, a non-finite viscosity), so that it can fail.
 #include <doctest/doctest.h>
-#include <omp.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "unit/rheology/rheology_test_support.hpp"
+#include "wcmps/models/rheology_contract.hpp"
 
 using wcmps::Json;
 using wcmps::ModelKind;
@@ -61,60 +52,33 @@ const std::map<std::string, std::vector<Json>>& samples() {
   return table;
 }
 
-std::vector<Real> rate_sweep() {
-  std::vector<Real> s{0.0, 1e-300};
-  for (int k = -12; k <= 6; ++k) s.push_back(std::pow(10.0, k));
-  s.push_back(1e300);
-  return s;
-}
-const std::vector<Real> pressure_sweep{0.0, 1e-300, 1.0, 1e3, 1e6};
-
 bool contains(const std::vector<std::string>& v, const std::string& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
-// Bitwise equality of two arrays of doubles (NaN-safe, and -0 differs from +0).
-bool same_bits(const std::vector<Real>& a, const std::vector<Real>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
-  return true;
-}
-
-// The model's outputs for the inputs (s[i], p[i]) in blocks of `block` particles; p is passed only
-// when `with_pressure`, the yield stress asked for only when `with_yield`.
-struct Outputs {
-  std::vector<Real> viscosity, yield_stress;
-};
-Outputs evaluate_blocks(const RheologyModel& model, const std::vector<Real>& s, const std::vector<Real>& p,
-                        std::size_t block, bool with_pressure, bool with_yield) {
-  Outputs out{std::vector<Real>(s.size(), -1.0), std::vector<Real>(s.size(), -1.0)};
-  for (std::size_t lo = 0; lo < s.size(); lo += block) {
-    RheologyBlock b;
-    b.count = std::min(block, s.size() - lo);
-    b.strain_rate_norm = s.data() + lo;
-    b.effective_pressure = with_pressure ? p.data() + lo : nullptr;
-    b.viscosity = out.viscosity.data() + lo;
-    b.yield_stress = with_yield ? out.yield_stress.data() + lo : nullptr;
-    model.evaluate(b);
+// Models that break the contract on purpose, one way each.
+struct Decreasing final : RheologyModel {  // eta = 1 / (1 + s)^2: the stress s / (1 + s)^2 falls for s > 1
+  void evaluate(const RheologyBlock& b) const noexcept override {
+    for (std::size_t i = 0; i < b.count; ++i) b.viscosity[i] = 1 / ((1 + b.strain_rate_norm[i]) * (1 + b.strain_rate_norm[i]));
   }
-  return out;
-}
+};
+struct AboveBound final : RheologyModel {  // eta = 2 with a claimed bound of 1
+  void evaluate(const RheologyBlock& b) const noexcept override { std::fill_n(b.viscosity, b.count, 2.0); }
+  Real viscosity_bound() const noexcept override { return 1.0; }
+};
+struct Singular final : RheologyModel {  // eta = 1 / s: infinite at rest
+  void evaluate(const RheologyBlock& b) const noexcept override {
+    for (std::size_t i = 0; i < b.count; ++i) b.viscosity[i] = 1 / b.strain_rate_norm[i];
+  }
+};
 
 }  // namespace
 
 TEST_CASE("rheology: contract of every registered rheology model, over its sample parameters") {
   const BuiltinRheologies b;
   const std::vector<std::string> names = b.registry.names(ModelKind::rheology);
-  // The granular models of this issue are among them (the loader found their plugins).
+  // The granular models are among them (the loader found their plugins).
   for (const char* expected : {"bingham", "herschel_bulkley", "mu_i", "newtonian"}) CHECK(contains(names, expected));
-
-  const std::vector<Real> rates = rate_sweep();
-  // Every (s, p') pair, p' outermost: the input of the block tests.
-  std::vector<Real> all_s, all_p;
-  for (Real p : pressure_sweep)
-    for (Real s : rates) all_s.push_back(s), all_p.push_back(p);
-
   for (const std::string& name : names) {
     CAPTURE(name);
     const auto it = samples().find(name);
@@ -124,76 +88,20 @@ TEST_CASE("rheology: contract of every registered rheology model, over its sampl
     }
     for (const Json& parameters : it->second) {
       CAPTURE(parameters.dump());
-      const auto model = b.make(name, parameters);
-      const bool needs_p = contains(model->fields().reads, "effective_pressure");
-      const bool gives_yield = contains(model->fields().writes, "yield_stress");
-      const bool gives_yielded = contains(model->fields().writes, "yielded");
-      const Real bound = model->viscosity_bound();
-
-      // Finite, positive, bounded viscosity; non-decreasing stress.
-      for (Real p : pressure_sweep) {
-        Real previous_stress = -1.0;
-        for (Real s : rates) {
-          CAPTURE(p);
-          CAPTURE(s);
-          const auto point = wcmps::testing::evaluate_one(*model, s, p);
-          const Real eta = point.viscosity;
-          // The yielded flag is the criterion ||tau|| = 2 eta ||E'|| > tau_y of the model's own tau_y.
-          if (gives_yielded) CHECK(point.yielded == (2 * eta * s > point.yield_stress ? 1 : 0));
-          CHECK(std::isfinite(eta));
-          CHECK(eta > 0);
-          CHECK(eta <= bound);
-          const Real stress = 2.0 * eta * s;
-          CHECK(stress >= previous_stress);
-          previous_stress = stress;
-        }
-      }
-
-      // One block of everything equals one particle at a time, bit for bit.
-      const Outputs whole = evaluate_blocks(*model, all_s, all_p, all_s.size(), true, gives_yield);
-      const Outputs singles = evaluate_blocks(*model, all_s, all_p, 1, true, gives_yield);
-      CHECK(same_bits(whole.viscosity, singles.viscosity));
-      if (gives_yield) CHECK(same_bits(whole.yield_stress, singles.yield_stress));
-      // Not asking for the yield stress changes nothing else.
-      CHECK(same_bits(evaluate_blocks(*model, all_s, all_p, 7, true, false).viscosity, whole.viscosity));
-      // A model that does not require p' must not read it (the core passes none then).
-      if (!needs_p) CHECK(same_bits(evaluate_blocks(*model, all_s, all_p, 7, false, gives_yield).viscosity, whole.viscosity));
-
-      // Concurrent blocks from 2 OpenMP threads, as the core calls them (one block per iteration,
-      // each writing its own range), equal the serial result bit for bit. A race inside a model
-      // shows only when both threads hit it at once: many small blocks, several rounds.
-      std::vector<Real> many_s, many_p;
-      for (int copy = 0; copy < 200; ++copy) {
-        many_s.insert(many_s.end(), all_s.begin(), all_s.end());
-        many_p.insert(many_p.end(), all_p.begin(), all_p.end());
-      }
-      const Outputs serial = evaluate_blocks(*model, many_s, many_p, many_s.size(), true, gives_yield);
-      constexpr std::size_t block = 37;  // not a divisor of the size: a short last block too
-      const auto blocks = static_cast<std::int64_t>((many_s.size() + block - 1) / block);
-      for (int round = 0; round < 3; ++round) {
-        Outputs parallel{std::vector<Real>(many_s.size(), -1.0), std::vector<Real>(many_s.size(), -1.0)};
-        int team = 0;
-#pragma omp parallel num_threads(2)
-        {
-#pragma omp single
-          team = omp_get_num_threads();
-#pragma omp for schedule(dynamic, 1)
-          for (std::int64_t k = 0; k < blocks; ++k) {
-            const std::size_t lo = static_cast<std::size_t>(k) * block;
-            RheologyBlock blk;
-            blk.count = std::min(block, many_s.size() - lo);
-            blk.strain_rate_norm = many_s.data() + lo;
-            blk.effective_pressure = many_p.data() + lo;
-            blk.viscosity = parallel.viscosity.data() + lo;
-            blk.yield_stress = gives_yield ? parallel.yield_stress.data() + lo : nullptr;
-            model->evaluate(blk);
-          }
-        }
-        CAPTURE(round);
-        CHECK(team == 2);
-        CHECK(same_bits(parallel.viscosity, serial.viscosity));
-        if (gives_yield) CHECK(same_bits(parallel.yield_stress, serial.yield_stress));
-      }
+      const auto violations = wcmps::check_rheology_contract(*b.make(name, parameters));
+      for (const auto& v : violations) FAIL_CHECK(v);
+      CHECK(violations.empty());
     }
   }
+}
+
+TEST_CASE("rheology: the contract catches a decreasing flow curve, a viscosity above its bound and a singular one") {
+  auto first_check = [](const RheologyModel& m) {
+    const auto v = wcmps::check_rheology_contract(m);
+    REQUIRE_FALSE(v.empty());
+    return v.front();
+  };
+  WCMPS_CHECK_CONTAINS(first_check(Decreasing{}), "stress 2 eta ||E'|| non-decreasing");
+  WCMPS_CHECK_CONTAINS(first_check(AboveBound{}), "viscosity within viscosity_bound()");
+  WCMPS_CHECK_CONTAINS(first_check(Singular{}), "viscosity finite and > 0");
 }
