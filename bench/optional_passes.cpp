@@ -37,7 +37,7 @@ struct Scenario {
   std::string config;                  // under configs/
   std::vector<std::string> overrides;  // --set PATH=VALUE
   long steps;
-  std::string pass;                    // the optional pass it is there for ("" for the baseline)
+  std::string pass;  // the optional pass it is there for ("" for the baseline)
 };
 
 std::vector<Scenario> scenarios(double scale) {
@@ -46,16 +46,32 @@ std::vector<Scenario> scenarios(double scale) {
   const std::string dpc = R"(hooks=[{"model":"particle_collision","distance":1.0}])";
   return {
       {"dam break, Newtonian (as shipped)", "dam_break.json", {}, n(300), ""},
-      {"dam break + output strain_rate", "dam_break.json", {R"(output.fields=["viscosity","strain_rate"])"}, n(300),
+      {"dam break + output strain_rate",
+       "dam_break.json",
+       {R"(output.fields=["viscosity","strain_rate"])"},
+       n(300),
        "strain_rate"},
-      {"dam break + output volume_fraction", "dam_break.json", {R"(output.fields=["viscosity","volume_fraction"])"},
-       n(300), "volume_fraction"},
+      {"dam break + output volume_fraction",
+       "dam_break.json",
+       {R"(output.fields=["viscosity","volume_fraction"])"},
+       n(300),
+       "volume_fraction"},
       {"dam break + artificial_viscosity hook", "dam_break.json", {av}, n(300), "hook:artificial_viscosity"},
       {"dam break + particle_collision hook", "dam_break.json", {dpc}, n(300), "hook:particle_collision"},
-      {"dam break, implicit viscosity", "dam_break.json", {"numerics.viscous_integration=implicit"}, n(300),
+      {"dam break, implicit viscosity",
+       "dam_break.json",
+       {"numerics.viscous_integration=implicit"},
+       n(300),
        "stage:predictor"},
-      {"D1 at 2 d_g (granular, dry)", "dry_collapse_d1.json", {"particle_spacing=0.0023"}, n(150), "effective_pressure"},
-      {"S1 at 4 d_g (granular, submerged)", "submerged_collapse_s1.json", {"particle_spacing=0.0032"}, n(100),
+      {"D1 at 2 d_g (granular, dry)",
+       "dry_collapse_d1.json",
+       {"particle_spacing=0.0023"},
+       n(150),
+       "effective_pressure"},
+      {"S1 at 4 d_g (granular, submerged)",
+       "submerged_collapse_s1.json",
+       {"particle_spacing=0.0032"},
+       n(100),
        "volume_fraction"},
   };
 }
@@ -100,7 +116,8 @@ double seconds_of(const Result& r, const std::string& what) {
   }
   if (what.rfind("stage:", 0) == 0) {
     for (int k = 0; k < static_cast<int>(Stage::count); ++k)
-      if ("stage:" + std::string(stage_name(static_cast<Stage>(k))) == what) return r.timers.seconds(static_cast<Stage>(k));
+      if ("stage:" + std::string(stage_name(static_cast<Stage>(k))) == what)
+        return r.timers.seconds(static_cast<Stage>(k));
     return 0;
   }
   for (int k = 0; k < static_cast<int>(Pass::count); ++k)
@@ -119,7 +136,8 @@ void print(const std::vector<Result>& results, int threads) {
   for (const Result& r : results) {
     auto share = [&](double s) { return fmt::format("{:.1f}%", r.step_s > 0 ? 100 * s / r.step_s : 0.0); };
     fmt::print("| {} | {} | {} | {:.3f} |", r.label, r.particles, r.steps, per_particle_step_us(r.step_s, r));
-    for (int k = 0; k < static_cast<int>(Stage::count); ++k) fmt::print(" {} |", share(r.timers.seconds(static_cast<Stage>(k))));
+    for (int k = 0; k < static_cast<int>(Stage::count); ++k)
+      fmt::print(" {} |", share(r.timers.seconds(static_cast<Stage>(k))));
     std::vector<std::string> passes, hooks;
     for (int k = 0; k < static_cast<int>(Pass::count); ++k)
       if (const double s = r.timers.seconds(static_cast<Pass>(k)); s > 0)
@@ -131,9 +149,10 @@ void print(const std::vector<Result>& results, int threads) {
   }
   const Result& base = results.front();
   const double base_us = per_particle_step_us(base.step_s, base);
-  fmt::print("\n### Each optional pass: its cost per particle-step where a scenario turns it on, against the "
-             "Newtonian dam break's whole step ({:.3f} µs)\n\n",
-             base_us);
+  fmt::print(
+      "\n### Each optional pass: its cost per particle-step where a scenario turns it on, against the "
+      "Newtonian dam break's whole step ({:.3f} µs)\n\n",
+      base_us);
   fmt::print("| optional pass | scenario | µs / particle-step | against the Newtonian step |\n|---|---|---:|---:|\n");
   std::map<std::string, bool> printed;
   for (const Result& r : results) {
@@ -170,14 +189,20 @@ int main(int argc, char** argv) {
     };
     try {
       if (a == "--help" || a == "-h") {
-        fmt::print("usage: wcmps_optional_passes [--threads N (1)] [--warmup N (5)] [--scale S (1: the steps of each "
-                   "scenario times S)] [--configs DIR]\n");
+        fmt::print(
+            "usage: wcmps_optional_passes [--threads N (1)] [--warmup N (5)] [--scale S (1: the steps of each "
+            "scenario times S)] [--configs DIR]\n");
         return 0;
-      } else if (a == "--threads") threads = std::stoi(value());
-      else if (a == "--warmup") warmup = std::stol(value());
-      else if (a == "--scale") scale = std::stod(value());
-      else if (a == "--configs") configs = value();
-      else throw InputError("unknown option '" + a + "'");
+      } else if (a == "--threads")
+        threads = std::stoi(value());
+      else if (a == "--warmup")
+        warmup = std::stol(value());
+      else if (a == "--scale")
+        scale = std::stod(value());
+      else if (a == "--configs")
+        configs = value();
+      else
+        throw InputError("unknown option '" + a + "'");
     } catch (const std::logic_error&) {
       fmt::print(stderr, "wcmps_optional_passes: {}: expected a number\n", a);
       return 2;

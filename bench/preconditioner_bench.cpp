@@ -7,9 +7,9 @@
 #include "wcmps/scene/scene_loader.hpp"
 #include "wcmps/simulation/simulation.hpp"
 
+#include <fmt/format.h>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
-#include <fmt/format.h>
 
 #include <chrono>
 #include <string>
@@ -23,7 +23,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 template <class Solver>
-void run_eigen(const char* name, const Eigen::SparseMatrix<Real>& a, const std::vector<Eigen::VectorXd>& rhs, Real tol) {
+void run_eigen(const char* name, const Eigen::SparseMatrix<Real>& a, const std::vector<Eigen::VectorXd>& rhs,
+               Real tol) {
   const auto t0 = std::chrono::steady_clock::now();
   Solver cg;
   cg.setTolerance(tol);
@@ -43,7 +44,8 @@ void run_eigen(const char* name, const Eigen::SparseMatrix<Real>& a, const std::
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    fmt::print(stderr, "usage: wcmps_preconditioner_bench SCENE.json [--set PATH=JSON]... [--steps N] [--tolerance T]\n");
+    fmt::print(stderr,
+               "usage: wcmps_preconditioner_bench SCENE.json [--set PATH=JSON]... [--steps N] [--tolerance T]\n");
     return 2;
   }
   std::vector<std::string> overrides{"numerics.viscous_integration=implicit"};
@@ -51,9 +53,12 @@ int main(int argc, char** argv) {
   Real tol = 1e-8;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--set") overrides.emplace_back(argv[i + 1]);
-    else if (flag == "--steps") steps = std::stoi(argv[i + 1]);
-    else if (flag == "--tolerance") tol = std::stod(argv[i + 1]);
+    if (flag == "--set")
+      overrides.emplace_back(argv[i + 1]);
+    else if (flag == "--steps")
+      steps = std::stoi(argv[i + 1]);
+    else if (flag == "--tolerance")
+      tol = std::stod(argv[i + 1]);
   }
   Registry registry;
   PluginLoader loader(registry);
@@ -70,14 +75,16 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < ps.size(); ++i) wall[i] = ps.is_wall(i) ? 1 : 0;
   mps::CellGrid<2> grid = sim.grid();
   grid.build(ps.position());
-  const ViscousInput<2> in{grid, ps.position(), ps.velocity(), ps.field<Real>("viscosity"), wall, sim.kernel(),
-                           sim.context().n0, sim.context().lambda};
+  const ViscousInput<2> in{grid, ps.position(), ps.velocity(),    ps.field<Real>("viscosity"),
+                           wall, sim.kernel(),  sim.context().n0, sim.context().lambda};
   const Real dt = sim.time_step_limit().dt;
   ImplicitViscousOperator<2> op;
   op.assemble(in, ps.density(), dt);
   std::vector<Eigen::VectorXd> rhs{op.right_hand_side(ps.velocity(), 0), op.right_hand_side(ps.velocity(), 1)};
   fmt::print("{} rows, {} non-zeros, dt = {:.3e} s, tolerance {:.0e}\n\n", op.rows(), op.matrix().nonZeros(), dt, tol);
-  fmt::print("| solver | iterations (max over components) | relative residual | setup [s] | total [s] |\n|---|---:|---:|---:|---:|\n");
+  fmt::print(
+      "| solver | iterations (max over components) | relative residual | setup [s] | total [s] "
+      "|\n|---|---:|---:|---:|---:|\n");
   {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<Vec<2>> u(ps.size(), Vec<2>::Zero());
@@ -86,9 +93,9 @@ int main(int argc, char** argv) {
                r.relative_residual, seconds_since(t0));
   }
   const Eigen::SparseMatrix<Real> a = op.matrix();
-  run_eigen<Eigen::ConjugateGradient<Eigen::SparseMatrix<Real>, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Real>>>(
-      "Eigen CG, diagonal", a, rhs, tol);
-  run_eigen<Eigen::ConjugateGradient<Eigen::SparseMatrix<Real>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<Real>>>(
-      "Eigen CG, incomplete Cholesky", a, rhs, tol);
+  run_eigen<Eigen::ConjugateGradient<Eigen::SparseMatrix<Real>, Eigen::Lower | Eigen::Upper,
+                                     Eigen::DiagonalPreconditioner<Real>>>("Eigen CG, diagonal", a, rhs, tol);
+  run_eigen<Eigen::ConjugateGradient<Eigen::SparseMatrix<Real>, Eigen::Lower | Eigen::Upper,
+                                     Eigen::IncompleteCholesky<Real>>>("Eigen CG, incomplete Cholesky", a, rhs, tol);
   return 0;
 }

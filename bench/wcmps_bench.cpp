@@ -67,11 +67,11 @@ long involuntary_switches() {
 
 struct Options {
   fs::path scene = WCMPS_BENCH_DEFAULT_SCENE;
-  std::vector<double> sizes;           // target phase-particle counts
+  std::vector<double> sizes;  // target phase-particle counts
   std::vector<int> threads;
-  std::optional<long> steps;           // same for every size; else by size
+  std::optional<long> steps;  // same for every size; else by size
   long warmup = 3;
-  long repeat = 1;                     // runs per case; the fastest is kept
+  long repeat = 1;  // runs per case; the fastest is kept
   bool quick = false;
   bool write_output = true;
   fs::path json;
@@ -97,8 +97,10 @@ const char* usage =
 
 double parse_count(const std::string& flag, std::string text) {
   double scale = 1;
-  if (!text.empty() && (text.back() == 'k' || text.back() == 'K')) scale = 1e3, text.pop_back();
-  else if (!text.empty() && (text.back() == 'm' || text.back() == 'M')) scale = 1e6, text.pop_back();
+  if (!text.empty() && (text.back() == 'k' || text.back() == 'K'))
+    scale = 1e3, text.pop_back();
+  else if (!text.empty() && (text.back() == 'm' || text.back() == 'M'))
+    scale = 1e6, text.pop_back();
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !(v > 0) || !std::isfinite(v))
@@ -141,7 +143,8 @@ Options parse(int argc, char** argv) {
       threads.emplace();
       for (const auto& s : split(value())) {
         const double t = parse_count(a, s);
-        if (t != std::floor(t) || t < 1 || t > 1024) bad(fmt::format("--threads: expected integers >= 1, found '{}'", s));
+        if (t != std::floor(t) || t < 1 || t > 1024)
+          bad(fmt::format("--threads: expected integers >= 1, found '{}'", s));
         threads->push_back(static_cast<int>(t));
       }
       if (threads->empty()) bad("--threads: no thread count given");
@@ -254,18 +257,18 @@ struct Case {
   int threads = 0;
   std::size_t phase = 0, wall = 0;
   long warmup = 0, steps = 0;
-  double setup_s = 0;     // building the simulation (particles, grid, initial state)
-  double wall_s = 0;      // the timed steps: time-step limit + step + guards
-  double step_s = 0;      // of which inside Simulation::step
-  double extras_s = 0;    // of which time_step_limit() + check_guards() (the run loop's own passes)
-  double cpu_s = 0;       // process CPU seconds over the timed steps
-  long preempted = 0;     // involuntary context switches over the timed steps
+  double setup_s = 0;   // building the simulation (particles, grid, initial state)
+  double wall_s = 0;    // the timed steps: time-step limit + step + guards
+  double step_s = 0;    // of which inside Simulation::step
+  double extras_s = 0;  // of which time_step_limit() + check_guards() (the run loop's own passes)
+  double cpu_s = 0;     // process CPU seconds over the timed steps
+  long preempted = 0;   // involuntary context switches over the timed steps
   std::array<double, phase_count> phase_s{};
-  double sim_time = 0;    // simulated time covered by the timed steps [s]
-  double dt = 0;          // last time step [s]
+  double sim_time = 0;  // simulated time covered by the timed steps [s]
+  double dt = 0;        // last time step [s]
   std::optional<double> output_s;
   std::uintmax_t output_bytes = 0;
-  std::string fault;      // a guard's fault during the run, if any
+  std::string fault;            // a guard's fault during the run, if any
   std::vector<double> samples;  // wall seconds of every run of this case (--repeat)
 
   std::size_t total() const { return phase + wall; }
@@ -297,7 +300,8 @@ void run_case(const Scene& scene, const Registry& registry, const Options& o, co
     const auto fault = sim.check_guards();
     const auto t3 = Clock::now();
     if (fault && c.fault.empty())
-      c.fault = fmt::format("{} at step {}: particle {}: {}", fault->cause, sim.steps(), fault->particle_id, fault->detail);
+      c.fault =
+          fmt::format("{} at step {}: particle {}: {}", fault->cause, sim.steps(), fault->particle_id, fault->detail);
     if (timed) {
       c.extras_s += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();
       c.step_s += std::chrono::duration<double>(t2 - t1).count();
@@ -316,7 +320,8 @@ void run_case(const Scene& scene, const Registry& registry, const Options& o, co
   c.cpu_s = process_cpu_seconds() - cpu0;
   c.preempted = involuntary_switches() - switches0;
   c.steps = done;
-  for (int p = 0; p < phase_count; ++p) c.phase_s[static_cast<std::size_t>(p)] = sim.timers().seconds(static_cast<Stage>(p));
+  for (int p = 0; p < phase_count; ++p)
+    c.phase_s[static_cast<std::size_t>(p)] = sim.timers().seconds(static_cast<Stage>(p));
   c.sim_time = sim.time() - time0;
   c.dt = sim.last_time_step().dt;
 
@@ -350,19 +355,21 @@ std::string size_label(double n) {
 
 void print_tables(const std::vector<Case>& cases) {
   fmt::print("\n### Throughput\n\n");
-  fmt::print("| target | threads | phase + wall particles | dl [m] | steps | wall [s] | runs: min-max [s] | "
-             "particle-steps/s | µs / particle-step | cores used | preempted | setup [s] | one VTU output [s] | "
-             "VTU size [MB] |\n");
+  fmt::print(
+      "| target | threads | phase + wall particles | dl [m] | steps | wall [s] | runs: min-max [s] | "
+      "particle-steps/s | µs / particle-step | cores used | preempted | setup [s] | one VTU output [s] | "
+      "VTU size [MB] |\n");
   fmt::print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Case& c : cases) {
     const double us = c.steps > 0 && c.total() > 0 ? 1e6 * c.wall_s / (static_cast<double>(c.steps) * c.total()) : 0;
     const auto [lo, hi] = std::minmax_element(c.samples.begin(), c.samples.end());
     const std::string spread = c.samples.size() > 1 ? fmt::format("{:.3f}-{:.3f}", *lo, *hi) : "-";
-    fmt::print("| {} | {} | {} + {} = {} | {:.4g} | {} | {:.3f} | {} | {}/s | {:.3f} | {:.2f} | {} | {:.2f} | {} | {} |\n",
-               size_label(c.target), c.threads, c.phase, c.wall, c.total(), c.spacing, c.steps, c.wall_s, spread,
-               si(c.particle_steps_per_s()), us, c.wall_s > 0 ? c.cpu_s / c.wall_s : 0.0, c.preempted,
-               c.setup_s, c.output_s ? fmt::format("{:.3f}", *c.output_s) : "-",
-               c.output_s ? fmt::format("{:.1f}", static_cast<double>(c.output_bytes) / 1e6) : "-");
+    fmt::print(
+        "| {} | {} | {} + {} = {} | {:.4g} | {} | {:.3f} | {} | {}/s | {:.3f} | {:.2f} | {} | {:.2f} | {} | {} |\n",
+        size_label(c.target), c.threads, c.phase, c.wall, c.total(), c.spacing, c.steps, c.wall_s, spread,
+        si(c.particle_steps_per_s()), us, c.wall_s > 0 ? c.cpu_s / c.wall_s : 0.0, c.preempted, c.setup_s,
+        c.output_s ? fmt::format("{:.3f}", *c.output_s) : "-",
+        c.output_s ? fmt::format("{:.1f}", static_cast<double>(c.output_bytes) / 1e6) : "-");
   }
 
   fmt::print("\n### Time per phase of the step (seconds over the timed steps, and percent of the wall time)\n\n");
@@ -384,7 +391,7 @@ void print_tables(const std::vector<Case>& cases) {
 struct Speedup {
   double target;
   int base_threads, threads;
-  double wall;                          // wall(base) / wall(threads)
+  double wall;  // wall(base) / wall(threads)
   std::array<double, phase_count> phase{};
   double extras;
 };
@@ -402,7 +409,8 @@ std::vector<Speedup> speedups(const std::vector<Case>& cases) {
       // Per step: the two cases may have run a different number of steps if t_end cut one short.
       auto per_step = [](double s, const Case& k) { return k.steps > 0 ? s / static_cast<double>(k.steps) : 0.0; };
       auto ratio = [&](double a, double b) { return per_step(b, c) > 0 ? per_step(a, base) / per_step(b, c) : 0.0; };
-      Speedup s{base.target, base.threads, c.threads, ratio(base.wall_s, c.wall_s), {}, ratio(base.extras_s, c.extras_s)};
+      Speedup s{
+          base.target, base.threads, c.threads, ratio(base.wall_s, c.wall_s), {}, ratio(base.extras_s, c.extras_s)};
       for (std::size_t p = 0; p < s.phase.size(); ++p) s.phase[p] = ratio(base.phase_s[p], c.phase_s[p]);
       out.push_back(s);
     }
@@ -426,7 +434,8 @@ void print_speedups(const std::vector<Speedup>& sp) {
   }
 }
 
-Json to_json(const Options& o, const std::vector<Case>& cases, const std::vector<Speedup>& sp, const std::string& date) {
+Json to_json(const Options& o, const std::vector<Case>& cases, const std::vector<Speedup>& sp,
+             const std::string& date) {
   Json j;
   j["benchmark"] = "wcmps_bench dam break";
   j["date"] = date;
@@ -460,7 +469,7 @@ Json to_json(const Options& o, const std::vector<Case>& cases, const std::vector
     for (int p = 0; p < phase_count; ++p) {
       const double s = c.phase_s[static_cast<std::size_t>(p)];
       ph[std::string(stage_name(static_cast<Stage>(p)))] = {{"seconds", s},
-                                                                     {"percent", c.wall_s > 0 ? 100 * s / c.wall_s : 0.0}};
+                                                            {"percent", c.wall_s > 0 ? 100 * s / c.wall_s : 0.0}};
     }
     k["phases"] = ph;
     k["simulated_seconds"] = c.sim_time;
@@ -513,9 +522,10 @@ int main(int argc, char** argv) {
     fmt::print("- CPU: {}; {} hardware threads (omp_get_num_procs = {})\n", cpu_model(),
                std::thread::hardware_concurrency(), omp_get_num_procs());
     fmt::print("- scene spacing {} m gives {} phase particles; sizes scaled by the spacing, geometry kept\n", dl0, n0);
-    fmt::print("- each case: fresh simulation, {} warm-up steps, then the timed steps (dt limit + step + guards); "
-               "{}\n",
-               o.warmup, o.repeat > 1 ? fmt::format("fastest of {} runs, thread counts interleaved", o.repeat) : "one run");
+    fmt::print(
+        "- each case: fresh simulation, {} warm-up steps, then the timed steps (dt limit + step + guards); "
+        "{}\n",
+        o.warmup, o.repeat > 1 ? fmt::format("fastest of {} runs, thread counts interleaved", o.repeat) : "one run");
     for (int t : o.threads)
       if (t > omp_get_num_procs())
         fmt::print("- note: {} threads requested on {} processors: the figures are oversubscribed\n", t,
@@ -540,11 +550,13 @@ int main(int argc, char** argv) {
           c.threads = o.threads[k];
           c.warmup = o.warmup;
           c.steps = o.steps.value_or(default_steps(target));
-          fmt::print(stderr, "wcmps_bench: {} particles, {} thread(s), {} + {} steps, run {}/{} ...", size_label(target),
-                     c.threads, c.warmup, c.steps, r + 1, o.repeat);
+          fmt::print(stderr, "wcmps_bench: {} particles, {} thread(s), {} + {} steps, run {}/{} ...",
+                     size_label(target), c.threads, c.warmup, c.steps, r + 1, o.repeat);
           std::fflush(stderr);
-          if (dim == 2) run_case<2>(scene, registry, o, tmp, c);
-          else run_case<3>(scene, registry, o, tmp, c);
+          if (dim == 2)
+            run_case<2>(scene, registry, o, tmp, c);
+          else
+            run_case<3>(scene, registry, o, tmp, c);
           fmt::print(stderr, " {:.2f} s, {}/s particle-steps{}\n", c.wall_s, si(c.particle_steps_per_s()),
                      c.fault.empty() ? "" : " (FAULT: " + c.fault + ")");
           if (r == 0) {
@@ -572,7 +584,8 @@ int main(int argc, char** argv) {
     const auto sp = speedups(cases);
     print_speedups(sp);
     for (const Case& c : cases)
-      if (!c.fault.empty()) fmt::print("\nnote: {} particles, {} threads: {}\n", size_label(c.target), c.threads, c.fault);
+      if (!c.fault.empty())
+        fmt::print("\nnote: {} particles, {} threads: {}\n", size_label(c.target), c.threads, c.fault);
     if (!o.json.empty()) {
       std::ofstream out(o.json);
       out << to_json(o, cases, sp, date).dump(2) << "\n";

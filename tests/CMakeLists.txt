@@ -78,3 +78,9 @@ add_test(NAME "plugin SDK: the out-of-tree example builds against the installed 
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sdk_example.sh ${PROJECT_BINARY_DIR})
 set_tests_properties("plugin SDK: the out-of-tree example builds against the installed wcmps and runs by the law"
   PROPERTIES LABELS integration TIMEOUT ${WCMPS_TEST_TIMEOUT_integration} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The tree is formatted by .clang-format (skipped, exit 77, where clang-format is missing).
+add_test(NAME "format: every C++ file is formatted by .clang-format"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_format.sh)
+set_tests_properties("format: every C++ file is formatted by .clang-format" PROPERTIES
+  LABELS unit SKIP_RETURN_CODE 77 TIMEOUT ${WCMPS_TEST_TIMEOUT_unit} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -58,8 +58,10 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) bad(fmt::format("{} needs a value", a));
       return argv[++i];
     };
-    if (a == "-o" || a == "--output") o.output = value();
-    else if (a == "--set") o.overrides.push_back(value());
+    if (a == "-o" || a == "--output")
+      o.output = value();
+    else if (a == "--set")
+      o.overrides.push_back(value());
     else if (a == "--threads") {
       const int n = number<int>(a, value());
       if (n < 1) bad("--threads: expected an integer >= 1");
@@ -77,17 +79,24 @@ Options parse(int argc, char** argv) {
       if (o.log_level != "trace" && o.log_level != "debug" && o.log_level != "info" && o.log_level != "warn" &&
           o.log_level != "error")
         bad(fmt::format("--log-level: expected trace, debug, info, warn or error, found '{}'", o.log_level));
-    } else if (a == "--quiet" || a == "-q") o.quiet = true;
-    else if (a == "--overwrite") o.overwrite = true;
-    else if (a == "--write-manifest" && o.command == "plugins") o.manifest_for = value();
-    else if (a == "--contract" && o.command == "plugins") o.contract = value();
-    else if (!a.empty() && a[0] == '-') bad(fmt::format("unknown option '{}'", a));
-    else positional.push_back(a);
+    } else if (a == "--quiet" || a == "-q")
+      o.quiet = true;
+    else if (a == "--overwrite")
+      o.overwrite = true;
+    else if (a == "--write-manifest" && o.command == "plugins")
+      o.manifest_for = value();
+    else if (a == "--contract" && o.command == "plugins")
+      o.contract = value();
+    else if (!a.empty() && a[0] == '-')
+      bad(fmt::format("unknown option '{}'", a));
+    else
+      positional.push_back(a);
   }
   if (o.command == "plugins") {
     if (positional.size() > 1) bad("plugins takes at most one model name");
     if (!o.manifest_for.empty() && !positional.empty()) bad("plugins --write-manifest takes no model name");
-    if (o.contract && positional.empty()) bad("plugins --contract needs the model's name: plugins NAME --contract JSON");
+    if (o.contract && positional.empty())
+      bad("plugins --contract needs the model's name: plugins NAME --contract JSON");
     if (!positional.empty()) o.plugin_name = positional[0];
     return o;
   }

@@ -3,8 +3,8 @@
 
 #include "logging.hpp"
 #include "wcmps/base/errors.hpp"
-#include "wcmps/output/atomic_file.hpp"
 #include "wcmps/models/rheology_contract.hpp"
+#include "wcmps/output/atomic_file.hpp"
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/manifest.hpp"
 
@@ -31,7 +31,7 @@ int contract(const Registry& registry, const std::string& name, const std::strin
   fmt::print("rheology model '{}' from {} with {}:\n", name, e.plugin.path, values.resolved().dump());
   for (const auto& v : violations) fmt::print("  BROKEN: {}\n", v);
   fmt::print("  {}\n", violations.empty() ? "keeps the rheology contract (models/rheology_contract.hpp)"
-                                         : fmt::format("{} part(s) of the contract broken", violations.size()));
+                                          : fmt::format("{} part(s) of the contract broken", violations.size()));
   return violations.empty() ? exit_ok : exit_numerical;
 }
 
@@ -47,7 +47,8 @@ int plugins_command(const Options& o) {
     const PluginInfo info = loader.load_file(o.manifest_for);
     const PluginManifest m = make_manifest(info.path, info, registry);
     output::write_file_atomically(manifest_path(info.path), manifest_text(info.path, m));
-    if (!o.quiet) fmt::print("{}: {} models, manifest {}\n", info.path, m.models.size(), manifest_path(info.path).string());
+    if (!o.quiet)
+      fmt::print("{}: {} models, manifest {}\n", info.path, m.models.size(), manifest_path(info.path).string());
     return 0;
   }
   loader.load_search_path(plugin_search_path({}));
@@ -69,8 +70,8 @@ int plugins_command(const Options& o) {
     const ModelEntry* e = registry.try_find(kind, o.plugin_name);
     if (!e) continue;
     found = true;
-    fmt::print("{} model '{}': {}\n  from plugin {} {} ({})\n\n{}", kind_name(kind), e->name, e->summary, e->plugin.name,
-               e->plugin.version, e->plugin.path, e->parameters.describe());
+    fmt::print("{} model '{}': {}\n  from plugin {} {} ({})\n\n{}", kind_name(kind), e->name, e->summary,
+               e->plugin.name, e->plugin.version, e->plugin.path, e->parameters.describe());
   }
   if (!found) {
     std::vector<std::string> all;

@@ -41,7 +41,8 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
   if (sim.generation().removed_inside_walls)
     spdlog::warn("{} body lattice points lie inside walls and were not filled", sim.generation().removed_inside_walls);
   if (sim.generation().removed_duplicates)
-    spdlog::warn("{} lattice points belong to two bodies; the first body keeps them", sim.generation().removed_duplicates);
+    spdlog::warn("{} lattice points belong to two bodies; the first body keeps them",
+                 sim.generation().removed_duplicates);
   spdlog::info("n0 = {:.6g}, lambda = {:.6g} m^2, c0 = {:.6g} m/s{}", sim.context().n0, sim.context().lambda,
                sim.sound_speed(), scene.numerics.eos.sound_speed ? "" : " (derived: 10 sqrt(2 g H))");
   const TimeStepLimit dt0 = sim.time_step_limit();
@@ -72,10 +73,11 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
   options.progress = true;
   if (o.max_steps) options.max_steps = static_cast<Index>(*o.max_steps);
   const RunSummary s = run_simulation<D>(sim, out, options);
-  spdlog::info("done: {} steps to t = {:.6g} s ({}) in {:.1f} s wall, {:.3g} particle-steps/s; max Mach {:.3f}", s.steps,
-               s.time, s.stopped_by, s.wall_seconds,
-               static_cast<double>(s.steps) * static_cast<double>(sim.particles().size()) / std::max(s.wall_seconds, 1e-9),
-               s.max_mach);
+  spdlog::info(
+      "done: {} steps to t = {:.6g} s ({}) in {:.1f} s wall, {:.3g} particle-steps/s; max Mach {:.3f}", s.steps, s.time,
+      s.stopped_by, s.wall_seconds,
+      static_cast<double>(s.steps) * static_cast<double>(sim.particles().size()) / std::max(s.wall_seconds, 1e-9),
+      s.max_mach);
   std::string split;
   const StepTimers& t = sim.timers();
   const Real total = std::max(t.total(), 1e-12);
@@ -86,7 +88,8 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
   for (std::size_t k = 0; k < t.hook_names().size(); ++k)
     split += fmt::format(" hook:{} {:.1f}%", t.hook_names()[k], 100.0 * t.hook_seconds(k) / total);
   spdlog::info("time per stage of the step:{}", split);
-  if (s.max_mach > 0.1) spdlog::warn("the Mach number reached {:.3f} > 0.1: raise numerics.eos.sound_speed", s.max_mach);
+  if (s.max_mach > 0.1)
+    spdlog::warn("the Mach number reached {:.3f} > 0.1: raise numerics.eos.sound_speed", s.max_mach);
   spdlog::info("results in {}", std::filesystem::absolute(out.dir()).string());
   return exit_ok;
 }

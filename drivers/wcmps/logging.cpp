@@ -15,8 +15,10 @@ namespace wcmps::cli {
 
 void setup_console_logging(const std::string& level, bool quiet) {
   spdlog::sink_ptr console;
-  if (isatty(STDOUT_FILENO)) console = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
-  else console = std::make_shared<spdlog::sinks::stdout_sink_mt>();
+  if (isatty(STDOUT_FILENO))
+    console = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
+  else
+    console = std::make_shared<spdlog::sinks::stdout_sink_mt>();
   console->set_level(quiet ? spdlog::level::warn : spdlog::level::from_str(level));
   auto logger = std::make_shared<spdlog::logger>("wcmps", console);
   logger->set_level(spdlog::level::from_str(level));

@@ -21,9 +21,10 @@ class Cross final : public RheologyModel {
     // A rule across two keys of numbers, which a parameter table does not state: an InputError
     // names the key's place in the scene.
     if (!(eta_inf_ <= eta_0_))
-      throw InputError(fmt::format("{}.eta_inf: expected at most eta_0 = {} Pa s (the Cross model thins with the "
-                                   "shear rate), found {}",
-                                   p.path(), eta_0_, eta_inf_));
+      throw InputError(
+          fmt::format("{}.eta_inf: expected at most eta_0 = {} Pa s (the Cross model thins with the "
+                      "shear rate), found {}",
+                      p.path(), eta_0_, eta_inf_));
   }
 
   // Called once per block of particles of the phase, from several threads at once: const, noexcept,

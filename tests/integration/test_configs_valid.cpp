@@ -25,7 +25,9 @@ TEST_CASE("configs: every shipped scene validates and builds") {
     PluginLoader loader(registry);
     Scene scene;
     REQUIRE_NOTHROW(scene = load_scene(f, {}, registry, loader));
-    if (scene.dimension == 2) CHECK_NOTHROW(Simulation<2>(scene, registry));
-    else CHECK_NOTHROW(Simulation<3>(scene, registry));
+    if (scene.dimension == 2)
+      CHECK_NOTHROW(Simulation<2>(scene, registry));
+    else
+      CHECK_NOTHROW(Simulation<3>(scene, registry));
   }
 }

@@ -38,14 +38,14 @@ std::unique_ptr<Loaded> load(const std::string& config, const std::vector<std::s
 }
 
 // The fields and scratch that only a granular scene (or an output asking for them) needs.
-const std::vector<std::string> granular_arrays{"strain_rate",       "effective_pressure",  "yield_stress",
-                                               "volume_fraction",   "yielded",             "wall_friction",
-                                               "wall_coupling_scale", "wall_coupling_scaled", "scratch: strain tensor",
-                                               "scratch: granular mask"};
+const std::vector<std::string> granular_arrays{
+    "strain_rate",   "effective_pressure",  "yield_stress",         "volume_fraction",        "yielded",
+    "wall_friction", "wall_coupling_scale", "wall_coupling_scaled", "scratch: strain tensor", "scratch: granular mask"};
 
 }  // namespace
 
-TEST_CASE("only what a scene requires: the Newtonian dam break opens no granular plugin and allocates no granular field") {
+TEST_CASE(
+    "only what a scene requires: the Newtonian dam break opens no granular plugin and allocates no granular field") {
   const auto l = load("dam_break.json");
   CHECK(l->opened == std::vector<std::string>{"newtonian", "wall"});
   for (const auto& a : granular_arrays) {
@@ -85,10 +85,11 @@ TEST_CASE("only what a scene requires: the dry collapse opens its four plugins a
   CHECK(lean->arrays.count("strain_rate") == 1);  // the rheology reads it
 }
 
-TEST_CASE("only what a scene requires: the submerged collapse computes the volume fraction its effective pressure reads") {
+TEST_CASE(
+    "only what a scene requires: the submerged collapse computes the volume fraction its effective pressure reads") {
   const auto l = load("submerged_collapse_s1.json");
-  CHECK(l->opened ==
-        std::vector<std::string>{"newtonian", "viscoplastic", "wall", "gate", "particle_collision", "effective_pressure"});
+  CHECK(l->opened == std::vector<std::string>{"newtonian", "viscoplastic", "wall", "gate", "particle_collision",
+                                              "effective_pressure"});
   CHECK(l->arrays.count("volume_fraction") == 1);
   CHECK(l->arrays.count("scratch: granular mask") == 1);
 }

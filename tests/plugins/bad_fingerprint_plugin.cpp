@@ -25,7 +25,7 @@ void register_models(Registry& registry) {
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) const wcmps_plugin_descriptor* wcmps_plugin_entry() {
-  static const wcmps_plugin_descriptor descriptor{WCMPS_PLUGIN_API_VERSION, WCMPS_TEST_BAD_FINGERPRINT, "bad_fingerprint",
-                                                  "0.0.1", &register_models};
+  static const wcmps_plugin_descriptor descriptor{WCMPS_PLUGIN_API_VERSION, WCMPS_TEST_BAD_FINGERPRINT,
+                                                  "bad_fingerprint", "0.0.1", &register_models};
   return &descriptor;
 }

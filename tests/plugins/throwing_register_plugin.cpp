@@ -18,8 +18,7 @@ class Half final : public RheologyModel {
 };
 
 void register_models(Registry& registry) {
-  registry.add<Half>("half_registered", "registered before the plugin's register function throws",
-                              ParameterTable{});
+  registry.add<Half>("half_registered", "registered before the plugin's register function throws", ParameterTable{});
   throw std::runtime_error("throwing_register_plugin: register_models failed on purpose");
 }
 

@@ -30,14 +30,14 @@ extern char** environ;
 namespace wcmps::testing {
 
 struct DriverResult {
-  int exit_code = -1;   // the exit status; 128 + signal when killed
-  std::string out;      // stdout
-  std::string err;      // stderr
+  int exit_code = -1;  // the exit status; 128 + signal when killed
+  std::string out;     // stdout
+  std::string err;     // stderr
   bool timed_out = false;
 };
 
 struct DriverOptions {
-  std::filesystem::path cwd;                                           // empty: the test's
+  std::filesystem::path cwd;                                            // empty: the test's
   std::vector<std::pair<std::string, std::optional<std::string>>> env;  // set (or unset: nullopt)
   double time_limit_s = 60;
 };

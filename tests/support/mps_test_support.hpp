@@ -11,8 +11,7 @@ namespace wcmps::mps::test {
 /// A perfect square (cubic) lattice of count[0] x ... points with the given spacing; point k
 /// (axis 0 fastest) is origin + spacing * (k0, k1[, k2]).
 template <int D>
-std::vector<Vec<D>> make_lattice(const std::array<int, D>& count, Real spacing,
-                                 const Vec<D>& origin) {
+std::vector<Vec<D>> make_lattice(const std::array<int, D>& count, Real spacing, const Vec<D>& origin) {
   std::vector<Vec<D>> x;
   int total = 1;
   for (int a = 0; a < D; ++a) total *= count[a];
@@ -33,8 +32,7 @@ std::vector<Vec<D>> make_lattice(const std::array<int, D>& count, Real spacing,
 template <int D>
 std::size_t lattice_index(const std::array<int, D>& count, const std::array<int, D>& c) {
   std::size_t k = 0;
-  for (int a = D - 1; a >= 0; --a)
-    k = k * static_cast<std::size_t>(count[a]) + static_cast<std::size_t>(c[a]);
+  for (int a = D - 1; a >= 0; --a) k = k * static_cast<std::size_t>(count[a]) + static_cast<std::size_t>(c[a]);
   return k;
 }
 

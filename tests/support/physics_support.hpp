@@ -5,8 +5,8 @@
 // every sort_interval steps, so index i is not a stable name for a particle; the id is).
 #include <doctest/doctest.h>
 
-#include "support/thread_count.hpp"
 #include <omp.h>
+#include "support/thread_count.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -44,9 +44,10 @@ inline Json with_overrides(Json scene, const std::vector<std::string>& sets) {
 
 /// A simulation of the raw scene (validated against the built-in models).
 template <int D>
-std::unique_ptr<Simulation<D>> make_simulation(const Json& raw, const Builtins& b, const std::string& name = "physics_test.json") {
-  const Scene scene = validate_scene(raw, std::filesystem::path(WCMPS_SOURCE_DIR) / "tests" / "data" / "physics" / name,
-                                     b.registry);
+std::unique_ptr<Simulation<D>> make_simulation(const Json& raw, const Builtins& b,
+                                               const std::string& name = "physics_test.json") {
+  const Scene scene =
+      validate_scene(raw, std::filesystem::path(WCMPS_SOURCE_DIR) / "tests" / "data" / "physics" / name, b.registry);
   return std::make_unique<Simulation<D>>(scene, b.registry);
 }
 

@@ -14,20 +14,20 @@
 
 /// CHECK that `part` occurs in the string `text`, printing both when it does not. Each argument
 /// is evaluated once, outside the check (it may itself run checks, e.g. input_error_of).
-#define WCMPS_CHECK_CONTAINS(text, part)                                                            \
-  do {                                                                                             \
-    const std::string wcmps_text_ = (text);                                                        \
-    const std::string wcmps_part_ = (part);                                                        \
-    CHECK_MESSAGE(wcmps_text_.find(wcmps_part_) != std::string::npos,                              \
-                  "expected to find <" << wcmps_part_ << "> in <" << wcmps_text_ << ">");          \
+#define WCMPS_CHECK_CONTAINS(text, part)                                                  \
+  do {                                                                                    \
+    const std::string wcmps_text_ = (text);                                               \
+    const std::string wcmps_part_ = (part);                                               \
+    CHECK_MESSAGE(wcmps_text_.find(wcmps_part_) != std::string::npos,                     \
+                  "expected to find <" << wcmps_part_ << "> in <" << wcmps_text_ << ">"); \
   } while (false)
 /// CHECK that `part` does not occur in the string `text`.
-#define WCMPS_CHECK_NOT_CONTAINS(text, part)                                                        \
-  do {                                                                                             \
-    const std::string wcmps_text_ = (text);                                                        \
-    const std::string wcmps_part_ = (part);                                                        \
-    CHECK_MESSAGE(wcmps_text_.find(wcmps_part_) == std::string::npos,                              \
-                  "expected not to find <" << wcmps_part_ << "> in <" << wcmps_text_ << ">");      \
+#define WCMPS_CHECK_NOT_CONTAINS(text, part)                                                  \
+  do {                                                                                        \
+    const std::string wcmps_text_ = (text);                                                   \
+    const std::string wcmps_part_ = (part);                                                   \
+    CHECK_MESSAGE(wcmps_text_.find(wcmps_part_) == std::string::npos,                         \
+                  "expected not to find <" << wcmps_part_ << "> in <" << wcmps_text_ << ">"); \
   } while (false)
 
 namespace wcmps::testing {
@@ -41,7 +41,9 @@ inline std::filesystem::path test_plugin_dir(const std::string& stem) {
   return std::filesystem::path(WCMPS_TEST_PLUGIN_DIR) / stem;
 }
 /// The shared object of test plugin `stem`.
-inline std::filesystem::path test_plugin(const std::string& stem) { return test_plugin_dir(stem) / ("lib" + stem + ".so"); }
+inline std::filesystem::path test_plugin(const std::string& stem) {
+  return test_plugin_dir(stem) / ("lib" + stem + ".so");
+}
 /// The canonical path of a file, as the loader records it.
 inline std::string canonical_string(const std::filesystem::path& p) { return std::filesystem::canonical(p).string(); }
 
@@ -50,12 +52,16 @@ class ScopedEnv {
  public:
   ScopedEnv(std::string name, const std::optional<std::string>& value) : name_(std::move(name)) {
     if (const char* old = std::getenv(name_.c_str())) old_ = std::string(old);
-    if (value) ::setenv(name_.c_str(), value->c_str(), 1);
-    else ::unsetenv(name_.c_str());
+    if (value)
+      ::setenv(name_.c_str(), value->c_str(), 1);
+    else
+      ::unsetenv(name_.c_str());
   }
   ~ScopedEnv() {
-    if (old_) ::setenv(name_.c_str(), old_->c_str(), 1);
-    else ::unsetenv(name_.c_str());
+    if (old_)
+      ::setenv(name_.c_str(), old_->c_str(), 1);
+    else
+      ::unsetenv(name_.c_str());
   }
   ScopedEnv(const ScopedEnv&) = delete;
   ScopedEnv& operator=(const ScopedEnv&) = delete;

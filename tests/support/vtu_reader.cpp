@@ -52,8 +52,8 @@ T load(const char* bytes) {
 }
 
 // Decodes the array of `type` at `offset` in the appended block (which starts after the '_').
-void decode(const std::filesystem::path& path, const std::string& block, std::uint64_t offset,
-            const std::string& type, VtuArray& array) {
+void decode(const std::filesystem::path& path, const std::string& block, std::uint64_t offset, const std::string& type,
+            VtuArray& array) {
   if (offset + 8 > block.size()) fail(path, "array " + array.name + " starts past the end of the file");
   const auto bytes = load<std::uint64_t>(block.data() + offset);
   if (offset + 8 + bytes > block.size()) fail(path, "array " + array.name + " runs past the end of the file");
@@ -70,13 +70,20 @@ void decode(const std::filesystem::path& path, const std::string& block, std::ui
       array.integers[i] = static_cast<std::int64_t>(array.values[i]);
     } else {
       std::int64_t v = 0;
-      if (type == "Int64") v = load<std::int64_t>(at);
-      else if (type == "UInt64") v = static_cast<std::int64_t>(load<std::uint64_t>(at));
-      else if (type == "Int32") v = load<std::int32_t>(at);
-      else if (type == "UInt32") v = load<std::uint32_t>(at);
-      else if (type == "Int8") v = load<std::int8_t>(at);
-      else if (type == "UInt8") v = load<std::uint8_t>(at);
-      else if (type == "Float32") v = static_cast<std::int64_t>(load<float>(at));
+      if (type == "Int64")
+        v = load<std::int64_t>(at);
+      else if (type == "UInt64")
+        v = static_cast<std::int64_t>(load<std::uint64_t>(at));
+      else if (type == "Int32")
+        v = load<std::int32_t>(at);
+      else if (type == "UInt32")
+        v = load<std::uint32_t>(at);
+      else if (type == "Int8")
+        v = load<std::int8_t>(at);
+      else if (type == "UInt8")
+        v = load<std::uint8_t>(at);
+      else if (type == "Float32")
+        v = static_cast<std::int64_t>(load<float>(at));
       array.integers[i] = v;
       array.values[i] = type == "Float32" ? static_cast<double>(load<float>(at)) : static_cast<double>(v);
     }
@@ -124,9 +131,11 @@ VtuContents read_vtu(const std::filesystem::path& path) {
   contents.cell_count = std::stoull(attribute(piece_tag, "NumberOfCells", "x"));
 
   // The sections, by position: an array belongs to the last section opened before it.
-  const std::pair<const char*, const char*> section_tags[] = {
-      {"<FieldData>", "FieldData"}, {"<PointData", "PointData"}, {"<CellData", "CellData"},
-      {"<Points>", "Points"},       {"<Cells>", "Cells"}};
+  const std::pair<const char*, const char*> section_tags[] = {{"<FieldData>", "FieldData"},
+                                                              {"<PointData", "PointData"},
+                                                              {"<CellData", "CellData"},
+                                                              {"<Points>", "Points"},
+                                                              {"<Cells>", "Cells"}};
   const auto section_of = [&](std::size_t position) {
     std::string section;
     std::size_t best = 0;
@@ -169,10 +178,14 @@ VtuContents read_vtu(const std::filesystem::path& path) {
       contents.points = array.values;
       have_points = true;
     } else if (section == "Cells") {
-      if (array.name == "connectivity") contents.connectivity = array.integers;
-      else if (array.name == "offsets") contents.offsets = array.integers;
-      else if (array.name == "types") contents.types = array.integers;
-      else fail(path, "unexpected Cells array " + array.name);
+      if (array.name == "connectivity")
+        contents.connectivity = array.integers;
+      else if (array.name == "offsets")
+        contents.offsets = array.integers;
+      else if (array.name == "types")
+        contents.types = array.integers;
+      else
+        fail(path, "unexpected Cells array " + array.name);
     } else if (section == "PointData") {
       if (array.values.size() != contents.point_count * static_cast<std::size_t>(array.components)) {
         fail(path, "PointData array " + array.name + " has the wrong length");

@@ -14,9 +14,9 @@ namespace wcmps::testing {
 /// One DataArray of a .vtu file, decoded.
 struct VtuArray {
   std::string name;
-  std::string type;                  // "Float64", "Int64", "Int32", "UInt8"
+  std::string type;  // "Float64", "Int64", "Int32", "UInt8"
   int components = 1;
-  std::vector<double> values;        // every value, converted to double
+  std::vector<double> values;          // every value, converted to double
   std::vector<std::int64_t> integers;  // every value, converted to int64 (Float64 values truncated)
 };
 
@@ -26,8 +26,8 @@ struct VtuContents {
   std::string header_type;
   std::size_t point_count = 0;
   std::size_t cell_count = 0;
-  double time = 0;                   // FieldData TimeValue
-  std::vector<double> points;        // point_count * 3 values
+  double time = 0;             // FieldData TimeValue
+  std::vector<double> points;  // point_count * 3 values
   std::vector<std::int64_t> connectivity;
   std::vector<std::int64_t> offsets;
   std::vector<std::int64_t> types;

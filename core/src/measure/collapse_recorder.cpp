@@ -127,9 +127,9 @@ void CollapseRecorder<D>::finish(const RecordInput<D>& in, output::RunOutput& ou
   out.flush_tables();
   spdlog::info("deposit: runout (L - l0)/l0 = {:.4g}, height {:.4g} m, area {:.3f} of the column's; front {}; {}",
                runout, last_.second, area / initial,
-               t_front_stop ? fmt::format("stopped at t = {:.4g} s ([T] = {:.3g})", *t_front_stop,
-                                          *t_front_stop / time_scale_)
-                            : std::string("still moving at the end"),
+               t_front_stop
+                   ? fmt::format("stopped at t = {:.4g} s ([T] = {:.3g})", *t_front_stop, *t_front_stop / time_scale_)
+                   : std::string("still moving at the end"),
                t_stop ? fmt::format("kinetic energy below {:g} of its peak from t = {:.4g} s ([T] = {:.3g})",
                                     spec_.stop_fraction, *t_stop, *t_stop / time_scale_)
                       : fmt::format("kinetic energy still above {:g} of its peak at the end", spec_.stop_fraction));

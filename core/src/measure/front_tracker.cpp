@@ -29,7 +29,8 @@ struct DisjointSets {
 }  // namespace
 
 template <int D>
-FrontMeasure measure_front(const ParticleSet<D>& ps, int phase, int axis, Real link, const Vec<D>& lo, const Vec<D>& hi) {
+FrontMeasure measure_front(const ParticleSet<D>& ps, int phase, int axis, Real link, const Vec<D>& lo,
+                           const Vec<D>& hi) {
   // Positions of the phase only, on a grid with cells of the link distance.
   std::vector<Vec<D>> x;
   std::vector<std::size_t> index;
@@ -44,7 +45,8 @@ FrontMeasure measure_front(const ParticleSet<D>& ps, int phase, int axis, Real l
   grid.build(x);
   DisjointSets sets(x.size());
   for (std::size_t i = 0; i < x.size(); ++i)
-    grid.for_each_neighbour(x, static_cast<Index>(i), link, [&](Index j, const Vec<D>&, Real) { sets.unite(static_cast<Index>(i), j); });
+    grid.for_each_neighbour(x, static_cast<Index>(i), link,
+                            [&](Index j, const Vec<D>&, Real) { sets.unite(static_cast<Index>(i), j); });
   std::vector<std::size_t> size(x.size(), 0);
   for (std::size_t i = 0; i < x.size(); ++i) ++size[static_cast<std::size_t>(sets.find(static_cast<Index>(i)))];
   const auto main = static_cast<Index>(std::max_element(size.begin(), size.end()) - size.begin());

@@ -11,7 +11,8 @@ std::vector<std::unique_ptr<Recorder<D>>> make_recorders(const Scene& scene, con
   std::vector<std::unique_ptr<Recorder<D>>> out;
   if (scene.output.front)
     out.push_back(std::make_unique<CollapseRecorder<D>>(*scene.output.front, scene.spacing, context.gravity.norm()));
-  if (scene.output.profile) out.push_back(std::make_unique<VelocityProfileRecorder<D>>(*scene.output.profile, scene.spacing));
+  if (scene.output.profile)
+    out.push_back(std::make_unique<VelocityProfileRecorder<D>>(*scene.output.profile, scene.spacing));
   return out;
 }
 

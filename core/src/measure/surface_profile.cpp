@@ -8,8 +8,8 @@
 namespace wcmps {
 
 template <int D>
-std::vector<SurfacePoint> surface_profile(const ParticleSet<D>& particles, std::span<const std::size_t> members, int axis,
-                                          Real origin, Real base, Real spacing) {
+std::vector<SurfacePoint> surface_profile(const ParticleSet<D>& particles, std::span<const std::size_t> members,
+                                          int axis, Real origin, Real base, Real spacing) {
   std::map<long long, Real> top;  // column -> highest particle centre
   for (std::size_t i : members) {
     const Vec<D>& x = particles.position()[i];
@@ -30,7 +30,9 @@ Real profile_area(const std::vector<SurfacePoint>& profile, Real spacing) noexce
   return a;
 }
 
-template std::vector<SurfacePoint> surface_profile<2>(const ParticleSet<2>&, std::span<const std::size_t>, int, Real, Real, Real);
-template std::vector<SurfacePoint> surface_profile<3>(const ParticleSet<3>&, std::span<const std::size_t>, int, Real, Real, Real);
+template std::vector<SurfacePoint> surface_profile<2>(const ParticleSet<2>&, std::span<const std::size_t>, int, Real,
+                                                      Real, Real);
+template std::vector<SurfacePoint> surface_profile<3>(const ParticleSet<3>&, std::span<const std::size_t>, int, Real,
+                                                      Real, Real);
 
 }  // namespace wcmps

@@ -62,7 +62,9 @@ ProfileError profile_error(const std::vector<ProfileBin>& profile, const Bingham
   return e;
 }
 
-template std::vector<ProfileBin> velocity_profile<2>(const ParticleSet<2>&, const ProfileSpec&, const std::vector<std::uint8_t>*);
-template std::vector<ProfileBin> velocity_profile<3>(const ParticleSet<3>&, const ProfileSpec&, const std::vector<std::uint8_t>*);
+template std::vector<ProfileBin> velocity_profile<2>(const ParticleSet<2>&, const ProfileSpec&,
+                                                     const std::vector<std::uint8_t>*);
+template std::vector<ProfileBin> velocity_profile<3>(const ParticleSet<3>&, const ProfileSpec&,
+                                                     const std::vector<std::uint8_t>*);
 
 }  // namespace wcmps

@@ -50,21 +50,18 @@ void VelocityProfileRecorder<D>::finish(const RecordInput<D>& in, output::RunOut
   out.flush_tables();
   if (!spec_.reference) return;
   const ProfileError e = profile_error(profile, exact, width, have_yielded);
-  Json summary{{"t", in.time},
-               {"rmse_u_over_u0", e.rmse},
-               {"u0", e.reference_velocity},
-               {"y0", exact.plug_half_width()},
-               {"bins", e.bins},
-               {"bin_width", width}};
+  Json summary{
+      {"t", in.time},   {"rmse_u_over_u0", e.rmse}, {"u0", e.reference_velocity}, {"y0", exact.plug_half_width()},
+      {"bins", e.bins}, {"bin_width", width}};
   summary["plug_half_width"] = e.plug_half_width;
   if (e.unyielded_half_width) summary["unyielded_half_width"] = *e.unyielded_half_width;
   out.write_json("profile_summary.json", summary);
-  spdlog::info("velocity profile: RMSE of u/u0 = {:.4g} over {} bins (u0 = {:.5g}); plug half-width {:.4g}{} "
-               "(analytic y0 = {:.4g})",
-               e.rmse, e.bins, e.reference_velocity, e.plug_half_width,
-               e.unyielded_half_width ? fmt::format(", unyielded half-width {:.4g}", *e.unyielded_half_width)
-                                      : std::string(),
-               exact.plug_half_width());
+  spdlog::info(
+      "velocity profile: RMSE of u/u0 = {:.4g} over {} bins (u0 = {:.5g}); plug half-width {:.4g}{} "
+      "(analytic y0 = {:.4g})",
+      e.rmse, e.bins, e.reference_velocity, e.plug_half_width,
+      e.unyielded_half_width ? fmt::format(", unyielded half-width {:.4g}", *e.unyielded_half_width) : std::string(),
+      exact.plug_half_width());
 }
 
 template class VelocityProfileRecorder<2>;

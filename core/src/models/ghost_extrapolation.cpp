@@ -49,7 +49,9 @@ void extrapolate_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts,
   }
 }
 
-template void extrapolate_ghosts<2>(const StepContext<2>&, const GhostAccess<2>&, WallSlip, const Vec<2>&, bool) noexcept;
-template void extrapolate_ghosts<3>(const StepContext<3>&, const GhostAccess<3>&, WallSlip, const Vec<3>&, bool) noexcept;
+template void extrapolate_ghosts<2>(const StepContext<2>&, const GhostAccess<2>&, WallSlip, const Vec<2>&,
+                                    bool) noexcept;
+template void extrapolate_ghosts<3>(const StepContext<3>&, const GhostAccess<3>&, WallSlip, const Vec<3>&,
+                                    bool) noexcept;
 
 }  // namespace wcmps

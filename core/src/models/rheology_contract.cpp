@@ -88,7 +88,8 @@ std::vector<std::string> check_rheology_contract(const RheologyModel& model) {
     if (!(std::isfinite(eta) && eta > 0))
       violated(fmt::format("viscosity finite and > 0: eta = {} at ||E'|| = {}, p' = {}", eta, s, p));
     if (!(eta <= bound))
-      violated(fmt::format("viscosity within viscosity_bound(): eta = {} > {} at ||E'|| = {}, p' = {}", eta, bound, s, p));
+      violated(
+          fmt::format("viscosity within viscosity_bound(): eta = {} > {} at ||E'|| = {}, p' = {}", eta, bound, s, p));
     if (k > 0 && all_p[k - 1] == p &&
         !(2 * eta * s >= 2 * singles.viscosity[k - 1] * all_s[k - 1] * (1 - stress_rounding)))
       violated(fmt::format("stress 2 eta ||E'|| non-decreasing in ||E'||: {} at ||E'|| = {} after {} at {}, p' = {}",
@@ -129,7 +130,8 @@ std::vector<std::string> check_rheology_contract(const RheologyModel& model) {
       b.yielded = parallel.yielded.data() + lo;
       model.evaluate(b);
     }
-    if (!(parallel == serial)) violated(fmt::format("blocks on 2 threads give the serial results bit for bit (round {})", round));
+    if (!(parallel == serial))
+      violated(fmt::format("blocks on 2 threads give the serial results bit for bit (round {})", round));
   }
   return violations;
 }

@@ -9,35 +9,32 @@
 namespace wcmps::mps {
 
 template <int D>
-CellGrid<D>::CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real cell_size,
-                      Periodicity periodic)
+CellGrid<D>::CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real cell_size, Periodicity periodic)
     : lower_(lower), upper_(upper), cell_size_(cell_size), periodic_(periodic) {
   if (!std::isfinite(cell_size) || !(cell_size > 0)) {
-    throw std::invalid_argument(
-        fmt::format("cell grid: cell size must be finite and > 0, got {}", cell_size));
+    throw std::invalid_argument(fmt::format("cell grid: cell size must be finite and > 0, got {}", cell_size));
   }
   Real total = 1;
   for (int a = 0; a < D; ++a) {
     if (!std::isfinite(lower[a]) || !std::isfinite(upper[a]) || !(upper[a] > lower[a])) {
       throw std::invalid_argument(
-          fmt::format("cell grid: axis {} needs finite corners with max > min, got [{}, {}]", a,
-                      lower[a], upper[a]));
+          fmt::format("cell grid: axis {} needs finite corners with max > min, got [{}, {}]", a, lower[a], upper[a]));
     }
     const Real extent = upper[a] - lower[a];
     const Real ratio = std::floor(extent / cell_size);
     if (!(ratio < Real(max_cells))) {
-      throw std::invalid_argument(fmt::format(
-          "cell grid: axis {} would have {} cells (extent {}, cell size {}); use a larger "
-          "cell size or a smaller domain",
-          a, ratio, extent, cell_size));
+      throw std::invalid_argument(
+          fmt::format("cell grid: axis {} would have {} cells (extent {}, cell size {}); use a larger "
+                      "cell size or a smaller domain",
+                      a, ratio, extent, cell_size));
     }
     Index n = std::max<Index>(1, static_cast<Index>(ratio));
     while (n > 1 && extent / Real(n) < cell_size) --n;  // width >= cell_size despite rounding
     if (periodic[a] && n < 3) {
-      throw std::invalid_argument(fmt::format(
-          "cell grid: periodic axis {} has {} cell(s) (extent {}, cell size {}); it needs at "
-          "least 3 so that no neighbour is seen twice",
-          a, n, extent, cell_size));
+      throw std::invalid_argument(
+          fmt::format("cell grid: periodic axis {} has {} cell(s) (extent {}, cell size {}); it needs at "
+                      "least 3 so that no neighbour is seen twice",
+                      a, n, extent, cell_size));
     }
     cells_[a] = n;
     extent_[a] = extent;
@@ -48,8 +45,7 @@ CellGrid<D>::CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real cell_size,
   }
   if (!(total <= Real(max_cells))) {
     throw std::invalid_argument(fmt::format(
-        "cell grid: {} cells exceed the limit of {}; use a larger cell size or a smaller domain",
-        total, max_cells));
+        "cell grid: {} cells exceed the limit of {}; use a larger cell size or a smaller domain", total, max_cells));
   }
   num_cells_ = 1;
   for (int a = 0; a < D; ++a) num_cells_ *= cells_[a];
@@ -59,14 +55,13 @@ CellGrid<D>::CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real cell_size,
 template <int D>
 void CellGrid<D>::require_radius(Real re) const {
   if (!std::isfinite(re) || !(re > 0)) {
-    throw std::invalid_argument(
-        fmt::format("cell grid: search radius must be finite and > 0, got {}", re));
+    throw std::invalid_argument(fmt::format("cell grid: search radius must be finite and > 0, got {}", re));
   }
   if (re > cell_size_) {
-    throw std::invalid_argument(fmt::format(
-        "cell grid: search radius {} exceeds the cell size {}; build the grid with a cell size "
-        ">= r_e",
-        re, cell_size_));
+    throw std::invalid_argument(
+        fmt::format("cell grid: search radius {} exceeds the cell size {}; build the grid with a cell size "
+                    ">= r_e",
+                    re, cell_size_));
   }
 }
 

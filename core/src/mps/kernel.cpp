@@ -17,12 +17,10 @@ constexpr std::string_view koshizuka_name = "koshizuka";
 
 void validate(const Kernel& kernel) {
   if (kernel.type != KernelType::spiky && kernel.type != KernelType::koshizuka) {
-    throw std::invalid_argument(
-        fmt::format("unknown kernel type {}", static_cast<int>(kernel.type)));
+    throw std::invalid_argument(fmt::format("unknown kernel type {}", static_cast<int>(kernel.type)));
   }
   if (!std::isfinite(kernel.re) || !(kernel.re > 0)) {
-    throw std::invalid_argument(
-        fmt::format("kernel radius r_e must be finite and > 0, got {}", kernel.re));
+    throw std::invalid_argument(fmt::format("kernel radius r_e must be finite and > 0, got {}", kernel.re));
   }
 }
 
@@ -35,10 +33,8 @@ KernelType kernel_type_from_name(std::string_view name) {
 
 std::string_view kernel_name(KernelType type) noexcept {
   switch (type) {
-    case KernelType::spiky:
-      return spiky_name;
-    case KernelType::koshizuka:
-      return koshizuka_name;
+    case KernelType::spiky: return spiky_name;
+    case KernelType::koshizuka: return koshizuka_name;
   }
   return "unknown";
 }

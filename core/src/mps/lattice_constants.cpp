@@ -14,13 +14,11 @@ LatticeConstants lattice_constants(const Kernel& kernel, Real spacing) {
   static_assert(D == 2 || D == 3, "wcmps supports D = 2 and D = 3");
   validate(kernel);
   if (!std::isfinite(spacing) || !(spacing > 0)) {
-    throw std::invalid_argument(
-        fmt::format("lattice spacing must be finite and > 0, got {}", spacing));
+    throw std::invalid_argument(fmt::format("lattice spacing must be finite and > 0, got {}", spacing));
   }
   const Real ratio = kernel.re / spacing;
   if (!(ratio < 1e3)) {
-    throw std::invalid_argument(
-        fmt::format("r_e / spacing = {} is unreasonably large for a lattice sum", ratio));
+    throw std::invalid_argument(fmt::format("r_e / spacing = {} is unreasonably large for a lattice sum", ratio));
   }
   // Offsets k in [-m, m]^D cover every lattice point closer than r_e.
   const int m = static_cast<int>(std::ceil(ratio)) + 1;
@@ -43,8 +41,7 @@ LatticeConstants lattice_constants(const Kernel& kernel, Real spacing) {
   }
   if (!(sum_w > 0)) {
     throw std::invalid_argument(fmt::format(
-        "r_e = {} does not exceed the lattice spacing {}: a particle has no neighbour, n0 = 0",
-        kernel.re, spacing));
+        "r_e = {} does not exceed the lattice spacing {}: a particle has no neighbour, n0 = 0", kernel.re, spacing));
   }
   return LatticeConstants{sum_w, sum_wr2 / sum_w};
 }

@@ -15,15 +15,15 @@ namespace {
 
 /// Validates what every neighbour-summing operator needs; returns the particle count.
 template <int D>
-Index check_common(const char* op, const CellGrid<D>& grid, std::span<const Vec<D>> x,
-                   const Kernel& kernel, ActiveMask active) {
+Index check_common(const char* op, const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
+                   ActiveMask active) {
   validate(kernel);
   grid.require_radius(kernel.re);
   const auto n = static_cast<Index>(x.size());
   if (grid.num_particles() != n) {
-    throw std::invalid_argument(fmt::format(
-        "{}: the cell grid was built for {} particles, the positions have {} (rebuild the grid)",
-        op, grid.num_particles(), n));
+    throw std::invalid_argument(
+        fmt::format("{}: the cell grid was built for {} particles, the positions have {} (rebuild the grid)", op,
+                    grid.num_particles(), n));
   }
   if (!active.empty() && static_cast<Index>(active.size()) != n) {
     throw std::invalid_argument(
@@ -34,15 +34,13 @@ Index check_common(const char* op, const CellGrid<D>& grid, std::span<const Vec<
 
 void check_size(const char* op, const char* what, std::size_t size, Index n) {
   if (static_cast<Index>(size) != n) {
-    throw std::invalid_argument(
-        fmt::format("{}: {} has {} entries for {} particles", op, what, size, n));
+    throw std::invalid_argument(fmt::format("{}: {} has {} entries for {} particles", op, what, size, n));
   }
 }
 
 void check_positive(const char* op, const char* what, Real value) {
   if (!std::isfinite(value) || !(value > 0)) {
-    throw std::invalid_argument(
-        fmt::format("{}: {} must be finite and > 0, got {}", op, what, value));
+    throw std::invalid_argument(fmt::format("{}: {} must be finite and > 0, got {}", op, what, value));
   }
 }
 
@@ -81,26 +79,24 @@ T zero() noexcept {
 
 /// sum_{j!=i} f_j W_ij and sum_{j!=i} W_ij for every active i, handed to finish(i, sum_fw, sum_w).
 template <int D, class T, class Finish>
-void sum_weighted(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
-                  std::span<const T> f, ActiveMask active, const Finish& finish) noexcept {
+void sum_weighted(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel, std::span<const T> f,
+                  ActiveMask active, const Finish& finish) noexcept {
   for_each_target(grid, active, [&](std::size_t i) {
     T sum_fw = zero<T>();
     Real sum_w = 0;
-    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re,
-                            [&](Index j, const Vec<D>&, Real r) {
-                              const Real w = kernel(r);
-                              sum_fw += f[static_cast<std::size_t>(j)] * w;
-                              sum_w += w;
-                            });
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>&, Real r) {
+      const Real w = kernel(r);
+      sum_fw += f[static_cast<std::size_t>(j)] * w;
+      sum_w += w;
+    });
     finish(i, sum_fw, sum_w);
   });
 }
 
 /// (2D/(lambda n0)) sum_{j!=i} (f_j - f_i) W_ij.
 template <int D, class T>
-void laplacian_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
-                    Real n0, Real lambda, std::span<const T> f, std::span<T> out,
-                    ActiveMask active) {
+void laplacian_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel, Real n0, Real lambda,
+                    std::span<const T> f, std::span<T> out, ActiveMask active) {
   const Index n = check_common("laplacian", grid, x, kernel, active);
   check_positive("laplacian", "n0", n0);
   check_positive("laplacian", "lambda", lambda);
@@ -110,29 +106,27 @@ void laplacian_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Ke
   for_each_target(grid, active, [&](std::size_t i) {
     const T fi = f[i];
     T sum = zero<T>();
-    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re,
-                            [&](Index j, const Vec<D>&, Real r) {
-                              sum += (f[static_cast<std::size_t>(j)] - fi) * kernel(r);
-                            });
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>&, Real r) {
+      sum += (f[static_cast<std::size_t>(j)] - fi) * kernel(r);
+    });
     out[i] = factor * sum;
   });
 }
 
 template <int D, class T>
-void weighted_average_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
-                           Real n0, std::span<const T> f, std::span<T> out, ActiveMask active) {
+void weighted_average_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel, Real n0,
+                           std::span<const T> f, std::span<T> out, ActiveMask active) {
   const Index n = check_common("weighted_average", grid, x, kernel, active);
   check_positive("weighted_average", "n0", n0);
   check_size("weighted_average", "the field", f.size(), n);
   check_size("weighted_average", "the output", out.size(), n);
   const Real inv_n0 = 1 / n0;
-  sum_weighted(grid, x, kernel, f, active,
-               [&](std::size_t i, const T& sum_fw, Real) { out[i] = inv_n0 * sum_fw; });
+  sum_weighted(grid, x, kernel, f, active, [&](std::size_t i, const T& sum_fw, Real) { out[i] = inv_n0 * sum_fw; });
 }
 
 template <int D, class T>
-void smoothed_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
-                   std::span<const T> f, std::span<T> out, ActiveMask active) {
+void smoothed_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel, std::span<const T> f,
+                   std::span<T> out, ActiveMask active) {
   const Index n = check_common("smoothed", grid, x, kernel, active);
   check_size("smoothed", "the field", f.size(), n);
   check_size("smoothed", "the output", out.size(), n);
@@ -144,8 +138,8 @@ void smoothed_impl(const CellGrid<D>& grid, std::span<const Vec<D>> x, const Ker
 }  // namespace
 
 template <int D>
-void number_density(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel,
-                    FieldOut<Real> n, ActiveMask active) {
+void number_density(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldOut<Real> n,
+                    ActiveMask active) {
   const Index count = check_common("number_density", grid, x, kernel, active);
   check_size("number_density", "the output", n.size(), count);
   // Eq. (n): number density <n>_i = sum_{j!=i} W(r_ij, r_e)
@@ -158,22 +152,22 @@ void number_density(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& ke
 }
 
 template <int D>
-void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                      FieldIn<Real> f, FieldOut<Real> out, ActiveMask active) {
+void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Real> f,
+                      FieldOut<Real> out, ActiveMask active) {
   // Eq. (weighted average): <f>_i = (1/n0) sum_{j!=i} f_j W(r_ij, r_e)
   weighted_average_impl<D, Real>(grid, x, kernel, n0, f, out, active);
 }
 
 template <int D>
-void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                      FieldIn<Vec<D>> f, FieldOut<Vec<D>> out, ActiveMask active) {
+void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> f,
+                      FieldOut<Vec<D>> out, ActiveMask active) {
   // Eq. (weighted average), per component: <F>_i = (1/n0) sum_{j!=i} F_j W(r_ij, r_e)
   weighted_average_impl<D, Vec<D>>(grid, x, kernel, n0, f, out, active);
 }
 
 template <int D>
-void gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-              FieldIn<Real> f, FieldOut<Vec<D>> out, ActiveMask active) {
+void gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Real> f,
+              FieldOut<Vec<D>> out, ActiveMask active) {
   const Index n = check_common("gradient", grid, x, kernel, active);
   check_positive("gradient", "n0", n0);
   check_size("gradient", "the field", f.size(), n);
@@ -183,19 +177,17 @@ void gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, 
   for_each_target(grid, active, [&](std::size_t i) {
     const Real fi = f[i];
     Vec<D> sum = Vec<D>::Zero();
-    grid.for_each_neighbour(
-        x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
-          if (r == 0) return;  // coincident: no direction
-          sum += ((f[static_cast<std::size_t>(j)] - fi) * kernel(r) / (r * r)) * d;
-        });
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      if (r == 0) return;  // coincident: no direction
+      sum += ((f[static_cast<std::size_t>(j)] - fi) * kernel(r) / (r * r)) * d;
+    });
     out[i] = factor * sum;
   });
 }
 
 template <int D>
-void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                       FieldIn<Real> p, FieldIn<Real> rho, FieldOut<Vec<D>> out,
-                       ActiveMask active) {
+void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Real> p,
+                       FieldIn<Real> rho, FieldOut<Vec<D>> out, ActiveMask active) {
   const Index n = check_common("pressure_gradient", grid, x, kernel, active);
   check_positive("pressure_gradient", "n0", n0);
   check_size("pressure_gradient", "the pressure", p.size(), n);
@@ -225,8 +217,8 @@ void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel&
 }
 
 template <int D>
-void divergence(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                FieldIn<Vec<D>> f, FieldOut<Real> out, ActiveMask active) {
+void divergence(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> f,
+                FieldOut<Real> out, ActiveMask active) {
   const Index n = check_common("divergence", grid, x, kernel, active);
   check_positive("divergence", "n0", n0);
   check_size("divergence", "the field", f.size(), n);
@@ -236,32 +228,31 @@ void divergence(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel
   for_each_target(grid, active, [&](std::size_t i) {
     const Vec<D> fi = f[i];
     Real sum = 0;
-    grid.for_each_neighbour(
-        x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
-          if (r == 0) return;  // coincident: no direction
-          sum += (f[static_cast<std::size_t>(j)] - fi).dot(d) * kernel(r) / (r * r);
-        });
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      if (r == 0) return;  // coincident: no direction
+      sum += (f[static_cast<std::size_t>(j)] - fi).dot(d) * kernel(r) / (r * r);
+    });
     out[i] = factor * sum;
   });
 }
 
 template <int D>
-void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-               Real lambda, FieldIn<Real> f, FieldOut<Real> out, ActiveMask active) {
+void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, Real lambda, FieldIn<Real> f,
+               FieldOut<Real> out, ActiveMask active) {
   // Eq. (Laplacian): <lap f>_i = (2D/(lambda n0)) sum_{j!=i} (f_j - f_i) W(r_ij, r_e)
   laplacian_impl<D, Real>(grid, x, kernel, n0, lambda, f, out, active);
 }
 
 template <int D>
-void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-               Real lambda, FieldIn<Vec<D>> f, FieldOut<Vec<D>> out, ActiveMask active) {
+void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, Real lambda,
+               FieldIn<Vec<D>> f, FieldOut<Vec<D>> out, ActiveMask active) {
   // Eq. (Laplacian): <lap F>_i = (2D/(lambda n0)) sum_{j!=i} (F_j - F_i) W(r_ij, r_e)
   laplacian_impl<D, Vec<D>>(grid, x, kernel, n0, lambda, f, out, active);
 }
 
 template <int D>
-void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                 FieldIn<Vec<D>> u, FieldOut<Mat<D>> out, ActiveMask active) {
+void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> u,
+                 FieldOut<Mat<D>> out, ActiveMask active) {
   const Index n = check_common("strain_rate", grid, x, kernel, active);
   check_positive("strain_rate", "n0", n0);
   check_size("strain_rate", "the velocity", u.size(), n);
@@ -271,12 +262,11 @@ void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kerne
   for_each_target(grid, active, [&](std::size_t i) {
     const Vec<D> ui = u[i];
     Mat<D> sum = Mat<D>::Zero();  // sum W/r^2 u_ij (x) r_ij; E is its symmetric part
-    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re,
-                            [&](Index j, const Vec<D>& d, Real r) {
-                              if (r == 0) return;  // coincident: no direction
-                              const Vec<D> uij = u[static_cast<std::size_t>(j)] - ui;
-                              sum.noalias() += (kernel(r) / (r * r)) * uij * d.transpose();
-                            });
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      if (r == 0) return;  // coincident: no direction
+      const Vec<D> uij = u[static_cast<std::size_t>(j)] - ui;
+      sum.noalias() += (kernel(r) / (r * r)) * uij * d.transpose();
+    });
     out[i] = factor * (sum + sum.transpose());
   });
 }
@@ -304,8 +294,8 @@ void strain_rate_norm(FieldIn<Mat<D>> e, FieldOut<Real> out, ActiveMask active) 
 
 template <int D>
 void volume_fraction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                     std::span<const std::uint8_t> granular, std::span<const std::uint8_t> wall,
-                     FieldOut<Real> out, ActiveMask active) {
+                     std::span<const std::uint8_t> granular, std::span<const std::uint8_t> wall, FieldOut<Real> out,
+                     ActiveMask active) {
   const Index count = check_common("volume_fraction", grid, x, kernel, active);
   check_positive("volume_fraction", "n0", n0);
   check_size("volume_fraction", "the granular flags", granular.size(), count);
@@ -328,15 +318,15 @@ void volume_fraction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& k
 }
 
 template <int D>
-void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Real> f,
-              FieldOut<Real> out, ActiveMask active) {
+void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Real> f, FieldOut<Real> out,
+              ActiveMask active) {
   // Erratum 4: <f>_i = sum_{j!=i} f_j W_ij / sum_{j!=i} W_ij (0 without neighbours)
   smoothed_impl<D, Real>(grid, x, kernel, f, out, active);
 }
 
 template <int D>
-void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Vec<D>> f,
-              FieldOut<Vec<D>> out, ActiveMask active) {
+void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Vec<D>> f, FieldOut<Vec<D>> out,
+              ActiveMask active) {
   // Erratum 4, per component: <F>_i = sum_{j!=i} F_j W_ij / sum_{j!=i} W_ij (0 without neighbours)
   smoothed_impl<D, Vec<D>>(grid, x, kernel, f, out, active);
 }

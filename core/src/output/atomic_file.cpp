@@ -22,8 +22,7 @@ std::atomic<unsigned long> temporary_counter{0};
 // The cause of a failed call: errno, or EIO where the library left errno at zero.
 int failure_cause() { return errno != 0 ? errno : EIO; }
 
-[[noreturn]] void throw_io_error(const std::string& action, const std::filesystem::path& path,
-                                 int cause) {
+[[noreturn]] void throw_io_error(const std::string& action, const std::filesystem::path& path, int cause) {
   throw IoError(fmt::format("cannot {} '{}': {}", action, path.string(), std::strerror(cause)));
 }
 
@@ -38,8 +37,7 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
 
 }  // namespace
 
-void write_to_stream(std::FILE* stream, const void* data, std::size_t size,
-                     const std::filesystem::path& path) {
+void write_to_stream(std::FILE* stream, const void* data, std::size_t size, const std::filesystem::path& path) {
   if (size == 0) return;
   errno = 0;
   if (std::fwrite(data, 1, size, stream) != size) throw_io_error("write", path, failure_cause());
@@ -56,8 +54,7 @@ AtomicFile::AtomicFile(std::filesystem::path path)
   // "x": never reuse an existing file of that name (a leftover of a crashed run with the same pid).
   file_ = std::fopen(temporary_path_.c_str(), "wbx");
   if (file_ == nullptr) {
-    throw_io_error(fmt::format("create a temporary file '{}' for", temporary_path_.string()), path_,
-                   failure_cause());
+    throw_io_error(fmt::format("create a temporary file '{}' for", temporary_path_.string()), path_, failure_cause());
   }
 }
 

@@ -56,7 +56,8 @@ void append_header(std::string& out, const std::vector<std::string>& names) {
 void check_unique(const std::vector<std::string>& names, const std::string& what) {
   std::set<std::string> seen;
   for (const std::string& name : names) {
-    if (!seen.insert(name).second) throw std::invalid_argument(fmt::format("{}: column '{}' appears twice", what, name));
+    if (!seen.insert(name).second)
+      throw std::invalid_argument(fmt::format("{}: column '{}' appears twice", what, name));
   }
 }
 
@@ -80,7 +81,7 @@ void write_csv_snapshot(const std::filesystem::path& path, const PointCloud& clo
 
   // The column groups in order: columns_first, then the rest of the fields in cloud order.
   std::vector<ColumnGroup> groups;
-  std::set<std::string> placed;              // the names in columns_first
+  std::set<std::string> placed;               // the names in columns_first
   std::set<const PointField*> placed_fields;  // the fields they name
   bool position_placed = false;
   for (const std::string& name : columns_first) {

@@ -16,7 +16,8 @@ PvdCollection::PvdCollection(std::filesystem::path pvd_path) : path_(std::move(p
 
 void PvdCollection::add(Real time, const std::string& relative_file) {
   if (!std::isfinite(time)) {
-    throw std::invalid_argument(fmt::format("collection '{}': time of '{}' is not finite", path_.string(), relative_file));
+    throw std::invalid_argument(
+        fmt::format("collection '{}': time of '{}' is not finite", path_.string(), relative_file));
   }
   entries_.push_back(PvdEntry{time, relative_file});
   try {

@@ -22,7 +22,8 @@ void RunOutput::check_target(const fs::path& dir, bool overwrite) {
   if (!fs::is_directory(dir, ec))
     throw InputError(fmt::format("output folder {}: exists and is not a folder", dir.string()));
   if (!overwrite && !fs::is_empty(dir, ec))
-    throw InputError(fmt::format("output folder {}: is not empty; choose another folder or pass --overwrite", dir.string()));
+    throw InputError(
+        fmt::format("output folder {}: is not empty; choose another folder or pass --overwrite", dir.string()));
 }
 
 RunOutput::RunOutput(fs::path dir, bool overwrite, std::vector<std::string> formats) : dir_(std::move(dir)) {
@@ -61,7 +62,8 @@ void RunOutput::write_cloud(const std::string& stem, Real time, const PointCloud
     pvd_->add(time, rel);
     pvd_->write();
   }
-  if (csv_) write_csv_snapshot(dir_ / fmt::format("snapshots/snapshot_{}.csv", stem), cloud, snapshot_leading_columns());
+  if (csv_)
+    write_csv_snapshot(dir_ / fmt::format("snapshots/snapshot_{}.csv", stem), cloud, snapshot_leading_columns());
 }
 
 void RunOutput::write_particles(Index index, Real time, const PointCloud& cloud) {

@@ -124,13 +124,13 @@ void write_vtu(const std::filesystem::path& path, const PointCloud& cloud, Real 
   const AppendedArray points{cloud.positions, n, cloud.dimension, 3, sizeof(Real)};
   header += "      <Points>\n";
   header += fmt::format(
-      "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" offset=\"{}\"/>\n",
+      "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" "
+      "offset=\"{}\"/>\n",
       take_offset(points.byte_count()));
   header += "      </Points>\n";
   header += "      <Cells>\n";
-  header += fmt::format(
-      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n",
-      take_offset(n * sizeof(std::int64_t)));
+  header += fmt::format("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n",
+                        take_offset(n * sizeof(std::int64_t)));
   header += fmt::format("        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n",
                         take_offset(n * sizeof(std::int64_t)));
   header += fmt::format("        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"{}\"/>\n",

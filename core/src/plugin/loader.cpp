@@ -37,20 +37,22 @@ PluginInfo PluginLoader::load_file(const fs::path& file) {
   dlerror();
   void* sym = dlsym(handle, WCMPS_PLUGIN_ENTRY_SYMBOL);
   if (!sym)
-    throw InputError(fmt::format("plugin {}: is not a wcmps plugin (no '{}' entry point)", path,
-                                 WCMPS_PLUGIN_ENTRY_SYMBOL));
+    throw InputError(
+        fmt::format("plugin {}: is not a wcmps plugin (no '{}' entry point)", path, WCMPS_PLUGIN_ENTRY_SYMBOL));
   auto entry = reinterpret_cast<wcmps_plugin_entry_fn>(sym);
   const wcmps_plugin_descriptor* d = entry();
   if (!d) throw InputError(fmt::format("plugin {}: entry point returned no descriptor", path));
   if (d->api_version != WCMPS_PLUGIN_API_VERSION)
-    throw InputError(fmt::format("plugin {}: built for plugin API version {}, but this wcmps has API version {}; "
-                                 "rebuild the plugin against this wcmps",
-                                 path, d->api_version, WCMPS_PLUGIN_API_VERSION));
+    throw InputError(
+        fmt::format("plugin {}: built for plugin API version {}, but this wcmps has API version {}; "
+                    "rebuild the plugin against this wcmps",
+                    path, d->api_version, WCMPS_PLUGIN_API_VERSION));
   const char* host_fp = host_build_fingerprint();
   if (!d->fingerprint || std::strcmp(d->fingerprint, host_fp) != 0)
-    throw InputError(fmt::format("plugin {}: build fingerprint '{}' does not match this wcmps's '{}'; "
-                                 "rebuild the plugin with the same compiler and libraries",
-                                 path, d->fingerprint ? d->fingerprint : "(none)", host_fp));
+    throw InputError(
+        fmt::format("plugin {}: build fingerprint '{}' does not match this wcmps's '{}'; "
+                    "rebuild the plugin with the same compiler and libraries",
+                    path, d->fingerprint ? d->fingerprint : "(none)", host_fp));
   if (!d->name || !d->version || !d->register_models)
     throw InputError(fmt::format("plugin {}: descriptor lacks a name, version or register function", path));
 
@@ -136,8 +138,10 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& scene_path
       const std::string item = all.substr(start, end - start);
       if (!item.empty()) {
         std::error_code ec;
-        if (fs::is_directory(item, ec)) out.emplace_back(item);
-        else spdlog::warn("WCMPS_PLUGIN_PATH: folder {} does not exist; skipped", item);
+        if (fs::is_directory(item, ec))
+          out.emplace_back(item);
+        else
+          spdlog::warn("WCMPS_PLUGIN_PATH: folder {} does not exist; skipped", item);
       }
       start = end + 1;
     }

@@ -159,7 +159,8 @@ ParameterTable& ParameterTable::choice(std::string name, std::vector<std::string
 
 ParameterTable& ParameterTable::vector(std::string name, std::string unit, int length,
                                        std::optional<std::vector<Real>> def, Range range, std::string doc) {
-  ParameterSpec s{std::move(name), ParameterType::vector, std::move(unit), std::nullopt, range, {}, length, std::move(doc)};
+  ParameterSpec s{std::move(name), ParameterType::vector, std::move(unit), std::nullopt, range, {},
+                  length,          std::move(doc)};
   if (def) s.default_value = Json(*def);
   return add(std::move(s));
 }
@@ -203,7 +204,9 @@ std::vector<std::string> ParameterTable::names() const {
 }
 
 namespace {
-std::string child_path(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string child_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
 
 [[noreturn]] void fail(const std::string& source, const std::string& path, const std::string& what) {
   throw InputError(fmt::format("{}: {}: {}", source, path.empty() ? "(top level)" : path, what));
@@ -233,15 +236,20 @@ Json check_value(const ParameterSpec& s, const Json& v, const std::string& path,
       if (std::floor(r) != r || r < -9223372036854775808.0 || r >= 9223372036854775808.0) wrong();
       return Json(static_cast<Index>(r));
     }
-    case ParameterType::boolean: if (!v.is_boolean()) wrong(); return v;
-    case ParameterType::string: if (!v.is_string()) wrong(); return v;
+    case ParameterType::boolean:
+      if (!v.is_boolean()) wrong();
+      return v;
+    case ParameterType::string:
+      if (!v.is_string()) wrong();
+      return v;
     case ParameterType::choice: {
       if (!v.is_string()) wrong();
       const auto str = v.get<std::string>();
       if (std::find(s.choices.begin(), s.choices.end(), str) == s.choices.end()) {
         const std::string guess = closest_match(str, s.choices);
-        fail(source, path, fmt::format("expected {}, found {}{}", s.expected(), show_value(v),
-                                       guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess)));
+        fail(source, path,
+             fmt::format("expected {}, found {}{}", s.expected(), show_value(v),
+                         guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess)));
       }
       return v;
     }
@@ -249,8 +257,9 @@ Json check_value(const ParameterSpec& s, const Json& v, const std::string& path,
       if (!v.is_array()) wrong();
       const int want = s.length < 0 ? dimension : s.length;
       if (want > 0 && static_cast<int>(v.size()) != want)
-        fail(source, path, fmt::format("expected an array of {} real numbers{}, found {} ({} values)", want,
-                                       unit_suffix(s.unit), show_value(v), v.size()));
+        fail(source, path,
+             fmt::format("expected an array of {} real numbers{}, found {} ({} values)", want, unit_suffix(s.unit),
+                         show_value(v), v.size()));
       for (const auto& x : v) check_number(x);
       return v;
     }
@@ -259,8 +268,12 @@ Json check_value(const ParameterSpec& s, const Json& v, const std::string& path,
       for (const auto& x : v)
         if (!x.is_string()) wrong();
       return v;
-    case ParameterType::object: if (!v.is_object()) wrong(); return v;
-    case ParameterType::array: if (!v.is_array()) wrong(); return v;
+    case ParameterType::object:
+      if (!v.is_object()) wrong();
+      return v;
+    case ParameterType::array:
+      if (!v.is_array()) wrong();
+      return v;
   }
   return v;
 }
@@ -323,14 +336,14 @@ ParameterTable& ParameterTable::one_of(std::vector<std::string> keys, bool requi
 
 ParameterTable& ParameterTable::required_if(std::string key, std::string other, std::vector<std::string> values,
                                             std::string why) {
-  return add_rule({ParameterRule::Kind::required_if, {std::move(key)}, std::move(other), std::move(values), false,
-                   std::move(why)});
+  return add_rule(
+      {ParameterRule::Kind::required_if, {std::move(key)}, std::move(other), std::move(values), false, std::move(why)});
 }
 
 ParameterTable& ParameterTable::only_if(std::string key, std::string other, std::vector<std::string> values,
                                         std::string why) {
-  return add_rule({ParameterRule::Kind::only_if, {std::move(key)}, std::move(other), std::move(values), false,
-                   std::move(why)});
+  return add_rule(
+      {ParameterRule::Kind::only_if, {std::move(key)}, std::move(other), std::move(values), false, std::move(why)});
 }
 
 ParameterTable& ParameterTable::needs(std::string key, std::string other, std::string why) {
@@ -353,8 +366,7 @@ std::string why_suffix(const std::string& why) { return why.empty() ? "" : fmt::
 
 std::string ParameterRule::describe() const {
   switch (kind) {
-    case Kind::one_of:
-      return fmt::format("{} of {}", required ? "exactly one" : "at most one", join(keys, ", "));
+    case Kind::one_of: return fmt::format("{} of {}", required ? "exactly one" : "at most one", join(keys, ", "));
     case Kind::required_if: return fmt::format("{} is required when {} is {}", keys[0], other, quoted_list(values));
     case Kind::only_if: return fmt::format("{} is used only when {} is {}", keys[0], other, quoted_list(values));
     case Kind::needs: return fmt::format("{} needs {}", keys[0], other);
@@ -422,7 +434,8 @@ std::string ParameterTable::describe() const {
   for (const auto& s : specs_) {
     const std::string def = s.default_value ? show_value(*s.default_value) : "(required)";
     std::string range = "-";
-    if (s.type == ParameterType::choice) range = join(s.choices, "|");
+    if (s.type == ParameterType::choice)
+      range = join(s.choices, "|");
     else if ((s.type == ParameterType::real || s.type == ParameterType::integer || s.type == ParameterType::vector) &&
              !unbounded(s.range))
       range = s.range.describe();
@@ -453,8 +466,7 @@ Json ParameterTable::to_json() const {
 // ---------------------------------------------------------------------------------------------
 const Json& ParameterValues::at(const std::string& name) const {
   auto it = resolved_.find(name);
-  if (it == resolved_.end())
-    throw std::logic_error(fmt::format("parameter '{}' is not declared at '{}'", name, path_));
+  if (it == resolved_.end()) throw std::logic_error(fmt::format("parameter '{}' is not declared at '{}'", name, path_));
   return *it;
 }
 Real ParameterValues::real(const std::string& name) const { return at(name).get<Real>(); }

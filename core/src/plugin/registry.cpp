@@ -13,8 +13,6 @@ namespace wcmps {
 
 const char* host_build_fingerprint() { return WCMPS_BUILD_FINGERPRINT; }
 
-
-
 const char* kind_name(ModelKind kind) {
   switch (kind) {
     case ModelKind::rheology: return "rheology";
@@ -62,9 +60,10 @@ const ModelEntry* Registry::try_find(ModelKind kind, const std::string& name) co
   open_(path);  // registers the plugin's models into this registry
   it = entries_.find({kind, name});
   if (it == entries_.end())
-    throw InputError(fmt::format("plugin {}: its manifest lists the {} model '{}', but the plugin did not register "
-                                 "it; rebuild the plugin (its manifest is stale)",
-                                 path, kind_name(kind), name));
+    throw InputError(
+        fmt::format("plugin {}: its manifest lists the {} model '{}', but the plugin did not register "
+                    "it; rebuild the plugin (its manifest is stale)",
+                    path, kind_name(kind), name));
   return &it->second;
 }
 

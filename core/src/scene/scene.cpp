@@ -29,7 +29,8 @@ std::map<std::string, ParameterTable> make_tables() {
       .integer("dimension", std::nullopt, Range::closed(2, 3), "number of space dimensions D (2 or 3)")
       .real("particle_spacing", "m", std::nullopt, Range::positive(), "initial particle spacing dl (lattice step)")
       .object("domain", true, "the box particles must stay in: {min, max}")
-      .optional_vector("gravity", "m/s^2", -1, Range::any(), "gravity vector g (unset: -9.81 m/s^2 along the last axis)")
+      .optional_vector("gravity", "m/s^2", -1, Range::any(),
+                       "gravity vector g (unset: -9.81 m/s^2 along the last axis)")
       .object("time", true, "end time, CFL number, time-step bounds")
       .array("phases", true, "the materials: name, kind, density, rheology")
       .array("bodies", true, "regions filled with particles of a phase on the lattice")
@@ -65,8 +66,9 @@ std::map<std::string, ParameterTable> make_tables() {
   t["implicit"]
       .real("tolerance", "-", 1e-8, Range::open_closed(0, 1e-2), "relative residual at which conjugate gradients stop")
       .integer("max_iterations", 1000, Range::closed(1, 1e7), "iteration limit; not converging is a run-time fault")
-      .integer("picard_iterations", 0, Range::closed(0, 100),
-               "extra solves with the viscosity re-evaluated from the predicted velocity (0: lagged from the last step)");
+      .integer(
+          "picard_iterations", 0, Range::closed(0, 100),
+          "extra solves with the viscosity re-evaluated from the predicted velocity (0: lagged from the last step)");
   t["eos"]
       .real("gamma", "-", 7.0, Range::closed(1, 20), "Tait exponent gamma")
       .optional_real("sound_speed", "m/s", Range::positive(),
@@ -112,7 +114,8 @@ std::map<std::string, ParameterTable> make_tables() {
       .optional_real("max_pressure", "Pa", Range::positive(), "stop when |p| exceeds this (unset: no bound)")
       .real("dt_min", "s", 1e-12, Range::positive(), "stop when the time step falls below this (time-step collapse)")
       .choice("wall_crossing", {"push_back", "stop"}, "push_back",
-              "a particle that reaches into a wall: push it back to the wall surface (counted in diagnostics) or stop the run");
+              "a particle that reaches into a wall: push it back to the wall surface (counted in diagnostics) or stop "
+              "the run");
   t["phase"]
       .string("name", std::nullopt, "phase name (used by bodies and in the output)")
       .choice("kind", {"fluid", "granular"}, "fluid", "fluid or granular phase")
@@ -155,7 +158,9 @@ std::string item(const std::string& path, std::size_t i) { return fmt::format("{
 // A model section {model: NAME, ...parameters}: finds the model and validates its parameters.
 ModelChoice read_model(const Json& obj, const std::string& path, const std::string& src, ModelKind kind,
                        const Registry& registry, int dim) {
-  if (!obj.is_object()) throw InputError(fmt::format("{}: {}: expected an object {{\"model\": NAME, ...}}, found {}", src, path, show_value(obj)));
+  if (!obj.is_object())
+    throw InputError(
+        fmt::format("{}: {}: expected an object {{\"model\": NAME, ...}}, found {}", src, path, show_value(obj)));
   auto it = obj.find("model");
   if (it == obj.end())
     throw InputError(fmt::format("{}: {}: missing required key: expected a string naming a {} model; known: {}", src,
@@ -175,13 +180,17 @@ ModelChoice read_model(const Json& obj, const std::string& path, const std::stri
 
 // Where a number token stands in JSON text: outside string literals, not part of a longer number.
 std::size_t find_number_token(const std::string& text, const std::string& token) {
-  auto number_char = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-'; };
+  auto number_char = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
+  };
   bool in_string = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
     if (c == '"') {
@@ -207,15 +216,17 @@ E option_of(const std::string& name, std::initializer_list<E> options) {
 void refuse_moved_keys(const Json& numerics, const std::string& src) {
   if (!numerics.is_object()) return;
   if (numerics.contains("artificial_viscosity"))
-    throw InputError(fmt::format("{}: numerics.artificial_viscosity: the artificial viscosity is a step hook now; "
-                                 "remove this key and add {{\"model\": \"artificial_viscosity\", \"alpha\": {}}} "
-                                 "to the scene's \"hooks\"",
-                                 src, show_value(numerics["artificial_viscosity"])));
+    throw InputError(
+        fmt::format("{}: numerics.artificial_viscosity: the artificial viscosity is a step hook now; "
+                    "remove this key and add {{\"model\": \"artificial_viscosity\", \"alpha\": {}}} "
+                    "to the scene's \"hooks\"",
+                    src, show_value(numerics["artificial_viscosity"])));
   if (numerics.contains("collision_distance"))
-    throw InputError(fmt::format("{}: numerics.collision_distance: the DPC collision term is a step hook now; remove "
-                                 "this key and add {{\"model\": \"particle_collision\", \"distance\": {}}} to the "
-                                 "scene's \"hooks\"",
-                                 src, show_value(numerics["collision_distance"])));
+    throw InputError(
+        fmt::format("{}: numerics.collision_distance: the DPC collision term is a step hook now; remove "
+                    "this key and add {{\"model\": \"particle_collision\", \"distance\": {}}} to the "
+                    "scene's \"hooks\"",
+                    src, show_value(numerics["collision_distance"])));
 }
 
 std::vector<Real> vec_or(const ParameterValues& v, const std::string& key, std::vector<Real> fallback) {
@@ -239,7 +250,8 @@ Json read_json_file(const fs::path& path) {
     // nlohmann's message already says "at line L, column C"; keep it, prefixed by the file.
     std::string what = e.what();
     const auto pos = what.find("parse error");
-    throw InputError(fmt::format("{}: malformed JSON: {}", path.string(), pos == std::string::npos ? what : what.substr(pos)));
+    throw InputError(
+        fmt::format("{}: malformed JSON: {}", path.string(), pos == std::string::npos ? what : what.substr(pos)));
   } catch (const Json::out_of_range& e) {
     // A number too large for a double (1e400): locate the token for the message.
     std::string what = e.what();
@@ -331,7 +343,8 @@ std::vector<fs::path> scene_plugin_paths(const Json& scene, const fs::path& sour
   if (!scene.is_object() || !scene.contains("plugin_paths")) return out;
   const Json& list = scene["plugin_paths"];
   const std::string src = source.string();
-  if (!list.is_array()) throw InputError(fmt::format("{}: plugin_paths: expected an array of strings, found {}", src, show_value(list)));
+  if (!list.is_array())
+    throw InputError(fmt::format("{}: plugin_paths: expected an array of strings, found {}", src, show_value(list)));
   const fs::path base = fs::absolute(source).parent_path();
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (!list[i].is_string())
@@ -340,7 +353,8 @@ std::vector<fs::path> scene_plugin_paths(const Json& scene, const fs::path& sour
     p = p.is_absolute() ? p : base / p;
     std::error_code ec;
     if (!fs::is_directory(p, ec))
-      throw InputError(fmt::format("{}: plugin_paths[{}]: folder {} does not exist", src, i, p.lexically_normal().string()));
+      throw InputError(
+          fmt::format("{}: plugin_paths[{}]: folder {} does not exist", src, i, p.lexically_normal().string()));
     out.push_back(p.lexically_normal());
   }
   return out;
@@ -350,7 +364,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   const std::string src = source.string();
   Scene s;
   s.source = source;
-  if (!raw.is_object()) throw InputError(fmt::format("{}: expected a JSON object at the top level, found {}", src, show_value(raw)));
+  if (!raw.is_object())
+    throw InputError(fmt::format("{}: expected a JSON object at the top level, found {}", src, show_value(raw)));
   // The dimension first: vectors are checked against it.
   ParameterValues top = scene_table("scene").validate(raw, "", src, 0);
   s.dimension = static_cast<int>(top.integer("dimension"));
@@ -384,21 +399,24 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   s.numerics.kernel = mps::kernel_type_from_name(num.string("kernel"));
   s.numerics.re_over_spacing = num.real("re_over_spacing");
   s.numerics.alpha = num.real("alpha");
-  s.numerics.viscous_operator = option_of(num.string("viscous_operator"), {ViscousOperator::target_viscosity,
-                                          ViscousOperator::harmonic_mean, ViscousOperator::stress_divergence});
+  s.numerics.viscous_operator = option_of(
+      num.string("viscous_operator"),
+      {ViscousOperator::target_viscosity, ViscousOperator::harmonic_mean, ViscousOperator::stress_divergence});
   s.numerics.sort_interval = num.integer("sort_interval");
   s.numerics.eos = {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")};
-  s.numerics.viscous_integration = option_of(num.string("viscous_integration"), {ViscousIntegration::automatic,
-                                             ViscousIntegration::explicit_step, ViscousIntegration::implicit_step});
+  s.numerics.viscous_integration =
+      option_of(num.string("viscous_integration"),
+                {ViscousIntegration::automatic, ViscousIntegration::explicit_step, ViscousIntegration::implicit_step});
   s.numerics.implicit = {imp.real("tolerance"), imp.integer("max_iterations"), imp.integer("picard_iterations")};
   resolved["numerics"] = num.resolved();
   resolved["numerics"]["eos"] = eos.resolved();
   resolved["numerics"]["implicit"] = imp.resolved();
   if (s.numerics.viscous_integration == ViscousIntegration::implicit_step &&
       s.numerics.viscous_operator != ViscousOperator::harmonic_mean)
-    throw InputError(fmt::format("{}: numerics.viscous_integration: implicit needs viscous_operator \"harmonic_mean\" "
-                                 "(operator II); operators I and III are explicit only, found \"{}\"",
-                                 src, option_name(s.numerics.viscous_operator)));
+    throw InputError(
+        fmt::format("{}: numerics.viscous_integration: implicit needs viscous_operator \"harmonic_mean\" "
+                    "(operator II); operators I and III are explicit only, found \"{}\"",
+                    src, option_name(s.numerics.viscous_operator)));
   // The cell grid needs at least 3 cells of r_e along every axis.
   const Real re = s.numerics.re_over_spacing * s.spacing;
   for (int k = 0; k < D; ++k)
@@ -409,11 +427,16 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   Real g2 = 0;
   for (Real gk : s.gravity) g2 += gk * gk;
   if (!s.numerics.eos.sound_speed && !(g2 > 0))
-    throw InputError(fmt::format("{}: numerics.eos.sound_speed: required when gravity is zero (it cannot be derived)", src));
+    throw InputError(
+        fmt::format("{}: numerics.eos.sound_speed: required when gravity is zero (it cannot be derived)", src));
 
   ParameterValues out = scene_table("output").validate(top.json("output"), "output", src, D);
-  s.output = {out.optional_real("interval"), out.string_list("fields"), out.string_list("formats"),
-              out.real("progress_interval_s"), std::nullopt, std::nullopt};
+  s.output = {out.optional_real("interval"),
+              out.string_list("fields"),
+              out.string_list("formats"),
+              out.real("progress_interval_s"),
+              std::nullopt,
+              std::nullopt};
   for (std::size_t i = 0; i < s.output.formats.size(); ++i) {
     const auto& f = s.output.formats[i];
     if (f != "vtu" && f != "csv")
@@ -423,8 +446,10 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   if (!out.json("front").empty()) {
     ParameterValues fr = scene_table("front").validate(out.json("front"), "output.front", src, D);
     const std::string axis = fr.string("axis");
-    FrontSpec f{fr.string("phase"), axis == "x" ? 0 : axis == "y" ? 1 : 2, fr.real("link_over_spacing"), 0,
-                fr.optional_real("origin"), fr.optional_real("base"), fr.optional_real("l0"), fr.optional_real("h0"),
+    FrontSpec f{fr.string("phase"),           axis == "x" ? 0 : axis == "y" ? 1 : 2,
+                fr.real("link_over_spacing"), 0,
+                fr.optional_real("origin"),   fr.optional_real("base"),
+                fr.optional_real("l0"),       fr.optional_real("h0"),
                 fr.real("stop_fraction")};
     if (f.axis >= D) throw InputError(fmt::format("{}: output.front.axis: '{}' does not exist in {}-D", src, axis, D));
     s.output.front = f;
@@ -442,20 +467,22 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     prof.bin = pr.optional_real("bin");
     for (const char* key : {"along", "across"})
       if (axis_of(pr.string(key)) >= D)
-        throw InputError(fmt::format("{}: output.profile.{}: '{}' does not exist in {}-D", src, key, pr.string(key), D));
+        throw InputError(
+            fmt::format("{}: output.profile.{}: '{}' does not exist in {}-D", src, key, pr.string(key), D));
     if (prof.along == prof.across)
       throw InputError(fmt::format("{}: output.profile: along and across must be different axes, found '{}' twice", src,
                                    pr.string("along")));
     Json r = pr.resolved();
     if (!pr.json("reference").empty()) {
-      ParameterValues ref = scene_table("profile_reference").validate(pr.json("reference"), "output.profile.reference", src, D);
+      ParameterValues ref =
+          scene_table("profile_reference").validate(pr.json("reference"), "output.profile.reference", src, D);
       prof.reference = PoiseuilleReference{ref.real("force"), ref.real("eta_0"), ref.real("yield_stress"),
-                                         ref.real("half_width"), ref.real("centre")};
+                                           ref.real("half_width"), ref.real("centre")};
       if (prof.reference->yield_stress >= prof.reference->force * prof.reference->half_width)
-        throw InputError(fmt::format("{}: output.profile.reference.yield_stress: expected tau_y < f_p h = {} (else "
-                                     "nothing flows), found {}",
-                                     src, prof.reference->force * prof.reference->half_width,
-                                     prof.reference->yield_stress));
+        throw InputError(
+            fmt::format("{}: output.profile.reference.yield_stress: expected tau_y < f_p h = {} (else "
+                        "nothing flows), found {}",
+                        src, prof.reference->force * prof.reference->half_width, prof.reference->yield_stress));
       r["reference"] = ref.resolved();
     } else {
       r.erase("reference");
@@ -491,25 +518,29 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
         throw InputError(fmt::format("{}: {}.name: phase name \"{}\" is used twice", src, p, spec.name));
     if (spec.kind == PhaseKind::fluid) {
       if (!ph.optional_real("density"))
-        throw InputError(fmt::format("{}: {}.density: missing required key: expected a real number in (0, inf) [kg/m^3] "
-                                     "(the fluid's density)",
-                                     src, p));
+        throw InputError(
+            fmt::format("{}: {}.density: missing required key: expected a real number in (0, inf) [kg/m^3] "
+                        "(the fluid's density)",
+                        src, p));
       for (const char* key : {"grain_density", "phi0"})
         if (ph.optional_real(key))
           throw InputError(fmt::format("{}: {}.{}: only a granular phase has a {}; this phase's kind is \"fluid\"", src,
                                        p, key, key));
       if (!spec.pore_fluid.empty())
-        throw InputError(fmt::format("{}: {}.pore_fluid: only a granular phase has a pore fluid; this phase's kind is "
-                                     "\"fluid\"",
-                                     src, p));
+        throw InputError(
+            fmt::format("{}: {}.pore_fluid: only a granular phase has a pore fluid; this phase's kind is "
+                        "\"fluid\"",
+                        src, p));
     } else if (ph.optional_real("density") && (spec.grain_density > 0 || spec.phi0 > 0)) {
-      throw InputError(fmt::format("{}: {}: give either density (the bulk density rho_b) or grain_density and phi0 "
-                                   "(rho_b is then derived), not both",
-                                   src, p));
+      throw InputError(
+          fmt::format("{}: {}: give either density (the bulk density rho_b) or grain_density and phi0 "
+                      "(rho_b is then derived), not both",
+                      src, p));
     } else if (!ph.optional_real("density") && !(spec.grain_density > 0 && spec.phi0 > 0)) {
-      throw InputError(fmt::format("{}: {}: a granular phase needs grain_density and phi0 (or its bulk density "
-                                   "`density`); found {}",
-                                   src, p, spec.grain_density > 0 ? "no phi0" : "no grain_density"));
+      throw InputError(
+          fmt::format("{}: {}: a granular phase needs grain_density and phi0 (or its bulk density "
+                      "`density`); found {}",
+                      src, p, spec.grain_density > 0 ? "no phi0" : "no grain_density"));
     }
     Json r = ph.resolved();
     r["rheology"] = spec.rheology.parameters.resolved();
@@ -536,26 +567,31 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       }
       ph.pore_fluid_density = fluid->density;
     }
-    if (ph.kind == PhaseKind::granular && ph.density == 0) ph.density = ph.phi0 * ph.grain_density + (1 - ph.phi0) * ph.pore_fluid_density;
+    if (ph.kind == PhaseKind::granular && ph.density == 0)
+      ph.density = ph.phi0 * ph.grain_density + (1 - ph.phi0) * ph.pore_fluid_density;
     resolved["phases"][i]["density"] = ph.density;
   }
 
   if (s.output.profile) {
     bool found = false;
     for (std::size_t k = 0; k < s.phases.size(); ++k)
-      if (s.phases[k].name == s.output.profile->phase) s.output.profile->phase_index = static_cast<int>(k), found = true;
-    if (!found) throw InputError(fmt::format("{}: output.profile.phase: no phase named \"{}\"", src, s.output.profile->phase));
+      if (s.phases[k].name == s.output.profile->phase)
+        s.output.profile->phase_index = static_cast<int>(k), found = true;
+    if (!found)
+      throw InputError(fmt::format("{}: output.profile.phase: no phase named \"{}\"", src, s.output.profile->phase));
   }
   if (s.output.front) {
     bool found = false;
     for (std::size_t k = 0; k < s.phases.size(); ++k)
       if (s.phases[k].name == s.output.front->phase) s.output.front->phase_index = static_cast<int>(k), found = true;
-    if (!found) throw InputError(fmt::format("{}: output.front.phase: no phase named \"{}\"", src, s.output.front->phase));
+    if (!found)
+      throw InputError(fmt::format("{}: output.front.phase: no phase named \"{}\"", src, s.output.front->phase));
   }
 
   // Bodies.
   const Json& bodies = top.json("bodies");
-  if (bodies.empty()) throw InputError(fmt::format("{}: bodies: expected at least one body of particles, found []", src));
+  if (bodies.empty())
+    throw InputError(fmt::format("{}: bodies: expected at least one body of particles, found []", src));
   resolved["bodies"] = Json::array();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const std::string p = item("bodies", i);
@@ -580,7 +616,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     body.velocity = vec_or(b, "velocity", std::vector<Real>(D, 0.0));
     Json profile_resolved;
     if (!b.json("velocity_profile").empty()) {
-      ParameterValues vp = scene_table("velocity_profile").validate(b.json("velocity_profile"), child(p, "velocity_profile"), src, D);
+      ParameterValues vp =
+          scene_table("velocity_profile").validate(b.json("velocity_profile"), child(p, "velocity_profile"), src, D);
       const std::string axis = vp.string("axis");
       VelocityProfile prof{axis == "x" ? 0 : axis == "y" ? 1 : 2, vp.real("centre"), vp.real("half_width")};
       if (prof.axis >= D)
@@ -591,7 +628,9 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     if (body.shape == BodyShape::box) {
       for (const char* key : {"min", "max"})
         if (b.json(key).is_null())
-          throw InputError(fmt::format("{}: {}.{}: missing required key for shape \"box\": expected an array of {} real numbers [m]", src, p, key, D));
+          throw InputError(
+              fmt::format("{}: {}.{}: missing required key for shape \"box\": expected an array of {} real numbers [m]",
+                          src, p, key, D));
       body.min = b.vector("min");
       body.max = b.vector("max");
       for (int k = 0; k < D; ++k)
@@ -601,30 +640,37 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     } else {
       if (D != 2) throw InputError(fmt::format("{}: {}.shape: polygon bodies are 2-D only; use box in 3-D", src, p));
       const Json& v = b.json("vertices");
-      if (v.size() < 3) throw InputError(fmt::format("{}: {}.vertices: expected at least 3 vertices [[x, y], ...], found {}", src, p, show_value(v)));
+      if (v.size() < 3)
+        throw InputError(fmt::format("{}: {}.vertices: expected at least 3 vertices [[x, y], ...], found {}", src, p,
+                                     show_value(v)));
       for (std::size_t k = 0; k < v.size(); ++k) {
         if (!v[k].is_array() || v[k].size() != 2 || !v[k][0].is_number() || !v[k][1].is_number() ||
             !std::isfinite(v[k][0].get<Real>()) || !std::isfinite(v[k][1].get<Real>()))
-          throw InputError(fmt::format("{}: {}.vertices[{}]: expected [x, y] (2 real numbers) [m], found {}", src, p, k, show_value(v[k])));
+          throw InputError(fmt::format("{}: {}.vertices[{}]: expected [x, y] (2 real numbers) [m], found {}", src, p, k,
+                                       show_value(v[k])));
         body.vertices.push_back(v[k].get<std::vector<Real>>());
       }
     }
     // The body must lie inside the domain (particles outside it would be faults at step 0).
     std::vector<std::vector<Real>> corners;
-    if (body.shape == BodyShape::box) corners = {body.min, body.max};
-    else corners = body.vertices;
+    if (body.shape == BodyShape::box)
+      corners = {body.min, body.max};
+    else
+      corners = body.vertices;
     for (const auto& c : corners)
       for (int k = 0; k < D; ++k)
         if (c[static_cast<std::size_t>(k)] < s.domain_min[static_cast<std::size_t>(k)] ||
             c[static_cast<std::size_t>(k)] > s.domain_max[static_cast<std::size_t>(k)])
-          throw InputError(fmt::format("{}: {}: expected the body inside the domain, min ({}) max ({}) [m], found a "
-                                       "corner at ({})",
-                                       src, p, fmt::join(s.domain_min, ", "), fmt::join(s.domain_max, ", "),
-                                       fmt::join(c, ", ")));
+          throw InputError(
+              fmt::format("{}: {}: expected the body inside the domain, min ({}) max ({}) [m], found a "
+                          "corner at ({})",
+                          src, p, fmt::join(s.domain_min, ", "), fmt::join(s.domain_max, ", "), fmt::join(c, ", ")));
     Json r = b.resolved();
     r["velocity"] = body.velocity;
-    if (body.velocity_profile) r["velocity_profile"] = profile_resolved;
-    else r.erase("velocity_profile");
+    if (body.velocity_profile)
+      r["velocity_profile"] = profile_resolved;
+    else
+      r.erase("velocity_profile");
     resolved["bodies"].push_back(r);
     s.bodies.push_back(std::move(body));
   }
@@ -643,7 +689,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     resolved["hooks"].push_back(s.hooks.back().parameters.resolved());
   }
   if (raw.contains("effective_pressure")) {
-    s.effective_pressure = read_model(raw["effective_pressure"], "effective_pressure", src, ModelKind::effective_pressure, registry, D);
+    s.effective_pressure =
+        read_model(raw["effective_pressure"], "effective_pressure", src, ModelKind::effective_pressure, registry, D);
     resolved["effective_pressure"] = s.effective_pressure->parameters.resolved();
   } else {
     resolved.erase("effective_pressure");

@@ -40,7 +40,8 @@ std::optional<Fault> Simulation<D>::check_guards() const {
                        p[ui], n[ui], eta[ui]);
   };
   if (bad_value != none)
-    return Fault{"NaN or Inf in a particle field", particles_.id()[static_cast<std::size_t>(bad_value)], describe(bad_value)};
+    return Fault{"NaN or Inf in a particle field", particles_.id()[static_cast<std::size_t>(bad_value)],
+                 describe(bad_value)};
   if (outside != none)
     return Fault{"particle left the domain", particles_.id()[static_cast<std::size_t>(outside)], describe(outside)};
   if (over_pressure != none)
@@ -102,9 +103,11 @@ output::PointCloud Simulation<D>::point_cloud() const {
   cloud.fields.push_back(make_field("id", particles_.id()));
   cloud.fields.push_back(output::PointField{"phase", output::ScalarType::Int32, 1, output_phase_.data(), {}, labels});
   cloud.fields.push_back(make_field("kind", particles_.kind()));
-  std::vector<std::string> vnames = D == 2 ? std::vector<std::string>{"vx", "vy"} : std::vector<std::string>{"vx", "vy", "vz"};
-  output::PointField vel{"velocity", output::ScalarType::Float64, D,
-                         particles_.velocity().empty() ? nullptr : particles_.velocity().front().data(), vnames, {}};
+  std::vector<std::string> vnames =
+      D == 2 ? std::vector<std::string>{"vx", "vy"} : std::vector<std::string>{"vx", "vy", "vz"};
+  output::PointField vel{"velocity", output::ScalarType::Float64,
+                         D,          particles_.velocity().empty() ? nullptr : particles_.velocity().front().data(),
+                         vnames,     {}};
   cloud.fields.push_back(vel);
   cloud.fields.push_back(make_field("pressure", particles_.pressure()));
   cloud.fields.push_back(make_field("number_density", particles_.number_density()));

@@ -19,7 +19,8 @@ template <int D>
 std::uint64_t lattice_key(const Vec<D>& x, Real dl) {
   // 21 bits per axis, offset so negative indices fit: enough for 2 million points per axis.
   std::uint64_t key = 0;
-  for (int a = 0; a < D; ++a) key = (key << 21) | (static_cast<std::uint64_t>(lattice_index(x[a], dl) + (1 << 20)) & 0x1FFFFF);
+  for (int a = 0; a < D; ++a)
+    key = (key << 21) | (static_cast<std::uint64_t>(lattice_index(x[a], dl) + (1 << 20)) & 0x1FFFFF);
   return key;
 }
 }  // namespace

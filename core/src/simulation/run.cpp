@@ -24,7 +24,8 @@ using Clock = std::chrono::steady_clock;
 std::vector<std::string> diagnostics_columns(const Scene& scene, const Diagnostics& d) {
   std::vector<std::string> c{"t", "step", "dt", "dt_limiter"};
   for (const auto& ph : scene.phases) c.push_back("count_" + ph.name);
-  for (const char* k : {"kinetic_energy", "potential_energy", "max_speed", "mach", "max_density_error", "wall_crossings"})
+  for (const char* k :
+       {"kinetic_energy", "potential_energy", "max_speed", "mach", "max_density_error", "wall_crossings"})
     c.emplace_back(k);
   for (const auto& h : d.hooks) c.push_back(h.name);
   for (const char* k : {"cg_iterations_per_solve", "cg_max_residual", "wall_seconds"}) c.emplace_back(k);
@@ -36,8 +37,9 @@ void record_diagnostics(Simulation<D>& sim, output::RunOutput& out, Real wall) {
   const Diagnostics d = sim.diagnostics();
   const auto solver = sim.take_solver_stats();
   const Real per_solve = solver.solves ? static_cast<Real>(solver.iterations) / static_cast<Real>(solver.solves) : 0.0;
-  std::vector<output::CsvValue> row{sim.time(), sim.steps(), sim.last_time_step().dt,
-                                    sim.last_time_step().limiter.empty() ? std::string("-") : sim.last_time_step().limiter};
+  std::vector<output::CsvValue> row{
+      sim.time(), sim.steps(), sim.last_time_step().dt,
+      sim.last_time_step().limiter.empty() ? std::string("-") : sim.last_time_step().limiter};
   for (auto c : d.count_per_phase) row.emplace_back(static_cast<Index>(c));
   row.insert(row.end(), {d.kinetic_energy, d.potential_energy, d.max_speed, d.max_speed / sim.sound_speed(),
                          d.max_density_error, d.wall_crossings});
@@ -99,10 +101,11 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       fail(fmt::format("time-step collapse at step {}, t = {} s: the {} limit gave dt = {} s < guards.dt_min = {} s",
                        sim.steps(), sim.time(), limit.limiter, limit.dt, scene.guards.dt_min));
     if (sim.implicit_viscosity() && !sim.last_solve().converged)
-      fail(fmt::format("implicit viscous solve did not converge at step {}, t = {} s: relative residual {:.3e} after {} "
-                       "iterations (numerics.implicit.tolerance = {}, max_iterations = {})",
-                       sim.steps(), sim.time(), sim.last_solve().relative_residual, sim.last_solve().iterations,
-                       scene.numerics.implicit.tolerance, scene.numerics.implicit.max_iterations));
+      fail(
+          fmt::format("implicit viscous solve did not converge at step {}, t = {} s: relative residual {:.3e} after {} "
+                      "iterations (numerics.implicit.tolerance = {}, max_iterations = {})",
+                      sim.steps(), sim.time(), sim.last_solve().relative_residual, sim.last_solve().iterations,
+                      scene.numerics.implicit.tolerance, scene.numerics.implicit.max_iterations));
     if (scene.guards.stop_on_wall_crossing && sim.last_step_crossings() > 0)
       fail(fmt::format("{} particle(s) reached into a wall at step {}, t = {} s (guards.wall_crossing = stop)",
                        sim.last_step_crossings(), sim.steps(), sim.time()));
@@ -119,8 +122,8 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       const Real rate = static_cast<Real>(sim.steps() - steps_at_progress) / std::max<Real>(w - wall_at_progress, 1e-9);
       const Real sim_rate = sim.time() / std::max<Real>(w, 1e-9);
       const Real eta = sim_rate > 0 ? (t_end - sim.time()) / sim_rate : 0;
-      spdlog::info("step {:>8}  t = {:.6g} s  dt = {:.3e} s ({})  {:.1f} steps/s  ETA {:.0f} s", sim.steps(), sim.time(),
-                   sim.last_time_step().dt, sim.last_time_step().limiter, rate, eta);
+      spdlog::info("step {:>8}  t = {:.6g} s  dt = {:.3e} s ({})  {:.1f} steps/s  ETA {:.0f} s", sim.steps(),
+                   sim.time(), sim.last_time_step().dt, sim.last_time_step().limiter, rate, eta);
       next_progress = w + scene.output.progress_interval;
       steps_at_progress = sim.steps();
       wall_at_progress = w;

@@ -50,14 +50,16 @@ auto with_source(const std::string& src, F&& f) {
   }
 }
 
-bool contains(const std::vector<std::string>& v, std::string_view s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+bool contains(const std::vector<std::string>& v, std::string_view s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
 
 // The fields the core knows that the output may name, in the order they are written.
 const std::vector<std::string>& output_field_names() {
   static const std::vector<std::string> names{
-      std::string(fields::viscosity.name),      std::string(fields::strain_rate.name),
+      std::string(fields::viscosity.name),          std::string(fields::strain_rate.name),
       std::string(fields::effective_pressure.name), std::string(fields::yield_stress.name),
-      std::string(fields::volume_fraction.name), std::string(fields::yielded.name)};
+      std::string(fields::volume_fraction.name),    std::string(fields::yielded.name)};
   return names;
 }
 
@@ -116,7 +118,8 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   reorder();
   mps::number_density<D>(grid_, particles_.position(), kernel_, particles_.number_density(), phase_mask_);
   for (std::size_t i = 0; i < particles_.size(); ++i)
-    if (phase_mask_[i]) particles_.pressure()[i] = eos_.pressure(particles_.density()[i], particles_.number_density()[i]);
+    if (phase_mask_[i])
+      particles_.pressure()[i] = eos_.pressure(particles_.density()[i], particles_.number_density()[i]);
   update_ghosts(0);
   compute_viscosity();
 }
@@ -131,26 +134,30 @@ void Simulation<D>::build_models(const Registry& registry) {
   const std::string src = scene_.source.string();
   for (const auto& ph : scene_.phases) {
     const ModelEntry& e = registry.find(ModelKind::rheology, ph.rheology.model);
-    rheology_.push_back(with_source(src, [&] { return e.create<ModelKind::rheology, D>(ph.rheology.parameters, context_); }));
+    rheology_.push_back(
+        with_source(src, [&] { return e.create<ModelKind::rheology, D>(ph.rheology.parameters, context_); }));
     note_plugin(plugins_used_, e.plugin);
   }
   if (const auto& ep = scene_.effective_pressure) {
     const ModelEntry& e = registry.find(ModelKind::effective_pressure, ep->model);
-    effective_pressure_ = with_source(src, [&] { return e.create<ModelKind::effective_pressure, D>(ep->parameters, context_); });
+    effective_pressure_ =
+        with_source(src, [&] { return e.create<ModelKind::effective_pressure, D>(ep->parameters, context_); });
     note_plugin(plugins_used_, e.plugin);
   }
   const Vec<D> extent = context_.domain_max - context_.domain_min;
   for (std::size_t b = 0; b < scene_.boundaries.size(); ++b) {
     const ModelChoice& choice = scene_.boundaries[b];
     const ModelEntry& e = registry.find(ModelKind::boundary, choice.model);
-    boundaries_.push_back(with_source(src, [&] { return e.create<ModelKind::boundary, D>(choice.parameters, context_); }));
+    boundaries_.push_back(
+        with_source(src, [&] { return e.create<ModelKind::boundary, D>(choice.parameters, context_); }));
     note_plugin(plugins_used_, e.plugin);
     if (auto axis = boundaries_.back()->periodic_axis()) {
       const Real cells = extent[*axis] / scene_.spacing;
       if (std::abs(cells - std::round(cells)) > 1e-6)
-        throw InputError(fmt::format("{}: boundaries[{}]: a periodic axis needs a domain length that is a whole "
-                                     "number of particle spacings; found {} spacings",
-                                     src, b, cells));
+        throw InputError(
+            fmt::format("{}: boundaries[{}]: a periodic axis needs a domain length that is a whole "
+                        "number of particle spacings; found {} spacings",
+                        src, b, cells));
       context_.periodic[static_cast<std::size_t>(*axis)] = true;
     }
     if (boundaries_.back()->moves()) moving_.push_back(b);
@@ -185,7 +192,7 @@ template <int D>
 void Simulation<D>::resolve_fields() {
   const std::string src = scene_.source.string();
   std::map<std::string, std::string> reader;  // field -> the first model that reads it
-  std::set<std::string> written;             // fields some model or hook writes
+  std::set<std::string> written;              // fields some model or hook writes
   auto declare = [&](const FieldUse& use, const std::string& who) {
     for (const auto& f : use.reads) reader.emplace(f, who);
     for (const auto& f : use.writes) written.insert(f);
@@ -201,7 +208,8 @@ void Simulation<D>::resolve_fields() {
     declare(effective_pressure_->fields(), "effective_pressure");
     written.insert(std::string(fields::effective_pressure.name));
   }
-  for (std::size_t b = 0; b < boundaries_.size(); ++b) declare(boundaries_[b]->fields(), fmt::format("boundaries[{}]", b));
+  for (std::size_t b = 0; b < boundaries_.size(); ++b)
+    declare(boundaries_[b]->fields(), fmt::format("boundaries[{}]", b));
   for (std::size_t k = 0; k < hooks_.size(); ++k)
     declare(hooks_[k]->fields(), fmt::format("{} (step hook {})", hook_paths_[k], hook_names_[k]));
 
@@ -211,7 +219,8 @@ void Simulation<D>::resolve_fields() {
   auto named = [&](std::string_view f) { return contains(names, f); };
   auto wants = [&](std::string_view f) { return all || named(f); };
   std::vector<std::string> known = output_field_names();
-  if (written.count(std::string(fields::wall_coupling_scale.name))) known.emplace_back(fields::wall_coupling_scale.name);
+  if (written.count(std::string(fields::wall_coupling_scale.name)))
+    known.emplace_back(fields::wall_coupling_scale.name);
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == "all" || contains(known, names[i])) continue;
     const std::string guess = closest_match(names[i], known);
@@ -224,37 +233,43 @@ void Simulation<D>::resolve_fields() {
   const bool need_phi = reader.count(std::string(fields::volume_fraction.name)) || named(fields::volume_fraction.name);
   const bool need_yield_stress = rheology_yield_stress && (wants(fields::yield_stress.name) ||
                                                            reader.count(std::string(fields::yield_stress.name)));
-  const bool need_yielded = rheology_yielded && (wants(fields::yielded.name) || reader.count(std::string(fields::yielded.name)));
+  const bool need_yielded =
+      rheology_yielded && (wants(fields::yielded.name) || reader.count(std::string(fields::yielded.name)));
   if (named(fields::yield_stress.name) && !rheology_yield_stress)
-    throw InputError(fmt::format("{}: output.fields: \"yield_stress\" is asked for but no phase's rheology provides it", src));
+    throw InputError(
+        fmt::format("{}: output.fields: \"yield_stress\" is asked for but no phase's rheology provides it", src));
   if (named(fields::yielded.name) && !rheology_yielded)
-    throw InputError(fmt::format("{}: output.fields: \"yielded\" (||tau|| > tau_y) is asked for but no phase's rheology "
-                                 "provides it",
-                                 src));
+    throw InputError(
+        fmt::format("{}: output.fields: \"yielded\" (||tau|| > tau_y) is asked for but no phase's rheology "
+                    "provides it",
+                    src));
   if (named(fields::effective_pressure.name) && !effective_pressure_)
-    throw InputError(fmt::format("{}: output.fields: \"effective_pressure\" is asked for but the scene has no "
-                                 "effective_pressure model",
-                                 src));
+    throw InputError(
+        fmt::format("{}: output.fields: \"effective_pressure\" is asked for but the scene has no "
+                    "effective_pressure model",
+                    src));
   // Every field read is computed by somebody, or exists (the core's, a boundary's ghost fields).
   for (const auto& [f, who] : reader) {
     if (f == fields::effective_pressure.name && !effective_pressure_)
-      throw InputError(fmt::format("{}: effective_pressure: {} reads the effective pressure p', which only an "
-                                   "effective_pressure model computes; add an effective_pressure model to the scene",
-                                   src, who));
+      throw InputError(
+          fmt::format("{}: effective_pressure: {} reads the effective pressure p', which only an "
+                      "effective_pressure model computes; add an effective_pressure model to the scene",
+                      src, who));
     const bool computed = f == fields::strain_rate.name || f == fields::volume_fraction.name ||
                           f == fields::viscosity.name || written.count(f) ||
                           (f == fields::yield_stress.name && rheology_yield_stress) ||
                           (f == fields::yielded.name && rheology_yielded);
     if (!computed && !particles_.has_field(f))
-      throw InputError(fmt::format("{}: {} reads the particle field '{}', which nothing in this scene computes", src,
-                                   who, f));
+      throw InputError(
+          fmt::format("{}: {} reads the particle field '{}', which nothing in this scene computes", src, who, f));
   }
   if constexpr (!granular_passes) {
     if (need_strain || need_phi || effective_pressure_)
-      throw InputError(fmt::format("{}: this build of wcmps has the granular passes compiled out "
-                                   "(WCMPS_GRANULAR_PASSES=OFF): the scene needs the strain rate, volume fraction or "
-                                   "effective pressure",
-                                   src));
+      throw InputError(
+          fmt::format("{}: this build of wcmps has the granular passes compiled out "
+                      "(WCMPS_GRANULAR_PASSES=OFF): the scene needs the strain rate, volume fraction or "
+                      "effective pressure",
+                      src));
   }
 
   // Allocate exactly those.
@@ -276,8 +291,10 @@ void Simulation<D>::resolve_fields() {
   if (effective_pressure_field_ && wants(fields::effective_pressure.name))
     output_fields_.emplace_back(fields::effective_pressure.name);
   if (yield_stress_ && wants(fields::yield_stress.name)) output_fields_.emplace_back(fields::yield_stress.name);
-  if (volume_fraction_ && wants(fields::volume_fraction.name)) output_fields_.emplace_back(fields::volume_fraction.name);
-  if (wall_scale_ && named(fields::wall_coupling_scale.name)) output_fields_.emplace_back(fields::wall_coupling_scale.name);
+  if (volume_fraction_ && wants(fields::volume_fraction.name))
+    output_fields_.emplace_back(fields::volume_fraction.name);
+  if (wall_scale_ && named(fields::wall_coupling_scale.name))
+    output_fields_.emplace_back(fields::wall_coupling_scale.name);
 }
 
 // The grid covers the domain and the ghost layers outside it (non-periodic axes).
@@ -348,27 +365,36 @@ void Simulation<D>::setup_models() {
   const Real c0 = eos_.sound_speed;
   if (effective_pressure_) {
     ModelSetup<D> s(context_, c0, particles_, "effective_pressure");
-    with_source(src, [&] { effective_pressure_->setup(s); return 0; });
+    with_source(src, [&] {
+      effective_pressure_->setup(s);
+      return 0;
+    });
   }
   for (std::size_t b = 0; b < boundaries_.size(); ++b) {
     ModelSetup<D> s(context_, c0, particles_, fmt::format("boundaries[{}]", b), ghost_members_[b]);
-    with_source(src, [&] { boundaries_[b]->setup(s); return 0; });
+    with_source(src, [&] {
+      boundaries_[b]->setup(s);
+      return 0;
+    });
   }
   for (std::size_t k = 0; k < hooks_.size(); ++k) {
     ModelSetup<D> s(context_, c0, particles_, hook_paths_[k]);
-    with_source(src, [&] { hooks_[k]->setup(s); return 0; });
+    with_source(src, [&] {
+      hooks_[k]->setup(s);
+      return 0;
+    });
   }
 }
 
 // The members defined here, for both dimensions (the class itself is instantiated in simulation.cpp).
-#define WCMPS_INSTANTIATE_SETUP(D)                                                \
-  template Simulation<D>::Simulation(const Scene&, const Registry&);              \
-  template Simulation<D>::~Simulation();                                          \
-  template void Simulation<D>::build_models(const Registry&);                     \
-  template void Simulation<D>::resolve_fields();                                  \
-  template void Simulation<D>::build_grid();                                      \
-  template void Simulation<D>::derive_sound_speed();                              \
-  template void Simulation<D>::choose_viscous_integration();                      \
+#define WCMPS_INSTANTIATE_SETUP(D)                                   \
+  template Simulation<D>::Simulation(const Scene&, const Registry&); \
+  template Simulation<D>::~Simulation();                             \
+  template void Simulation<D>::build_models(const Registry&);        \
+  template void Simulation<D>::resolve_fields();                     \
+  template void Simulation<D>::build_grid();                         \
+  template void Simulation<D>::derive_sound_speed();                 \
+  template void Simulation<D>::choose_viscous_integration();         \
   template void Simulation<D>::setup_models();
 WCMPS_INSTANTIATE_SETUP(2)
 WCMPS_INSTANTIATE_SETUP(3)

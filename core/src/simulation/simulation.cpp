@@ -18,21 +18,21 @@ constexpr std::size_t constrain_block = 1024;  // particles per boundary constra
 
 template <int D>
 void Simulation<D>::step(Real dt_cap) {
-  move_boundaries();                                        // prescribed motion of moving walls, at t
-  find_neighbours();                                        // the cell grid at r^t
-  update_ghosts(time_);                                     // ghost pressure and velocity from the flow
-  compute_viscosity();                                      // ||E'||, phi_p, p', tau_y, eta (Eq. srt, vf, ep, ev)
+  move_boundaries();     // prescribed motion of moving walls, at t
+  find_neighbours();     // the cell grid at r^t
+  update_ghosts(time_);  // ghost pressure and velocity from the flow
+  compute_viscosity();   // ||E'||, phi_p, p', tau_y, eta (Eq. srt, vf, ep, ev)
   run_hooks(HookPoint::after_viscosity, time_, last_dt_.dt);
-  compute_forces();                                         // div tau (Eq. SS1-3) and grad p^t (Eq. p_grad)
+  compute_forces();  // div tau (Eq. SS1-3) and grad p^t (Eq. p_grad)
   run_hooks(HookPoint::on_forces, time_, last_dt_.dt);
-  const Real dt = choose_time_step(dt_cap);                 // Eq. (CFL)
-  predict(dt);                                              // u*, r* (Eq. u*)
-  update_pressure();                                        // n* at r*, p^{t+dt} (Eq. n, EOS)
+  const Real dt = choose_time_step(dt_cap);  // Eq. (CFL)
+  predict(dt);                               // u*, r* (Eq. u*)
+  update_pressure();                         // n* at r*, p^{t+dt} (Eq. n, EOS)
   run_hooks(HookPoint::after_pressure, time_ + dt, dt);
-  update_ghosts(time_ + dt);                                // ghosts from the new pressure
-  correct(dt);                                              // u^{t+dt} = u* - alpha dt/rho grad p^{t+dt} (Eq. u')
+  update_ghosts(time_ + dt);  // ghosts from the new pressure
+  correct(dt);                // u^{t+dt} = u* - alpha dt/rho grad p^{t+dt} (Eq. u')
   run_hooks(HookPoint::after_correction, time_ + dt, dt);
-  move_particles(dt);                                       // r^{t+dt} = r^t + dt u^{t+dt}, walls, periodic wrap
+  move_particles(dt);  // r^{t+dt} = r^t + dt u^{t+dt}, walls, periodic wrap
   time_ += dt;
   ++steps_;
 }
@@ -48,8 +48,10 @@ void Simulation<D>::move_boundaries() {
 template <int D>
 void Simulation<D>::find_neighbours() {
   ScopedStageTimer timer(timers_, Stage::neighbours);
-  if (steps_ % scene_.numerics.sort_interval == 0) reorder();
-  else grid_.build(particles_.position());
+  if (steps_ % scene_.numerics.sort_interval == 0)
+    reorder();
+  else
+    grid_.build(particles_.position());
 }
 
 template <int D>
@@ -104,11 +106,14 @@ void Simulation<D>::compute_viscosity() {
         const auto i = static_cast<std::size_t>(members[m]);
         block_in_[m] = strain ? strain[i] : 0.0;
         block_p_[m] = p_eff ? p_eff[i] : 0.0;
-        if (tau_y) block_tau_[m] = 0;        // a phase without a yield stress reports 0
+        if (tau_y) block_tau_[m] = 0;  // a phase without a yield stress reports 0
         if (yielded) block_yielded_[m] = 0;
       }
-      const RheologyBlock blk{hi - lo, block_in_.data() + lo, p_eff ? block_p_.data() + lo : nullptr,
-                              block_eta_.data() + lo, tau_y ? block_tau_.data() + lo : nullptr,
+      const RheologyBlock blk{hi - lo,
+                              block_in_.data() + lo,
+                              p_eff ? block_p_.data() + lo : nullptr,
+                              block_eta_.data() + lo,
+                              tau_y ? block_tau_.data() + lo : nullptr,
                               yielded ? block_yielded_.data() + lo : nullptr};
       model.evaluate(blk);
       for (std::size_t m = lo; m < hi; ++m) {
@@ -125,8 +130,10 @@ template <int D>
 void Simulation<D>::compute_forces() {
   ScopedStageTimer timer(timers_, Stage::forces);
   // div tau by operator I, II or III (Eq. SS1-3); zero where the viscosity is integrated implicitly.
-  if (implicit_) std::fill(viscous_force_.begin(), viscous_force_.end(), Vec<D>::Zero());
-  else viscous_term<D>(scene_.numerics.viscous_operator, viscous_input(), viscous_force_, stress_);
+  if (implicit_)
+    std::fill(viscous_force_.begin(), viscous_force_.end(), Vec<D>::Zero());
+  else
+    viscous_term<D>(scene_.numerics.viscous_operator, viscous_input(), viscous_force_, stress_);
   // Eq. (p_grad, erratum 3): grad p^t / rho at r^t.
   mps::pressure_gradient<D>(grid_, particles_.position(), kernel_, context_.n0, particles_.pressure(),
                             particles_.density(), pressure_gradient_, phase_mask_);
@@ -176,9 +183,10 @@ void Simulation<D>::predict_implicit(Real dt) {
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < N; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      implicit_rhs_[ui] = phase_mask_[ui]
-                              ? Vec<D>(u[ui] + dt * (g + viscous_force_[ui] / rho[ui] - (1 - alpha) * pressure_gradient_[ui]))
-                              : u[ui];
+      implicit_rhs_[ui] =
+          phase_mask_[ui]
+              ? Vec<D>(u[ui] + dt * (g + viscous_force_[ui] / rho[ui] - (1 - alpha) * pressure_gradient_[ui]))
+              : u[ui];
     }
   }
   const ImplicitSolverSettings settings{scene_.numerics.implicit.tolerance, scene_.numerics.implicit.max_iterations};
@@ -287,7 +295,7 @@ TimeStepLimit Simulation<D>::time_step_limit() const {
     if (eta[ui] > 0) min_ratio = std::min(min_ratio, rho[ui] / eta[ui]);
   }
   if (implicit_) min_ratio = std::numeric_limits<Real>::infinity();  // backward Euler: no viscous limit
-  for (const auto& hook : hooks_)  // a hook's explicit viscosity keeps its own limit
+  for (const auto& hook : hooks_)                                    // a hook's explicit viscosity keeps its own limit
     if (const Real nu = hook->explicit_kinematic_viscosity(); nu > 0) min_ratio = std::min(min_ratio, 1.0 / nu);
   return wcmps::time_step_limit(scene_.time.cfl, scene_.spacing, D, eos_.sound_speed, std::sqrt(max_speed2), min_ratio,
                                 scene_.time.dt_max);
@@ -351,8 +359,15 @@ GhostAccess<D> Simulation<D>::ghost_access(std::size_t boundary) {
 template <int D>
 ViscousInput<D> Simulation<D>::viscous_input() {
   if (wall_scale_) wall_coupling_ = WallCouplingScale{wall_scale_.span(), wall_scaled_.span()};
-  return ViscousInput<D>{grid_, particles_.position(), particles_.velocity(), viscosity_.span(), wall_mask_, kernel_,
-                         context_.n0, context_.lambda, wall_scale_ ? &wall_coupling_ : nullptr};
+  return ViscousInput<D>{grid_,
+                         particles_.position(),
+                         particles_.velocity(),
+                         viscosity_.span(),
+                         wall_mask_,
+                         kernel_,
+                         context_.n0,
+                         context_.lambda,
+                         wall_scale_ ? &wall_coupling_ : nullptr};
 }
 
 template class Simulation<2>;

@@ -69,25 +69,26 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
     Real diag = rho[i] / dt;
     Vec<D> wall = Vec<D>::Zero();
     ScaledCoupling<D> scaled;
-    in.grid.for_each_neighbour(in.position, static_cast<Index>(i), in.kernel.re, [&](Index j, const Vec<D>&, Real dist) {
-      const auto uj = static_cast<std::size_t>(j);
-      const bool wall_j = in.is_wall[uj];
-      const Real w = in.kernel(dist);
-      const Real c = k * pair_viscosity(eta_i, wall_j ? eta_i : in.viscosity[uj]) * w;
-      if (wall_j && in.wall_scale && in.wall_scale->applies(i, uj)) {
-        scaled.coupling += c;
-        scaled.flux += c * in.velocity[uj];
-        return;
-      }
-      diag += c;
-      if (wall_j) {
-        wall += c * in.velocity[uj];
-      } else {
-        col_[pos] = row_of_particle_[uj];
-        value_[pos] = -c;
-        ++pos;
-      }
-    });
+    in.grid.for_each_neighbour(in.position, static_cast<Index>(i), in.kernel.re,
+                               [&](Index j, const Vec<D>&, Real dist) {
+                                 const auto uj = static_cast<std::size_t>(j);
+                                 const bool wall_j = in.is_wall[uj];
+                                 const Real w = in.kernel(dist);
+                                 const Real c = k * pair_viscosity(eta_i, wall_j ? eta_i : in.viscosity[uj]) * w;
+                                 if (wall_j && in.wall_scale && in.wall_scale->applies(i, uj)) {
+                                   scaled.coupling += c;
+                                   scaled.flux += c * in.velocity[uj];
+                                   return;
+                                 }
+                                 diag += c;
+                                 if (wall_j) {
+                                   wall += c * in.velocity[uj];
+                                 } else {
+                                   col_[pos] = row_of_particle_[uj];
+                                   value_[pos] = -c;
+                                   ++pos;
+                                 }
+                               });
     if (scaled.coupling > 0) {  // a wall law's scaled couplings: s_i c_ig
       const Real s = in.wall_scale->scale[i];
       diag += s * scaled.coupling;
@@ -127,7 +128,8 @@ Eigen::SparseMatrix<Real> ImplicitViscousOperator<D>::matrix() const {
   for (std::size_t r = 0; r < diagonal_.size(); ++r) {
     t.emplace_back(static_cast<int>(r), static_cast<int>(r), diagonal_[r]);
     for (auto k = row_start_[r]; k < row_start_[r + 1]; ++k)
-      t.emplace_back(static_cast<int>(r), static_cast<int>(col_[static_cast<std::size_t>(k)]), value_[static_cast<std::size_t>(k)]);
+      t.emplace_back(static_cast<int>(r), static_cast<int>(col_[static_cast<std::size_t>(k)]),
+                     value_[static_cast<std::size_t>(k)]);
   }
   Eigen::SparseMatrix<Real> a(static_cast<Eigen::Index>(diagonal_.size()), static_cast<Eigen::Index>(diagonal_.size()));
   a.setFromTriplets(t.begin(), t.end());
@@ -138,7 +140,8 @@ template <int D>
 Eigen::VectorXd ImplicitViscousOperator<D>::right_hand_side(std::span<const Vec<D>> b, int axis) const {
   Eigen::VectorXd out(static_cast<Eigen::Index>(diagonal_.size()));
   for (std::size_t k = 0; k < diagonal_.size(); ++k)
-    out[static_cast<Eigen::Index>(k)] = scale_[k] * b[static_cast<std::size_t>(particle_of_row_[k])][axis] + wall_term_[k][axis];
+    out[static_cast<Eigen::Index>(k)] =
+        scale_[k] * b[static_cast<std::size_t>(particle_of_row_[k])][axis] + wall_term_[k][axis];
   return out;
 }
 

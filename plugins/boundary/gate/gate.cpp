@@ -65,9 +65,10 @@ class Gate final : public BoundaryModel<D> {
       bool any = false;
       for (int a = 0; a < D; ++a) any = any || !scene.periodic[static_cast<std::size_t>(a)];
       if (!any)
-        throw InputError(fmt::format("{}.remove_after: every axis is periodic, so the plate cannot be parked outside "
-                                     "the domain; leave remove_after unset",
-                                     path_));
+        throw InputError(
+            fmt::format("{}.remove_after: every axis is periodic, so the plate cannot be parked outside "
+                        "the domain; leave remove_after unset",
+                        path_));
     }
     // The lattice points of the box, as the wall plugin's solid box lays them; points deeper than
     // the layers (r_e) are never a neighbour of the flow and are left out.
@@ -79,7 +80,8 @@ class Gate final : public BoundaryModel<D> {
   void setup(ModelSetup<D>& setup) override {
     const auto ghosts = setup.ghosts();
     if (ghosts.empty()) return;  // no ghost of this boundary: nothing to place
-    const auto b = setup.particles().phase()[static_cast<std::size_t>(ghosts.front())];  // a ghost's phase: its boundary
+    const auto b =
+        setup.particles().phase()[static_cast<std::size_t>(ghosts.front())];  // a ghost's phase: its boundary
     origin_name_ = fmt::format("gate_origin_{}", b);
     origin_ = setup.add_field(FieldName<Vec<D>>(origin_name_));
     const auto origin = origin_.span();
@@ -107,8 +109,8 @@ class Gate final : public BoundaryModel<D> {
     // Inside the plate: out through the nearest face, no velocity into it relative to the plate.
     Index crossed = 0;
     for (std::size_t i = block.begin; i < block.end; ++i)
-      if (block.is_phase[i] && !push_out_of_box<D>(block.position[i], block.velocity[i], state_.lo, state_.hi,
-                                                   state_.velocity))
+      if (block.is_phase[i] &&
+          !push_out_of_box<D>(block.position[i], block.velocity[i], state_.lo, state_.hi, state_.velocity))
         ++crossed;
     return crossed;
   }
@@ -129,23 +131,24 @@ class Gate final : public BoundaryModel<D> {
     for (std::size_t k = 0; k < path.size(); ++k) {
       const Json& row = path[k];
       bool ok = row.is_array() && row.size() == static_cast<std::size_t>(D + 1);
-      for (std::size_t c = 0; ok && c < row.size(); ++c)
-        ok = row[c].is_number() && std::isfinite(row[c].get<Real>());
+      for (std::size_t c = 0; ok && c < row.size(); ++c) ok = row[c].is_number() && std::isfinite(row[c].get<Real>());
       if (!ok)
-        throw InputError(fmt::format("{}[{}]: expected {} ({} real numbers: t [s] and the plate's offset [m]), found {}",
-                                     key, k, row_form, D + 1, show_value(row)));
+        throw InputError(
+            fmt::format("{}[{}]: expected {} ({} real numbers: t [s] and the plate's offset [m]), found {}", key, k,
+                        row_form, D + 1, show_value(row)));
       const Real t = row[0].get<Real>();
       Vec<D> d;
       for (int a = 0; a < D; ++a) d[a] = row[static_cast<std::size_t>(a + 1)].get<Real>();
       if (k == 0 && t < 0)
         throw InputError(fmt::format("{}[0]: expected a time >= 0 s (measured from start_time), found {}", key, t));
       if (k == 0 && !d.isZero(0))
-        throw InputError(fmt::format("{}[0]: expected a zero offset at the first point (the plate starts at its "
-                                     "placement [min, max]), found {}",
-                                     key, show_value(row)));
+        throw InputError(
+            fmt::format("{}[0]: expected a zero offset at the first point (the plate starts at its "
+                        "placement [min, max]), found {}",
+                        key, show_value(row)));
       if (k > 0 && !(t > path_t_.back()))
-        throw InputError(fmt::format("{}[{}]: expected times that increase strictly, found t = {} s after t = {} s", key,
-                                     k, t, path_t_.back()));
+        throw InputError(fmt::format("{}[{}]: expected times that increase strictly, found t = {} s after t = {} s",
+                                     key, k, t, path_t_.back()));
       path_t_.push_back(t);
       path_d_.push_back(d);
     }
@@ -202,7 +205,8 @@ class Gate final : public BoundaryModel<D> {
     Vec<D> off;
     if (state_.removed) {
       std::array<bool, D> periodic{};
-      for (int a = 0; a < D; ++a) periodic[static_cast<std::size_t>(a)] = ctx.grid.periodic()[static_cast<std::size_t>(a)];
+      for (int a = 0; a < D; ++a)
+        periodic[static_cast<std::size_t>(a)] = ctx.grid.periodic()[static_cast<std::size_t>(a)];
       off = parked_offset(ctx.grid.upper(), ctx.kernel.re, periodic);
     } else {
       off = offset(ctx.time);
@@ -235,7 +239,13 @@ class Gate final : public BoundaryModel<D> {
 
 void register_models(Registry& registry) {
   ParameterTable t;
-  ParameterSpec path{"path", ParameterType::array, "", Json(), {}, {}, 0,
+  ParameterSpec path{"path",
+                     ParameterType::array,
+                     "",
+                     Json(),
+                     {},
+                     {},
+                     0,
                      "piecewise-linear motion [[t, dx, dy(, dz)], ...]: the plate's offset [m] from its placement at "
                      "time t [s] after start_time; t increasing from >= 0, the first offset zero, constant after the "
                      "last point (unset: constant velocity)"};
@@ -245,9 +255,11 @@ void register_models(Registry& registry) {
       .optional_vector("velocity", "m/s", -1, Range::any(),
                        "constant velocity of the plate from start_time on (unset: at rest, or the path)")
       .add(std::move(path))
-      .real("start_time", "s", 0.0, Range::non_negative(), "when the motion begins (the plate rests at its placement before)")
-      .optional_real("remove_after", "s", Range::non_negative(),
-                     "from this time on the plate is parked outside the domain and no longer acts on the flow (unset: never)")
+      .real("start_time", "s", 0.0, Range::non_negative(),
+            "when the motion begins (the plate rests at its placement before)")
+      .optional_real(
+          "remove_after", "s", Range::non_negative(),
+          "from this time on the plate is parked outside the domain and no longer acts on the flow (unset: never)")
       .choice("slip", {"no_slip", "free_slip"}, "no_slip",
               "tangential condition relative to the plate: mirrored (no-slip) or copied (free-slip)")
       .integer("layers", 0, Range::closed(0, 20),
@@ -256,7 +268,7 @@ void register_models(Registry& registry) {
       .required_if("max", "shape", {"box"})
       .one_of({"velocity", "path"}, false, "a constant velocity, or a piecewise-linear motion");
   registry.add<Gate>("gate", "moving plate of ghost particles (constant velocity or piecewise-linear path)",
-                              std::move(t));
+                     std::move(t));
 }
 
 }  // namespace

@@ -24,16 +24,18 @@ class CoulombWallFriction final : public StepHook<D> {
 
   std::vector<HookPoint> points() const override { return {HookPoint::after_viscosity}; }
   FieldUse fields() const override {
-    return {{std::string(wcmps::fields::effective_pressure.name), std::string(wcmps::fields::viscosity.name),
-             std::string(wcmps::fields::wall_normal<D>.name), std::string(friction_field)},
-            {std::string(wcmps::fields::wall_coupling_scale.name), std::string(wcmps::fields::wall_coupling_scaled.name)}};
+    return {
+        {std::string(wcmps::fields::effective_pressure.name), std::string(wcmps::fields::viscosity.name),
+         std::string(wcmps::fields::wall_normal<D>.name), std::string(friction_field)},
+        {std::string(wcmps::fields::wall_coupling_scale.name), std::string(wcmps::fields::wall_coupling_scaled.name)}};
   }
 
   void setup(ModelSetup<D>& setup) override {
     if (setup.scene().viscous_operator != ViscousOperator::harmonic_mean)
-      throw InputError(fmt::format("{}.friction: a Coulomb wall needs numerics.viscous_operator = \"harmonic_mean\" "
-                                   "(operator II), found \"{}\"",
-                                   setup.path(), option_name(setup.scene().viscous_operator)));
+      throw InputError(
+          fmt::format("{}.friction: a Coulomb wall needs numerics.viscous_operator = \"harmonic_mean\" "
+                      "(operator II), found \"{}\"",
+                      setup.path(), option_name(setup.scene().viscous_operator)));
     p_eff_ = setup.read(wcmps::fields::effective_pressure);
     eta_ = setup.read(wcmps::fields::viscosity);
     normal_ = setup.read(wcmps::fields::wall_normal<D>);

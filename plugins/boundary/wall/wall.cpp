@@ -36,16 +36,18 @@ class Wall final : public BoundaryModel<D> {
       for (int f = 0; f < 2 * D; ++f)
         if (faces[k] == names[f]) face = f;
       if (face < 0)
-        throw InputError(fmt::format("{}.friction_faces[{}]: unknown face \"{}\"; expected one of {} (the direction of the "
-                                     "wall normal into the flow: a tank's floor is \"+{}\")",
-                                     p.path(), k, faces[k], fmt::join(std::vector<std::string>(names, names + 2 * D), ", "),
-                                     D == 2 ? "y" : "z"));
+        throw InputError(
+            fmt::format("{}.friction_faces[{}]: unknown face \"{}\"; expected one of {} (the direction of the "
+                        "wall normal into the flow: a tank's floor is \"+{}\")",
+                        p.path(), k, faces[k], fmt::join(std::vector<std::string>(names, names + 2 * D), ", "),
+                        D == 2 ? "y" : "z"));
       friction_faces_[static_cast<std::size_t>(face)] = true;
     }
     all_faces_ = faces.empty();
     clamp_ = scene.clamp_negative_pressure;
     if (segment_) {
-      if (D != 2) throw InputError(fmt::format("{}.shape: segment walls are 2-D; use a box or a tank in 3-D", p.path()));
+      if (D != 2)
+        throw InputError(fmt::format("{}.shape: segment walls are 2-D; use a box or a tank in 3-D", p.path()));
       const auto a = p.vector("start"), b = p.vector("end");
       for (int k = 0; k < D; ++k) start_[k] = a[static_cast<std::size_t>(k)], end_[k] = b[static_cast<std::size_t>(k)];
       length_ = (end_ - start_).norm();
@@ -59,7 +61,8 @@ class Wall final : public BoundaryModel<D> {
       for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
       for (int a = 0; a < D; ++a)
         if (!(max_[a] > min_[a]))
-          throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", p.path(), min_[a], max_[a], a));
+          throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", p.path(),
+                                       min_[a], max_[a], a));
     }
     const Index layers = p.integer("layers");
     layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
@@ -135,8 +138,16 @@ class Wall final : public BoundaryModel<D> {
     if (tank_) {
       // Keep the particle inside the interior (except through an open top).
       for (int a = 0; a < D; ++a) {
-        if (x[a] < min_[a]) { x[a] = min_[a]; u[a] = std::max<Real>(u[a], 0); ok = false; }
-        if (x[a] > max_[a] && !(open_top_ && a == D - 1)) { x[a] = max_[a]; u[a] = std::min<Real>(u[a], 0); ok = false; }
+        if (x[a] < min_[a]) {
+          x[a] = min_[a];
+          u[a] = std::max<Real>(u[a], 0);
+          ok = false;
+        }
+        if (x[a] > max_[a] && !(open_top_ && a == D - 1)) {
+          x[a] = max_[a];
+          u[a] = std::min<Real>(u[a], 0);
+          ok = false;
+        }
       }
       return ok;
     }
@@ -199,8 +210,10 @@ void register_wall(Registry& registry) {
       .optional_vector("min", "m", -1, Range::any(), "tank, box: lower corner (tank: of the interior)")
       .optional_vector("max", "m", -1, Range::any(), "tank, box: upper corner (tank: of the interior)")
       .optional_vector("start", "m", -1, Range::any(), "segment: first end point")
-      .optional_vector("end", "m", -1, Range::any(), "segment: second end point (the flow is on the left of start -> end)")
-      .choice("slip", {"no_slip", "free_slip"}, "no_slip", "tangential condition: mirrored (no-slip) or copied (free-slip)")
+      .optional_vector("end", "m", -1, Range::any(),
+                       "segment: second end point (the flow is on the left of start -> end)")
+      .choice("slip", {"no_slip", "free_slip"}, "no_slip",
+              "tangential condition: mirrored (no-slip) or copied (free-slip)")
       .boolean("open_top", true, "tank: no wall above the interior")
       .optional_real("friction", "", Range::closed(0, 10),
                      "no_slip: Coulomb friction coefficient mu_w; the wall's shear stress on a granular particle is "
@@ -217,7 +230,8 @@ void register_wall(Registry& registry) {
       .required_if("end", "shape", {"segment"})
       .only_if("start", "shape", {"segment"})
       .only_if("end", "shape", {"segment"})
-      .only_if("friction", "slip", {"no_slip"}, "a Coulomb limit applies to a no-slip wall; a free-slip wall carries "
+      .only_if("friction", "slip", {"no_slip"},
+               "a Coulomb limit applies to a no-slip wall; a free-slip wall carries "
                "no shear stress")
       .needs("friction_faces", "friction", "the Coulomb coefficient it applies");
   registry.add<Wall>("wall", "solid wall of fixed ghost particles (tank, box or segment)", std::move(t));

@@ -14,7 +14,9 @@ class DepthPressure : public EffectivePressureModel<D> {
   /// weight: w per phase [N/m^3 / g, i.e. kg/m^3]; by_volume_fraction: multiply by phi_p,i.
   DepthPressure(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model,
                 std::vector<Real> weight, bool by_volume_fraction)
-      : granular_(granular_phases(scene.phases)), weight_(std::move(weight)), by_phi_(by_volume_fraction),
+      : granular_(granular_phases(scene.phases)),
+        weight_(std::move(weight)),
+        by_phi_(by_volume_fraction),
         surface_(p, scene, model) {
     g_ = surface_.g(scene);
   }

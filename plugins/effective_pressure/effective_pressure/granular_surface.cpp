@@ -35,9 +35,8 @@ constexpr Real max_column = 1e15;
 }  // namespace
 
 template <int D>
-GranularSurface<D>::GranularSurface(const Vec<D>& gravity, Real spacing,
-                                    const std::array<bool, D>& periodic, const Vec<D>& lower,
-                                    const Vec<D>& upper) {
+GranularSurface<D>::GranularSurface(const Vec<D>& gravity, Real spacing, const std::array<bool, D>& periodic,
+                                    const Vec<D>& lower, const Vec<D>& upper) {
   if (!std::isfinite(spacing) || !(spacing > 0))
     throw std::invalid_argument(
         fmt::format("granular surface: the particle spacing must be finite and > 0, got {}", spacing));
@@ -69,8 +68,9 @@ GranularSurface<D>::GranularSurface(const Vec<D>& gravity, Real spacing,
     if (periodic_[kk]) {
       const Real period = upper[a] - lower[a];
       if (!std::isfinite(period) || !(period > 0))
-        throw std::invalid_argument(fmt::format(
-            "granular surface: periodic axis {} needs a domain with upper > lower, got {} and {}", a, lower[a], upper[a]));
+        throw std::invalid_argument(
+            fmt::format("granular surface: periodic axis {} needs a domain with upper > lower, got {} and {}", a,
+                        lower[a], upper[a]));
       lower_[kk] = lower[a];
       period_[kk] = period;
       const Real n = std::floor(period / dl_);
@@ -125,8 +125,7 @@ void GranularSurface<D>::find(std::span<const Vec<D>> x, std::span<const std::ui
   const std::size_t n = x.size();
   const auto check = [&](const char* what, std::size_t size) {
     if (size != n)
-      throw std::invalid_argument(
-          fmt::format("granular surface: {} has {} entries for {} particles", what, size, n));
+      throw std::invalid_argument(fmt::format("granular surface: {} has {} entries for {} particles", what, size, n));
   };
   check("the target mask", target.size());
   check("the candidate mask", candidate.size());
@@ -174,8 +173,10 @@ void GranularSurface<D>::find(std::span<const Vec<D>> x, std::span<const std::ui
   std::int64_t ids = 1;
   for (std::size_t kk = 0; kk < static_cast<std::size_t>(H); ++kk) {
     crange_[kk] = entries_.empty() ? 0 : cmax[kk] - cmin_[kk] + 1;
-    if (crange_[kk] > 0 && ids > (std::int64_t{1} << 62) / crange_[kk]) packed = false;
-    else ids *= std::max<std::int64_t>(crange_[kk], 1);
+    if (crange_[kk] > 0 && ids > (std::int64_t{1} << 62) / crange_[kk])
+      packed = false;
+    else
+      ids *= std::max<std::int64_t>(crange_[kk], 1);
   }
   // Otherwise only the first axis goes into the id: columns then merge along axis 1 (still exact,
   // as every particle is tested for reach, only slower). Unreachable for any real domain.

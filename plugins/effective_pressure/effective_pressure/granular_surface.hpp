@@ -63,12 +63,11 @@ class GranularSurface {
   /// candidate (phi_i <= 0.5). Other entries of depth and surface are left untouched.
   /// Throws std::invalid_argument (before any parallel work) when a span's size differs from
   /// x.size(). Not const: it reuses scratch buffers (one call at a time per object).
-  void find(std::span<const Vec<D>> x, std::span<const std::uint8_t> target,
-            std::span<const std::uint8_t> candidate, std::span<Real> depth,
-            std::span<Index> surface);
+  void find(std::span<const Vec<D>> x, std::span<const std::uint8_t> target, std::span<const std::uint8_t> candidate,
+            std::span<Real> depth, std::span<Index> surface);
 
  private:
-  static constexpr int H = D - 1;  // number of horizontal axes
+  static constexpr int H = D - 1;              // number of horizontal axes
   using Coords = std::array<std::int64_t, H>;  // column coordinates along the horizontal axes
 
   /// Wrapped horizontal coordinate along horizontal axis k, and its column.

@@ -38,9 +38,9 @@ class SmoothedDynamic final : public EffectivePressureModel<D> {
 void register_smoothed_dynamic(Registry& registry) {
   ParameterTable t;
   add_normalisation_parameter(t);
-  registry.add<SmoothedDynamic>(
-      "smoothed_dynamic", "dry dynamic p' = <p>, the EOS pressure smoothed over the neighbours (erratum 4), >= 0",
-      std::move(t));
+  registry.add<SmoothedDynamic>("smoothed_dynamic",
+                                "dry dynamic p' = <p>, the EOS pressure smoothed over the neighbours (erratum 4), >= 0",
+                                std::move(t));
 }
 
 }  // namespace wcmps::effective_pressure

@@ -23,8 +23,8 @@ class Static final : public DepthPressure<D> {
 }  // namespace
 
 void register_static(Registry& registry) {
-  registry.add<Static>(
-      "static", "dry static p' = rho_b g h, h the depth below the granular surface (phi > 0.5)", ParameterTable{});
+  registry.add<Static>("static", "dry static p' = rho_b g h, h the depth below the granular surface (phi > 0.5)",
+                       ParameterTable{});
 }
 
 }  // namespace wcmps::effective_pressure

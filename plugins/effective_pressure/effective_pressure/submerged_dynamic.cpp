@@ -28,8 +28,9 @@ class SubmergedDynamic final : public EffectivePressureModel<D> {
     const Real g = surface_.g(scene);
     for (const PhaseInfo& ph : scene.phases) {
       // Delta rho_i / rho_i = phi_p,i * phi0 (rho_g - rho_f) / rho_b per phase.
-      ratio_.push_back(ph.granular() && ph.density > 0 ? ph.phi0 * (ph.grain_density - ph.pore_fluid_density) / ph.density : 0);
-      half_cell_.push_back(ph.density * g * scene.spacing / 2);  // rho_b g dl / 2
+      ratio_.push_back(
+          ph.granular() && ph.density > 0 ? ph.phi0 * (ph.grain_density - ph.pore_fluid_density) / ph.density : 0);
+      half_cell_.push_back(ph.density * g * scene.spacing / 2);               // rho_b g dl / 2
       pore_weight_.push_back(ph.granular() ? ph.pore_fluid_density * g : 0);  // rho_f g
     }
     half_spacing_ = scene.spacing / 2;

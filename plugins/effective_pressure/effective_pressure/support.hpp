@@ -60,9 +60,8 @@ std::int32_t granular_phase_of(const ParticleSet<D>& ps, const std::vector<std::
 /// target[i] = 1 for the granular phase particles; candidate[i] = 1 for those with phi_p > 0.5
 /// (candidate only when phi is given).
 template <int D>
-void granular_masks(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular,
-                    std::span<const Real> phi, std::vector<std::uint8_t>& target,
-                    std::vector<std::uint8_t>* candidate) {
+void granular_masks(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular, std::span<const Real> phi,
+                    std::vector<std::uint8_t>& target, std::vector<std::uint8_t>* candidate) {
   const std::size_t n = ps.size();
   target.assign(n, 0);
   if (candidate) candidate->assign(n, 0);
@@ -89,8 +88,8 @@ GranularSurface<D> make_surface_finder(const ParameterValues& p, const SceneCont
   try {
     return GranularSurface<D>(scene.gravity, scene.spacing, scene.periodic, scene.domain_min, scene.domain_max);
   } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("{}: model \"{}\" needs the depth below the granular surface: {}", p.path(), model,
-                                 e.what()));
+    throw InputError(
+        fmt::format("{}: model \"{}\" needs the depth below the granular surface: {}", p.path(), model, e.what()));
   }
 }
 
@@ -100,17 +99,19 @@ void require_submerged(const ParameterValues& p, const SceneContext<D>& scene, c
   for (const PhaseInfo& ph : scene.phases) {
     if (!ph.granular()) continue;
     const auto missing = [&](const char* key, const char* what) {
-      return InputError(fmt::format("{}: model \"{}\" needs {} of every granular phase; phase \"{}\" has no {} "
-                                    "(give grain_density and phi0 instead of the bulk density)",
-                                    p.path(), model, what, ph.name, key));
+      return InputError(
+          fmt::format("{}: model \"{}\" needs {} of every granular phase; phase \"{}\" has no {} "
+                      "(give grain_density and phi0 instead of the bulk density)",
+                      p.path(), model, what, ph.name, key));
     };
     if (!(ph.grain_density > 0)) throw missing("grain_density", "the grain density rho_g");
     if (!(ph.phi0 > 0)) throw missing("phi0", "the initial grain volume fraction phi0");
     if (!(ph.pore_fluid_density > 0))
-      throw InputError(fmt::format("{}: model \"{}\" is a submerged model and needs a pore fluid: phase \"{}\" has "
-                                   "no pore_fluid (name the fluid phase that fills its pores, or use a dry model: "
-                                   "static or smoothed_dynamic)",
-                                   p.path(), model, ph.name));
+      throw InputError(
+          fmt::format("{}: model \"{}\" is a submerged model and needs a pore fluid: phase \"{}\" has "
+                      "no pore_fluid (name the fluid phase that fills its pores, or use a dry model: "
+                      "static or smoothed_dynamic)",
+                      p.path(), model, ph.name));
   }
 }
 

@@ -27,8 +27,8 @@ class MuI final : public RheologyModel {
         eta_max_(p.real("eta_max")),
         eta_0_(p.real("eta_0")) {
     if (!(mu_2_ >= mu_s_))
-      throw InputError(fmt::format("{}.mu_2: expected mu_2 >= mu_s = {} (friction grows with I), found {}", p.path(),
-                                   mu_s_, mu_2_));
+      throw InputError(
+          fmt::format("{}.mu_2: expected mu_2 >= mu_s = {} (friction grows with I), found {}", p.path(), mu_s_, mu_2_));
     if (!(eta_max_ > eta_0_))
       throw InputError(fmt::format("{}.eta_max: expected a cap above the base viscosity eta_0 = {} Pa s, found {}",
                                    p.path(), eta_0_, eta_max_));
@@ -75,7 +75,7 @@ void register_models(Registry& registry) {
   t.real("eta_0", "Pa s", 1e-3, Range::positive(),
          "base viscosity added to eta so that eta > 0 where p' = 0 (not in Jop et al.; water's 1e-3 by default)");
   registry.add<MuI>("mu_i", "mu(I) granular rheology (Jop, Forterre & Pouliquen 2006), exponential regularisation",
-                             std::move(t));
+                    std::move(t));
 }
 
 }  // namespace

@@ -38,10 +38,11 @@ Settings read_settings(const ParameterValues& p, Real beta) {
   s.m = p.optional_real("m").value_or(0);
   const std::optional<Real> eta_max = p.optional_real("eta_max");
   if (!eta_max && beta < 1)
-    throw InputError(fmt::format("{}.eta_max: missing required key when beta < 1 (found beta = {}): eta_0 "
-                                 "||E'||^(beta - 1) has no bound as ||E'|| -> 0; expected a real number in (0, inf) "
-                                 "[Pa s] (the viscosity cap)",
-                                 path, beta));
+    throw InputError(
+        fmt::format("{}.eta_max: missing required key when beta < 1 (found beta = {}): eta_0 "
+                    "||E'||^(beta - 1) has no bound as ||E'|| -> 0; expected a real number in (0, inf) "
+                    "[Pa s] (the viscosity cap)",
+                    path, beta));
   if (eta_max && beta == 1 && !(*eta_max > s.eta_0))
     throw InputError(fmt::format("{}.eta_max: expected a cap above the plastic viscosity eta_0 = {} Pa s, found {}",
                                  path, s.eta_0, *eta_max));
@@ -50,7 +51,8 @@ Settings read_settings(const ParameterValues& p, Real beta) {
   const std::optional<Real> mu_s = p.optional_real("mu_s");
   const std::optional<Real> angle = p.optional_real("friction_angle_deg");
   if (mu_s) s.mu_s = *mu_s;
-  if (angle) s.mu_s = friction_coefficient(*angle, p.string("friction_law") == "tan" ? FrictionLaw::tan : FrictionLaw::sin);
+  if (angle)
+    s.mu_s = friction_coefficient(*angle, p.string("friction_law") == "tan" ? FrictionLaw::tan : FrictionLaw::sin);
   return s;
 }
 
@@ -60,7 +62,8 @@ class Viscoplastic : public RheologyModel {
 
   void evaluate(const RheologyBlock& b) const noexcept override {
     if (s_.biviscous)
-      fill(b, [this](Real rate, Real tau_y) { return biviscous_viscosity(tau_y, s_.eta_0, s_.beta, s_.eta_max, rate); });
+      fill(b,
+           [this](Real rate, Real tau_y) { return biviscous_viscosity(tau_y, s_.eta_0, s_.beta, s_.eta_max, rate); });
     else
       fill(b, [this](Real rate, Real tau_y) {
         return exponential_viscosity(tau_y, s_.eta_0, s_.beta, s_.m, s_.eta_max, rate);
@@ -146,9 +149,8 @@ void register_models(Registry& registry) {
   registry.add<HerschelBulkley>(
       "herschel_bulkley", "Herschel-Bulkley viscoplastic law, exponential or bi-viscous, Drucker-Prager yield stress",
       viscoplastic_table(true));
-  registry.add<Bingham>("bingham",
-                                 "Bingham plastic (Herschel-Bulkley with beta = 1), Drucker-Prager yield stress",
-                                 viscoplastic_table(false));
+  registry.add<Bingham>("bingham", "Bingham plastic (Herschel-Bulkley with beta = 1), Drucker-Prager yield stress",
+                        viscoplastic_table(false));
 }
 
 }  // namespace

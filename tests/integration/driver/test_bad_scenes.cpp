@@ -92,7 +92,8 @@ TEST_CASE("driver bad scene: a bad --set value") {
   const fs::path scene = test_scene("tiny_tank.json");
   expect_bad_run(scene, {"--set", "time.t_end={"}, {"--set time.t_end: value '{' is neither JSON nor a bare word"});
   // A bare word is a string: validation then names the key and the expected number.
-  expect_bad_run(scene, {"--set", "time.t_end=soon"}, {"time.t_end: expected a real number in (0, inf) [s], found \"soon\""});
+  expect_bad_run(scene, {"--set", "time.t_end=soon"},
+                 {"time.t_end: expected a real number in (0, inf) [s], found \"soon\""});
   expect_bad_run(scene, {"--set", "time.cfl=2"}, {"time.cfl: expected a real number in (0, 1] [-], found 2"});
 }
 
@@ -108,8 +109,9 @@ TEST_CASE("driver bad scene: a missing scene file") {
 }
 
 TEST_CASE("driver bad scene: an unknown rheology model lists the known models") {
-  expect_bad_run(bad_scene("unknown_rheology.json"), {},
-                 {"phases[0].rheology.model: unknown rheology model 'carreau_yasuda'", "known rheology models: ", "newtonian"});
+  expect_bad_run(
+      bad_scene("unknown_rheology.json"), {},
+      {"phases[0].rheology.model: unknown rheology model 'carreau_yasuda'", "known rheology models: ", "newtonian"});
   // A near miss gets a did-you-mean.
   expect_bad_run(test_scene("tiny_tank.json"), {"--set", "phases[0].rheology.model=newtonain"},
                  {"unknown rheology model 'newtonain' (did you mean 'newtonian'?)"});
@@ -119,7 +121,8 @@ TEST_CASE("driver bad scene: an unknown rheology model lists the known models") 
 }
 
 TEST_CASE("driver bad scene: a body naming a phase that does not exist") {
-  expect_bad_run(bad_scene("unknown_body_phase.json"), {}, {"bodies[0].phase: no phase named \"sand\"", "phases: water"});
+  expect_bad_run(bad_scene("unknown_body_phase.json"), {},
+                 {"bodies[0].phase: no phase named \"sand\"", "phases: water"});
 }
 
 TEST_CASE("driver bad scene: an out-of-range CFL number") {
@@ -135,8 +138,8 @@ TEST_CASE("driver bad scene: a vector of the wrong length") {
 
 TEST_CASE("driver bad scene: a plugin_paths folder that does not exist") {
   expect_bad_run(bad_scene("missing_plugin_folder.json"), {},
-                 {"plugin_paths[0]: folder", (fs::path(WCMPS_TEST_DATA_DIR) / "bad_scenes" / "no_such_plugin_folder").string(),
-                  "does not exist"});
+                 {"plugin_paths[0]: folder",
+                  (fs::path(WCMPS_TEST_DATA_DIR) / "bad_scenes" / "no_such_plugin_folder").string(), "does not exist"});
 }
 
 TEST_CASE("driver bad scene: a plugin_paths folder holding a junk libjunk.so") {
@@ -160,7 +163,8 @@ TEST_CASE("driver bad scene: a plugin for another API version in plugin_paths is
 }
 
 TEST_CASE("driver bad scene: a typo in a model parameter and a choice") {
-  expect_bad_run(bad_scene("wall_parameter_typo.json"), {}, {"boundaries[0].slipp: unknown key (did you mean 'slip'?)"});
+  expect_bad_run(bad_scene("wall_parameter_typo.json"), {},
+                 {"boundaries[0].slipp: unknown key (did you mean 'slip'?)"});
   expect_bad_run(test_scene("tiny_tank.json"), {"--set", "numerics.kernel=spikey"},
                  {"numerics.kernel: expected one of: spiky, koshizuka, found \"spikey\" (did you mean 'spiky'?)"});
 }
@@ -180,7 +184,8 @@ TEST_CASE("driver bad scene: a bad command line exits 2 with the usage") {
   expect_bad_run(scene, {"--max-steps", "three"}, {"--max-steps: expected a number, found 'three'"});
   expect_bad_run(scene, {"--t-end", "-1"}, {"--t-end: expected a time > 0 [s]"});
   expect_bad_run(scene, {"--frobnicate"}, {"unknown option '--frobnicate'"});
-  expect_bad_run(scene, {"--log-level", "loud"}, {"--log-level: expected trace, debug, info, warn or error, found 'loud'"});
+  expect_bad_run(scene, {"--log-level", "loud"},
+                 {"--log-level: expected trace, debug, info, warn or error, found 'loud'"});
   const DriverResult r = run_driver({"run", scene.string()});
   CHECK(r.exit_code == 2);
   WCMPS_CHECK_CONTAINS(r.err, "run needs an output folder: -o OUT");
@@ -238,7 +243,8 @@ TEST_CASE("driver: a bad scene with --overwrite leaves the existing output folde
 TEST_CASE("driver: check exits 0 on a good scene with the resolved scene on stdout, 2 on a bad one") {
   const OutputTestFolder tmp("check");
   const DriverOptions in_tmp{tmp.path(), {}};
-  const DriverResult good = run_driver({"check", fs::path(WCMPS_SOURCE_DIR "/configs/hydrostatic.json").string()}, in_tmp);
+  const DriverResult good =
+      run_driver({"check", fs::path(WCMPS_SOURCE_DIR "/configs/hydrostatic.json").string()}, in_tmp);
   CHECK(good.exit_code == 0);
   CAPTURE(good.err);
   WCMPS_CHECK_CONTAINS(good.err, "hydrostatic.json: valid (");
@@ -264,7 +270,8 @@ TEST_CASE("driver: check exits 0 on a good scene with the resolved scene on stdo
     WCMPS_CHECK_CONTAINS(r.err, bad);
     CHECK(r.out.empty());
   }
-  const DriverResult set_bad = run_driver({"check", test_scene("tiny_tank.json").string(), "--set", "time.t_ned=1"}, in_tmp);
+  const DriverResult set_bad =
+      run_driver({"check", test_scene("tiny_tank.json").string(), "--set", "time.t_ned=1"}, in_tmp);
   CHECK(set_bad.exit_code == 2);
   WCMPS_CHECK_CONTAINS(set_bad.err, "time.t_ned: unknown key (did you mean 't_end'?)");
   CHECK(tmp.entries().empty());

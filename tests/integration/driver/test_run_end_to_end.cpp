@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 
 #include "support/driver_test_support.hpp"
-#include "support/vtu_reader.hpp"
 #include "support/output_test_folder.hpp"
 #include "support/plugin_test_support.hpp"
+#include "support/vtu_reader.hpp"
 #include "wcmps/base/version.hpp"
 #include "wcmps/plugin/fingerprint.hpp"
 #include "wcmps/plugin/plugin_api.hpp"
@@ -95,7 +95,8 @@ TEST_CASE("driver end to end: the run exits 0 and resolved_scene.json holds ever
   CHECK(r["numerics"]["eos"]["clamp_negative_pressure"] == true);
   // Derived: c0 = 10 sqrt(2 g H), H = the water column's height (particle centres 0.005..0.095, plus dl).
   REQUIRE(r["numerics"]["eos"]["sound_speed"].is_number());
-  CHECK(r["numerics"]["eos"]["sound_speed"].get<double>() == doctest::Approx(10 * std::sqrt(2 * 9.81 * 0.1)).epsilon(1e-9));
+  CHECK(r["numerics"]["eos"]["sound_speed"].get<double>() ==
+        doctest::Approx(10 * std::sqrt(2 * 9.81 * 0.1)).epsilon(1e-9));
   CHECK(r["numerics"]["re"].get<double>() == doctest::Approx(0.031));
   CHECK(r["numerics"]["n0"].get<double>() > 0);
   CHECK(r["output"]["interval"] == output_interval);
@@ -242,9 +243,8 @@ TEST_CASE("driver end to end: diagnostics.csv has the documented columns and one
   const Run run({"--quiet"});
   REQUIRE(run.result.exit_code == 0);
   const Csv csv = read_csv(run.out / "diagnostics.csv");
-  const std::vector<std::string> leading{"t",          "step",           "dt",
-                                         "dt_limiter", "count_water",    "kinetic_energy",
-                                         "potential_energy", "max_speed"};
+  const std::vector<std::string> leading{
+      "t", "step", "dt", "dt_limiter", "count_water", "kinetic_energy", "potential_energy", "max_speed"};
   REQUIRE(csv.header.size() > leading.size());
   CHECK(std::vector<std::string>(csv.header.begin(), csv.header.begin() + 8) == leading);
   CHECK(csv.header.back() == "wall_seconds");
@@ -270,7 +270,8 @@ TEST_CASE("driver end to end: diagnostics.csv has the documented columns and one
   CHECK(number(csv.rows.back()[csv.column("dt")]) > 0);
   CHECK(number(csv.rows.back()[csv.column("max_speed")]) > 0);  // the column has started to spread
   // Potential energy decreases as the column slumps.
-  CHECK(number(csv.rows.back()[csv.column("potential_energy")]) < number(csv.rows.front()[csv.column("potential_energy")]));
+  CHECK(number(csv.rows.back()[csv.column("potential_energy")]) <
+        number(csv.rows.front()[csv.column("potential_energy")]));
 }
 
 TEST_CASE("driver end to end: a second run into the same folder needs --overwrite, which keeps foreign files") {
@@ -365,7 +366,8 @@ TEST_CASE("driver: plugins lists the models of the three kinds and plugins wall 
   CHECK(wall.exit_code == 0);
   WCMPS_CHECK_CONTAINS(wall.out, "boundary model 'wall'");
   WCMPS_CHECK_CONTAINS(wall.out, "from plugin wall 1.0.0");
-  for (const char* part : {"parameter", "default", "shape", "slip", "open_top", "layers", "(required)", "tank|box", "no_slip|free_slip"})
+  for (const char* part :
+       {"parameter", "default", "shape", "slip", "open_top", "layers", "(required)", "tank|box", "no_slip|free_slip"})
     WCMPS_CHECK_CONTAINS(wall.out, part);
   const DriverResult newtonian = run_driver({"plugins", "newtonian"});
   CHECK(newtonian.exit_code == 0);
@@ -378,9 +380,10 @@ TEST_CASE("driver: plugins with an unknown name exits 2 with the known models an
   const DriverResult r = run_driver({"plugins", "nosuch"});
   CHECK(r.exit_code == 2);
   WCMPS_CHECK_CONTAINS(r.err, "no model named 'nosuch'");
-  WCMPS_CHECK_CONTAINS(r.err, "known models: artificial_viscosity, bingham, coulomb_wall_friction, gate, herschel_bulkley, "
-                              "mu_i, newtonian, particle_collision, periodic, smoothed_dynamic, static, submerged_dynamic, "
-                              "submerged_static, wall");
+  WCMPS_CHECK_CONTAINS(r.err,
+                       "known models: artificial_viscosity, bingham, coulomb_wall_friction, gate, herschel_bulkley, "
+                       "mu_i, newtonian, particle_collision, periodic, smoothed_dynamic, static, submerged_dynamic, "
+                       "submerged_static, wall");
   const DriverResult near = run_driver({"plugins", "wal"});
   CHECK(near.exit_code == 2);
   WCMPS_CHECK_CONTAINS(near.err, "no model named 'wal' (did you mean 'wall'?)");
@@ -388,7 +391,9 @@ TEST_CASE("driver: plugins with an unknown name exits 2 with the known models an
   CHECK(two.exit_code == 2);
 }
 
-TEST_CASE("driver: a pressure beyond guards.max_pressure exits 3 naming the cause and a particle and writes the failure state") {
+TEST_CASE(
+    "driver: a pressure beyond guards.max_pressure exits 3 naming the cause and a particle and writes the failure "
+    "state") {
   const Run run({"--quiet", "--set", "guards.max_pressure=1e-9"});
   CAPTURE(run.result.err);
   CHECK(run.result.exit_code == 3);
@@ -425,13 +430,15 @@ TEST_CASE("driver: guards.dt_min above any time step exits 3 with a time-step co
 
 TEST_CASE("driver: a user plugin named by the scene's plugin_paths runs and is recorded in plugins_used") {
   const OutputTestFolder tmp("e2e_user_plugin");
-  const fs::path scene = scene_with_plugin_folder(tmp, "user_rheology_plugin", Json{{"model", "user_constant"}, {"factor", 3}});
+  const fs::path scene =
+      scene_with_plugin_folder(tmp, "user_rheology_plugin", Json{{"model", "user_constant"}, {"factor", 3}});
   // Run from another working directory: the plugin folder is relative to the scene file.
   const Run run({"--quiet", "--max-steps", "3"}, scene, DriverOptions{fs::temp_directory_path(), {}});
   CAPTURE(run.result.err);
   REQUIRE(run.result.exit_code == 0);
   const Json r = read_json(run.out / "resolved_scene.json");
-  CHECK(r["phases"][0]["rheology"] == Json{{"model", "user_constant"}, {"viscosity", 0.002}, {"factor", 3}, {"flavour", "plain"}});
+  CHECK(r["phases"][0]["rheology"] ==
+        Json{{"model", "user_constant"}, {"viscosity", 0.002}, {"factor", 3}, {"flavour", "plain"}});
   bool found = false;
   for (const auto& p : r["run"]["plugins_used"])
     if (p["name"] == "user_rheology") {
@@ -460,7 +467,8 @@ TEST_CASE("driver: a user plugin named by the scene's plugin_paths runs and is r
 
 TEST_CASE("driver: a model in a plugin_paths folder shadows the built-in model of the same name") {
   const OutputTestFolder tmp("e2e_shadow");
-  const fs::path scene = scene_with_plugin_folder(tmp, "shadow_rheology_plugin", Json{{"model", "newtonian"}, {"viscosity", 0.001}});
+  const fs::path scene =
+      scene_with_plugin_folder(tmp, "shadow_rheology_plugin", Json{{"model", "newtonian"}, {"viscosity", 0.001}});
   const Run run({"--quiet", "--max-steps", "1"}, scene);
   CAPTURE(run.result.err);
   REQUIRE(run.result.exit_code == 0);
@@ -483,8 +491,8 @@ TEST_CASE("driver end to end: a granular scene writes the granular fields to VTU
   const Run run({"--quiet", "--max-steps", "2", "--set", "output.interval=1e-9"},
                 fs::path(WCMPS_SOURCE_DIR) / "configs" / "submerged_bed.json");
   REQUIRE(run.result.exit_code == 0);
-  const std::vector<std::string> fields{"viscosity", "strain_rate", "effective_pressure", "yield_stress",
-                                        "volume_fraction", "yielded"};
+  const std::vector<std::string> fields{"viscosity",    "strain_rate",     "effective_pressure",
+                                        "yield_stress", "volume_fraction", "yielded"};
   const Csv csv = read_csv(run.out / "snapshots" / "snapshot_000002.csv");
   const auto vtu = wcmps::testing::read_vtu(run.out / "particles" / "particles_000002.vtu");
   for (const auto& f : fields) {

@@ -5,8 +5,8 @@
 // the real PluginLoader / Registry, and a brute-force O(N^2) granular-surface search.
 #include <doctest/doctest.h>
 
-#include "support/thread_count.hpp"
 #include <omp.h>
+#include "support/thread_count.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,13 +29,13 @@
 namespace wcmps::ep_test {
 
 // Material and discretisation of every bed (SI units): sand in water.
-inline constexpr Real dl = 0.01;          // particle spacing [m]
-inline constexpr Real re_over_dl = 3.1;   // r_e / dl
-inline constexpr Real g = 9.81;           // |gravity| [m/s^2]
-inline constexpr Real rho_f = 1000;       // water [kg/m^3]
-inline constexpr Real rho_g = 2650;       // grains [kg/m^3]
-inline constexpr Real phi0 = 0.6;         // grain volume fraction
-inline constexpr Real sentinel = -7.25;   // what the output holds before a model runs
+inline constexpr Real dl = 0.01;         // particle spacing [m]
+inline constexpr Real re_over_dl = 3.1;  // r_e / dl
+inline constexpr Real g = 9.81;          // |gravity| [m/s^2]
+inline constexpr Real rho_f = 1000;      // water [kg/m^3]
+inline constexpr Real rho_g = 2650;      // grains [kg/m^3]
+inline constexpr Real phi0 = 0.6;        // grain volume fraction
+inline constexpr Real sentinel = -7.25;  // what the output holds before a model runs
 inline constexpr int fluid_phase = 0;
 inline constexpr int granular_phase = 1;
 
@@ -79,9 +79,9 @@ struct Bed {
   std::unique_ptr<ParticleSet<D>> ps = std::make_unique<ParticleSet<D>>();
   mps::Kernel kernel;
   std::unique_ptr<mps::CellGrid<D>> grid;
-  Real y_top = 0;   // height of the top granular row
-  Real h_bed = 0;   // the bed surface: y_top + dl / 2
-  Real h_water = 0; // the water surface (submerged beds): top fluid row + dl / 2
+  Real y_top = 0;    // height of the top granular row
+  Real h_bed = 0;    // the bed surface: y_top + dl / 2
+  Real h_water = 0;  // the water surface (submerged beds): top fluid row + dl / 2
 
   std::size_t size() const { return ps->size(); }
   const Vec<D>& x(std::size_t i) const { return ps->position()[i]; }
@@ -154,9 +154,12 @@ std::unique_ptr<Bed<D>> lattice_bed(int columns, int granular_rows, int fluid_ro
         x[v] = (row + 0.5) * dl;
         // A ghost's phase() is its boundary index: 1 here, the sand phase's number, so that a
         // model that took it for a phase would treat the ghosts as sand.
-        if (row < 0) bed->add(x, ParticleKind::wall, 1);
-        else if (row < granular_rows) bed->add(x, ParticleKind::phase, granular_phase);
-        else bed->add(x, ParticleKind::phase, fluid_phase);
+        if (row < 0)
+          bed->add(x, ParticleKind::wall, 1);
+        else if (row < granular_rows)
+          bed->add(x, ParticleKind::phase, granular_phase);
+        else
+          bed->add(x, ParticleKind::phase, fluid_phase);
       }
     }
   }

@@ -280,8 +280,10 @@ TEST_CASE("effective pressure: submerged_dynamic removes the pore pressure of a 
       CHECK(biased >= columns);  // the interface error is there (and inside the bound)
       check_untouched(*bed, out);
     };
-    if (d == 2) run(std::integral_constant<int, 2>{});
-    else run(std::integral_constant<int, 3>{});
+    if (d == 2)
+      run(std::integral_constant<int, 2>{});
+    else
+      run(std::integral_constant<int, 3>{});
   }
 }
 
@@ -390,8 +392,9 @@ TEST_CASE("effective pressure: submerged_dynamic where the grains carry no overb
 
 TEST_CASE("effective pressure: submerged_dynamic refuses an unknown pore_pressure") {
   auto bed = lattice_bed<2>(12, 4, 2, true);
-  const std::string err =
-      input_error_of([&] { (void)make_model<2>("submerged_dynamic", bed->scene, Json{{"pore_pressure", "drained"}}); });
+  const std::string err = input_error_of([&] {
+    (void)make_model<2>("submerged_dynamic", bed->scene, Json{{"pore_pressure", "drained"}});
+  });
   CHECK(err.find("pore_pressure") != std::string::npos);
   CHECK(err.find("hydrostatic") != std::string::npos);
 }

@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "unit/effective_pressure/ep_test_support.hpp"
 #include "granular_surface.hpp"  // plugins/effective_pressure/effective_pressure/
+#include "unit/effective_pressure/ep_test_support.hpp"
 
 using wcmps::Index;
 using wcmps::Real;
 using wcmps::Vec;
-using wcmps::ep_test::brute_force_surface;
 using wcmps::effective_pressure::GranularSurface;
+using wcmps::ep_test::brute_force_surface;
 
 namespace {
 
@@ -54,8 +54,8 @@ int compare(const Cloud<D>& c, const Vec<D>& gravity, const std::array<bool, D>&
     if (periodic[static_cast<std::size_t>(a)]) period[a] = upper[a] - lower[a];
   std::vector<Real> depth_ref;
   std::vector<Index> surface_ref;
-  brute_force_surface<D>(c.x, c.target, c.candidate, finder.vertical_axis(), finder.up_sign(), finder.reach(), period, depth_ref,
-                         surface_ref);
+  brute_force_surface<D>(c.x, c.target, c.candidate, finder.vertical_axis(), finder.up_sign(), finder.reach(), period,
+                         depth_ref, surface_ref);
   int mismatches = 0, others = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (depth[i] != depth_ref[i] || surface[i] != surface_ref[i]) {

@@ -72,8 +72,8 @@ GhostView gate_ghosts(const Simulation<2>& sim, std::int32_t boundary = 1) {
 struct Motion {
   Real start = 0;
   Vec<2> velocity = Vec<2>::Zero();
-  std::vector<Real> t;      // path times (from start); empty: constant velocity
-  std::vector<Vec<2>> d;    // path offsets
+  std::vector<Real> t;    // path times (from start); empty: constant velocity
+  std::vector<Vec<2>> d;  // path offsets
   Vec<2> offset(Real time) const {
     const Real tau = time - start;
     if (t.empty()) return tau > 0 ? Vec<2>(velocity * tau) : Vec<2>::Zero();
@@ -98,9 +98,10 @@ struct Motion {
 // True when the ghost at x has a phase particle within r_e.
 bool has_phase_neighbour(const Simulation<2>& sim, const Vec<2>& x) {
   bool any = false;
-  sim.grid().for_each_neighbour_of_point(sim.particles().position(), x, sim.kernel().re, [&](Index j, const Vec<2>&, Real) {
-    if (!sim.particles().is_wall(static_cast<std::size_t>(j))) any = true;
-  });
+  sim.grid().for_each_neighbour_of_point(sim.particles().position(), x, sim.kernel().re,
+                                         [&](Index j, const Vec<2>&, Real) {
+                                           if (!sim.particles().is_wall(static_cast<std::size_t>(j))) any = true;
+                                         });
   return any;
 }
 
@@ -108,8 +109,8 @@ bool has_phase_neighbour(const Simulation<2>& sim, const Vec<2>& x) {
 // its initial position + offset(t) of the step's start (move() places the ghosts at the start of
 // the step) exactly, and that ghosts without a phase neighbour move with the plate velocity at
 // the end of the step (the last update_ghosts is at t + dt). Returns the number of steps.
-Index follow_motion(Simulation<2>& sim, const Motion& m, Real t_end, const std::map<Index, Vec<2>>& x0,
-                    Real& max_error, Index& velocity_checks) {
+Index follow_motion(Simulation<2>& sim, const Motion& m, Real t_end, const std::map<Index, Vec<2>>& x0, Real& max_error,
+                    Index& velocity_checks) {
   Index steps = 0;
   max_error = 0;
   velocity_checks = 0;
@@ -126,7 +127,8 @@ Index follow_motion(Simulation<2>& sim, const Motion& m, Real t_end, const std::
       exact = exact && x == want;
       max_error = std::max(max_error, (x - want).cwiseAbs().maxCoeff());
     }
-    REQUIRE_MESSAGE(exact, "step " << steps << ", t = " << t << ": ghosts off their path by up to " << max_error << " m");
+    REQUIRE_MESSAGE(exact,
+                    "step " << steps << ", t = " << t << ": ghosts off their path by up to " << max_error << " m");
     const Vec<2> v = m.plate_velocity(sim.time());
     bool plate_velocity = true;
     for (const auto& [id, u] : g.u) {
@@ -134,7 +136,8 @@ Index follow_motion(Simulation<2>& sim, const Motion& m, Real t_end, const std::
       plate_velocity = plate_velocity && u == v;
       ++velocity_checks;
     }
-    REQUIRE_MESSAGE(plate_velocity, "step " << steps << ", t = " << sim.time() << ": a ghost away from the flow does not move with the plate");
+    REQUIRE_MESSAGE(plate_velocity, "step " << steps << ", t = " << sim.time()
+                                            << ": a ghost away from the flow does not move with the plate");
   }
   return steps;
 }
@@ -185,7 +188,8 @@ TEST_CASE("gate: ghosts follow placement + v t exactly through reorderings every
                                 << " s, largest deviation from placement + v t: " << max_error << " m");
 }
 
-TEST_CASE("gate: a piecewise-linear path with a start time - before the start - on each segment - after the last point") {
+TEST_CASE(
+    "gate: a piecewise-linear path with a start time - before the start - on each segment - after the last point") {
   const ThreadCount one_thread(1);
   const Builtins b;
   // Rests until 0.01 s, then along the path (times from start_time): right 2 cm in 10 ms, up
@@ -221,7 +225,8 @@ TEST_CASE("gate: a piecewise-linear path with a start time - before the start - 
   MESSAGE("path: " << steps << " steps to t = " << sim->time() << " s, largest deviation " << max_error << " m");
 }
 
-TEST_CASE("gate: ghost velocity is the plate velocity plus the mirrored (no-slip) or copied (free-slip) tangential flow") {
+TEST_CASE(
+    "gate: ghost velocity is the plate velocity plus the mirrored (no-slip) or copied (free-slip) tangential flow") {
   const ThreadCount one_thread(1);
   const Builtins b;
   // The gate against the water column's right side, lifted at 1 m/s from t = 0. At construction
@@ -304,7 +309,8 @@ TEST_CASE("gate: a water column is held while the gate rests and released when i
     if (t <= t0) {
       held_front = std::max(held_front, front);
       const PhaseState<2> s = phase_state(*sim);
-      for (std::size_t k = 0; k < s.x.size(); ++k) held_displacement = std::max(held_displacement, (s.x[k] - s0.x[k]).norm());
+      for (std::size_t k = 0; k < s.x.size(); ++k)
+        held_displacement = std::max(held_displacement, (s.x[k] - s0.x[k]).norm());
     }
     if (t_past_gate < 0 && front > l0 + w + dl) t_past_gate = t;
     if (front_at_clear < 0 && bottom >= H) front_at_clear = front;
@@ -321,11 +327,11 @@ TEST_CASE("gate: a water column is held while the gate rests and released when i
   CHECK(front_at_clear > l0 + w + 0.05);
   const auto fault = sim->check_guards();
   CHECK_MESSAGE(!fault.has_value(), (fault ? fault->cause + ": " + fault->detail : std::string()));
-  MESSAGE("gate dam: held to t = " << t0 << " s (front " << held_front << " m, largest displacement " << held_displacement
-                                   << " m); front past the gate at t = " << t_past_gate << " s; front " << front_at_clear
-                                   << " m when the plate cleared the column (t = " << t0 + H / vg << " s); "
-                                   << sim->steps() << " steps in " << sw.seconds() << " s; wall push-backs "
-                                   << sim->diagnostics().wall_crossings);
+  MESSAGE("gate dam: held to t = " << t0 << " s (front " << held_front << " m, largest displacement "
+                                   << held_displacement << " m); front past the gate at t = " << t_past_gate
+                                   << " s; front " << front_at_clear << " m when the plate cleared the column (t = "
+                                   << t0 + H / vg << " s); " << sim->steps() << " steps in " << sw.seconds()
+                                   << " s; wall push-backs " << sim->diagnostics().wall_crossings);
 }
 
 TEST_CASE("gate: a gate at rest acts exactly as a fixed wall box") {

@@ -9,9 +9,12 @@
 using namespace wcmps;
 
 TEST_CASE("measure: Bingham Poiseuille matches the docs/reference_data.md table for the paper's three yield stresses") {
-  struct Row { Real tau_y, y0, u0, u_half; };
+  struct Row {
+    Real tau_y, y0, u0, u_half;
+  };
   // docs/reference_data.md section 1 (h = 0.5, f_p = 6.667, eta_0 = 0.25); the table rounds to 4 decimals.
-  for (const Row& r : {Row{1.0, 0.150, 1.6335, 1.5001}, Row{0.6, 0.090, 2.2415, 1.9001}, Row{0.0, 0.0, 3.3335, 2.5001}}) {
+  for (const Row& r :
+       {Row{1.0, 0.150, 1.6335, 1.5001}, Row{0.6, 0.090, 2.2415, 1.9001}, Row{0.0, 0.0, 3.3335, 2.5001}}) {
     const BinghamPoiseuille b{6.667, 0.25, r.tau_y, 0.5, 0.0};
     CAPTURE(r.tau_y);
     CHECK(b.plug_half_width() == doctest::Approx(r.y0).epsilon(1e-3));

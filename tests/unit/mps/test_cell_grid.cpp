@@ -28,9 +28,8 @@ struct Pair {
 /// Brute force: every j != i, the image of r_j closest to r_i found by trying shifts of -2..2
 /// periods on each periodic axis (no rounding formula), kept when |d| < re.
 template <int D>
-std::vector<Pair<D>> brute_neighbours(const std::vector<Vec<D>>& x, const Vec<D>& xi, Index skip,
-                                      Real re, const Vec<D>& lo, const Vec<D>& hi,
-                                      const std::array<bool, D>& periodic) {
+std::vector<Pair<D>> brute_neighbours(const std::vector<Vec<D>>& x, const Vec<D>& xi, Index skip, Real re,
+                                      const Vec<D>& lo, const Vec<D>& hi, const std::array<bool, D>& periodic) {
   std::vector<Pair<D>> out;
   for (Index j = 0; j < static_cast<Index>(x.size()); ++j) {
     if (j == skip) continue;
@@ -52,8 +51,7 @@ std::vector<Pair<D>> brute_neighbours(const std::vector<Vec<D>>& x, const Vec<D>
 }
 
 template <int D>
-std::vector<Pair<D>> grid_neighbours(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Index i,
-                                     Real re) {
+std::vector<Pair<D>> grid_neighbours(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Index i, Real re) {
   std::vector<Pair<D>> out;
   grid.for_each_neighbour(std::span<const Vec<D>>(x), i, re, [&](Index j, const Vec<D>& d, Real r) {
     out.push_back({j, d, r});
@@ -69,14 +67,13 @@ void sort_by_j(std::vector<Pair<D>>& v) {
 /// Compares the grid's neighbours of every particle (and of a few free points) with brute force;
 /// returns the total number of pairs seen.
 template <int D>
-std::size_t compare_with_brute_force(const CellGrid<D>& grid, const std::vector<Vec<D>>& x,
-                                     Real re) {
+std::size_t compare_with_brute_force(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Real re) {
   const Real scale = grid.extent().maxCoeff();
   std::size_t pairs = 0;
   for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
     auto got = grid_neighbours(grid, x, i, re);
-    auto want = brute_neighbours<D>(x, x[static_cast<std::size_t>(i)], i, re, grid.lower(),
-                                    grid.upper(), grid.periodic());
+    auto want =
+        brute_neighbours<D>(x, x[static_cast<std::size_t>(i)], i, re, grid.lower(), grid.upper(), grid.periodic());
     sort_by_j(got);
     sort_by_j(want);
     CAPTURE(i);
@@ -98,10 +95,9 @@ std::size_t compare_with_brute_force(const CellGrid<D>& grid, const std::vector<
       p[a] = grid.lower()[a] + (1.2 * u(rng) - 0.1) * grid.extent()[a];
     }
     std::vector<Pair<D>> got;
-    grid.for_each_neighbour_of_point(std::span<const Vec<D>>(x), p, re,
-                                     [&](Index j, const Vec<D>& d, Real r) {
-                                       got.push_back({j, d, r});
-                                     });
+    grid.for_each_neighbour_of_point(std::span<const Vec<D>>(x), p, re, [&](Index j, const Vec<D>& d, Real r) {
+      got.push_back({j, d, r});
+    });
     auto want = brute_neighbours<D>(x, p, -1, re, grid.lower(), grid.upper(), grid.periodic());
     sort_by_j(got);
     sort_by_j(want);
@@ -228,18 +224,16 @@ TEST_CASE("mps cell grid: neighbour relation is symmetric and antisymmetric in r
   const auto x = random_particles(grid, 500, 3);
   grid.build(x);
   for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
-    grid.for_each_neighbour(std::span<const Vec<2>>(x), i, 0.1,
-                            [&](Index j, const Vec<2>& d, Real) {
-                              bool found = false;
-                              grid.for_each_neighbour(std::span<const Vec<2>>(x), j, 0.1,
-                                                      [&](Index k, const Vec<2>& dk, Real) {
-                                                        if (k == i) {
-                                                          found = true;
-                                                          CHECK((d + dk).norm() <= 1e-15);
-                                                        }
-                                                      });
-                              CHECK(found);
-                            });
+    grid.for_each_neighbour(std::span<const Vec<2>>(x), i, 0.1, [&](Index j, const Vec<2>& d, Real) {
+      bool found = false;
+      grid.for_each_neighbour(std::span<const Vec<2>>(x), j, 0.1, [&](Index k, const Vec<2>& dk, Real) {
+        if (k == i) {
+          found = true;
+          CHECK((d + dk).norm() <= 1e-15);
+        }
+      });
+      CHECK(found);
+    });
   }
 }
 
@@ -272,15 +266,13 @@ TEST_CASE("mps cell grid: outside and non-finite positions do not crash") {
   CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, {true, false});
   const Real nan = std::numeric_limits<Real>::quiet_NaN();
   const Real inf = std::numeric_limits<Real>::infinity();
-  std::vector<Vec<2>> x = {Vec<2>(0.5, 0.5),  Vec<2>(0.55, 0.5),  Vec<2>(nan, 0.5),
-                           Vec<2>(0.5, inf),  Vec<2>(-inf, -inf), Vec<2>(1e300, -1e300),
-                           Vec<2>(0.5, 1.05), Vec<2>(0.52, 1.1)};
+  std::vector<Vec<2>> x = {Vec<2>(0.5, 0.5),   Vec<2>(0.55, 0.5),     Vec<2>(nan, 0.5),  Vec<2>(0.5, inf),
+                           Vec<2>(-inf, -inf), Vec<2>(1e300, -1e300), Vec<2>(0.5, 1.05), Vec<2>(0.52, 1.1)};
   grid.build(x);
   check_sort(grid, x);
   auto count = [&](Index i) {
     int c = 0;
-    grid.for_each_neighbour(std::span<const Vec<2>>(x), i, 0.1,
-                            [&](Index, const Vec<2>&, Real) { ++c; });
+    grid.for_each_neighbour(std::span<const Vec<2>>(x), i, 0.1, [&](Index, const Vec<2>&, Real) { ++c; });
     return c;
   };
   CHECK(count(0) == 1);
@@ -303,8 +295,7 @@ TEST_CASE("mps cell grid: invalid construction and radius throw") {
   CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 2), Vec<2>(1, 1), 0.1), std::invalid_argument);
   CHECK_THROWS_AS(CellGrid<3>(Vec<3>(0, 0, 0), Vec<3>(1, 1, 1), 1e-4), std::invalid_argument);
   // A periodic axis needs >= 3 cells: extent 1 with cell size 0.4 gives 2.
-  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.4, P{true, false}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.4, P{true, false}), std::invalid_argument);
   CHECK_NOTHROW(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.4, P{false, false}));
   CHECK_NOTHROW(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 1.0 / 3, P{true, true}));
   // A box smaller than one cell is one cell along that axis.
@@ -316,8 +307,7 @@ TEST_CASE("mps cell grid: invalid construction and radius throw") {
   CHECK_NOTHROW(grid.require_radius(0.05));
   CHECK_THROWS_AS(grid.require_radius(0.1000001), std::invalid_argument);
   CHECK_THROWS_AS(grid.require_radius(0.0), std::invalid_argument);
-  CHECK_THROWS_AS(grid.require_radius(std::numeric_limits<Real>::infinity()),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(grid.require_radius(std::numeric_limits<Real>::infinity()), std::invalid_argument);
   // Every width is >= the cell size, despite rounding.
   for (const Real h : {0.1, 0.07, 1.0 / 3, 0.2 + 1e-16}) {
     const CellGrid<3> g(Vec<3>(0, 0, 0), Vec<3>(1, 0.7, 0.3), h);

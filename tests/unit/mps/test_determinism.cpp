@@ -39,8 +39,8 @@ struct Outputs {
 };
 
 template <int D>
-Outputs<D> run_all(int threads, const std::vector<Vec<D>>& x, const std::vector<Real>& f,
-                   const std::vector<Vec<D>>& u, const std::vector<std::uint8_t>& active) {
+Outputs<D> run_all(int threads, const std::vector<Vec<D>>& x, const std::vector<Real>& f, const std::vector<Vec<D>>& u,
+                   const std::vector<std::uint8_t>& active) {
   omp_set_num_threads(threads);
   const Real h = 0.05;
   const Kernel w{KernelType::spiky, h};
@@ -120,6 +120,4 @@ TEST_CASE("mps determinism: 2-D operators are bitwise identical on 1, 2 and 3 th
   check_determinism<2>(12000);  // > 8192: the grid's parallel binning is exercised too
 }
 
-TEST_CASE("mps determinism: 3-D operators are bitwise identical on 1, 2 and 3 threads") {
-  check_determinism<3>(10000);
-}
+TEST_CASE("mps determinism: 3-D operators are bitwise identical on 1, 2 and 3 threads") { check_determinism<3>(10000); }

@@ -139,8 +139,7 @@ TEST_CASE("mps free surface: gradient error of a linear field in the first layer
     CAPTURE(ex.dim);
     CAPTURE(kernel_name(ex.type));
     CAPTURE(ex.ratio);
-    const LayerErrors e =
-        ex.dim == 2 ? measure<2>(ex.type, ex.ratio) : measure<3>(ex.type, ex.ratio);
+    const LayerErrors e = ex.dim == 2 ? measure<2>(ex.type, ex.ratio) : measure<3>(ex.type, ex.ratio);
     for (int layer = 0; layer < 3; ++layer) {
       CAPTURE(layer);
       // Bounded by the measured value with a 1% margin, and not better than it by more than 1%

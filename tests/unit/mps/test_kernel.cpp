@@ -70,8 +70,6 @@ TEST_CASE("mps kernel: validate rejects a bad radius") {
   CHECK_NOTHROW(validate(Kernel{KernelType::spiky, 0.1}));
   CHECK_THROWS_AS(validate(Kernel{KernelType::spiky, 0.0}), std::invalid_argument);
   CHECK_THROWS_AS(validate(Kernel{KernelType::koshizuka, -1.0}), std::invalid_argument);
-  CHECK_THROWS_AS(validate(Kernel{KernelType::spiky, std::numeric_limits<Real>::quiet_NaN()}),
-                  std::invalid_argument);
-  CHECK_THROWS_AS(validate(Kernel{KernelType::spiky, std::numeric_limits<Real>::infinity()}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(validate(Kernel{KernelType::spiky, std::numeric_limits<Real>::quiet_NaN()}), std::invalid_argument);
+  CHECK_THROWS_AS(validate(Kernel{KernelType::spiky, std::numeric_limits<Real>::infinity()}), std::invalid_argument);
 }

@@ -106,11 +106,9 @@ TEST_CASE("mps lattice constants: 3-D spiky values are close to the continuous i
 
 TEST_CASE("mps lattice constants: bad arguments throw") {
   CHECK_THROWS_AS(lattice_constants<2>(Kernel{KernelType::spiky, 2.1}, 0.0), std::invalid_argument);
-  CHECK_THROWS_AS(lattice_constants<2>(Kernel{KernelType::spiky, 2.1}, -1.0),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(lattice_constants<2>(Kernel{KernelType::spiky, 2.1}, -1.0), std::invalid_argument);
   CHECK_THROWS_AS(lattice_constants<3>(Kernel{KernelType::spiky, 0.0}, 1.0), std::invalid_argument);
   // re <= l0: no lattice neighbour.
   CHECK_THROWS_AS(lattice_constants<2>(Kernel{KernelType::spiky, 1.0}, 1.0), std::invalid_argument);
-  CHECK_THROWS_AS(lattice_constants<3>(Kernel{KernelType::koshizuka, 0.5}, 1.0),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(lattice_constants<3>(Kernel{KernelType::koshizuka, 0.5}, 1.0), std::invalid_argument);
 }

@@ -76,8 +76,7 @@ template <int D>
 Mat<D> some_matrix() {
   Mat<D> a;
   for (int r = 0; r < D; ++r) {
-    for (int c = 0; c < D; ++c)
-      a(r, c) = 0.3 * (r + 1) - 0.7 * c + 0.11 * r * c + (r == c ? 1.5 : 0);
+    for (int c = 0; c < D; ++c) a(r, c) = 0.3 * (r + 1) - 0.7 * c + 0.11 * r * c + (r == c ? 1.5 : 0);
   }
   return a;
 }
@@ -323,18 +322,15 @@ TEST_CASE("mps operators: bad arguments throw before anything is written") {
   CHECK_THROWS_AS(gradient<2>(grid, lc.x, lc.kernel, n0, shortv, vout), std::invalid_argument);
   CHECK_THROWS_AS(gradient<2>(grid, lc.x, lc.kernel, 0.0, f, vout), std::invalid_argument);
   CHECK_THROWS_AS(laplacian<2>(grid, lc.x, lc.kernel, n0, -1.0, f, out), std::invalid_argument);
-  CHECK_THROWS_AS(
-      laplacian<2>(grid, lc.x, lc.kernel, n0, std::numeric_limits<Real>::quiet_NaN(), f, out),
-      std::invalid_argument);
+  CHECK_THROWS_AS(laplacian<2>(grid, lc.x, lc.kernel, n0, std::numeric_limits<Real>::quiet_NaN(), f, out),
+                  std::invalid_argument);
   std::vector<std::uint8_t> bad_mask(np + 1, 1);
   CHECK_THROWS_AS(number_density<2>(grid, lc.x, lc.kernel, out, bad_mask), std::invalid_argument);
   const Kernel too_wide{KernelType::spiky, 2 * lc.kernel.re};  // exceeds the cell size
   CHECK_THROWS_AS(number_density<2>(grid, lc.x, too_wide, out), std::invalid_argument);
-  CHECK_THROWS_AS(number_density<2>(grid, lc.x, Kernel{KernelType::spiky, 0.0}, out),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(number_density<2>(grid, lc.x, Kernel{KernelType::spiky, 0.0}, out), std::invalid_argument);
   std::vector<Real> rho_short(np - 1, 1.0);
-  CHECK_THROWS_AS(pressure_gradient<2>(grid, lc.x, lc.kernel, n0, f, rho_short, vout),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(pressure_gradient<2>(grid, lc.x, lc.kernel, n0, f, rho_short, vout), std::invalid_argument);
   std::vector<Mat<2>> E(np, Mat<2>::Zero());
   CHECK_THROWS_AS(strain_rate_norm<2>(E, shortv), std::invalid_argument);
   for (const Real v : out) CHECK(v == -1.0);

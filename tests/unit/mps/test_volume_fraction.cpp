@@ -69,6 +69,7 @@ TEST_CASE("volume fraction: a dry free surface gives n_i / n0, and a lone partic
   std::vector<Real> phi(x.size()), n(x.size());
   volume_fraction<2>(grid, x, kernel, n0, granular, wall, phi);
   number_density<2>(grid, x, kernel, n);
-  for (std::size_t i = 0; i + 1 < x.size(); ++i) CHECK(phi[i] == doctest::Approx(std::min(1.0, n[i] / n0)).epsilon(1e-14));
+  for (std::size_t i = 0; i + 1 < x.size(); ++i)
+    CHECK(phi[i] == doctest::Approx(std::min(1.0, n[i] / n0)).epsilon(1e-14));
   CHECK(phi.back() == 0.0);  // n = 0: no neighbours, no volume
 }

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "support/vtu_reader.hpp"
 #include "support/output_test_folder.hpp"
+#include "support/vtu_reader.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/output/atomic_file.hpp"
 #include "wcmps/output/csv_writer.hpp"
@@ -95,7 +95,10 @@ TEST_CASE("AtomicFile destroyed without commit leaves neither the file nor a tem
 
   // An existing target is left as it was.
   wcmps::output::write_file_atomically(folder / "kept.txt", "kept");
-  { AtomicFile file(folder / "kept.txt"); file.write("overwritten", 11); }
+  {
+    AtomicFile file(folder / "kept.txt");
+    file.write("overwritten", 11);
+  }
   CHECK(read_whole_file(folder / "kept.txt") == "kept");
   CHECK(folder.entries() == std::vector<std::string>{"kept.txt"});
 }
@@ -144,8 +147,7 @@ TEST_CASE("writing into a read-only folder throws IoError and leaves nothing beh
 TEST_CASE("renaming over a folder fails with IoError and removes the temporary file") {
   const OutputTestFolder folder("atomic_rename");
   std::filesystem::create_directories(folder / "taken" / "inside");
-  const std::string message =
-      io_error_message([&] { wcmps::output::write_file_atomically(folder / "taken", "x"); });
+  const std::string message = io_error_message([&] { wcmps::output::write_file_atomically(folder / "taken", "x"); });
   CHECK(message.find((folder / "taken").string()) != std::string::npos);
   CHECK(folder.entries() == std::vector<std::string>{"taken"});
 }

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "support/vtu_reader.hpp"
 #include "support/output_test_folder.hpp"
+#include "support/vtu_reader.hpp"
 #include "wcmps/output/csv_writer.hpp"
 
 using wcmps::output::CsvTable;
@@ -97,8 +97,8 @@ TEST_CASE("a CSV snapshot orders its columns and writes names and labels and exa
 
   const Rows rows = read_csv(path);
   REQUIRE(rows.size() == n + 1);
-  CHECK(rows[0] == std::vector<std::string>{"id", "phase", "x", "y", "vx", "vy", "pressure", "neighbours",
-                                            "stress_0", "stress_1"});
+  CHECK(rows[0] == std::vector<std::string>{"id", "phase", "x", "y", "vx", "vy", "pressure", "neighbours", "stress_0",
+                                            "stress_1"});
   CHECK(rows[1][1] == "grain");
   CHECK(rows[2][1] == "water, clear");
   CHECK(rows[3][1] == "9");

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "support/vtu_reader.hpp"
 #include "support/output_test_folder.hpp"
+#include "support/vtu_reader.hpp"
 #include "wcmps/output/pvd_writer.hpp"
 
 using wcmps::output::PvdCollection;

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "support/vtu_reader.hpp"
 #include "support/output_test_folder.hpp"
+#include "support/vtu_reader.hpp"
 #include "wcmps/output/vtu_writer.hpp"
 
 using wcmps::output::make_field;
@@ -20,7 +20,9 @@ namespace {
 
 // make_field views the caller's vector: a temporary one is refused at compile time.
 template <class Vector>
-concept field_can_view = requires(Vector values) { make_field("a", std::move(values)); };
+concept field_can_view = requires(Vector values) {
+  make_field("a", std::move(values));
+};
 static_assert(!field_can_view<std::vector<double>>);
 static_assert(requires(const std::vector<double>& values) { make_field("a", values); });
 
@@ -40,7 +42,8 @@ void check_vertex_cells(const wcmps::testing::VtuContents& contents, std::size_t
 // Values that only an exact binary copy preserves.
 std::vector<double> awkward_doubles(std::size_t count, double seed) {
   std::vector<double> values(count);
-  for (std::size_t i = 0; i < count; ++i) values[i] = seed / (3.0 + static_cast<double>(i)) - 1e-300 * static_cast<double>(i);
+  for (std::size_t i = 0; i < count; ++i)
+    values[i] = seed / (3.0 + static_cast<double>(i)) - 1e-300 * static_cast<double>(i);
   if (count > 0) values[0] = std::numeric_limits<double>::denorm_min();
   return values;
 }
@@ -81,8 +84,7 @@ TEST_CASE("a 2-D cloud round-trips through write_vtu with z and third components
   }
   check_vertex_cells(contents, n);
 
-  CHECK(contents.point_array_order ==
-        std::vector<std::string>{"velocity", "pressure", "id", "neighbours", "phase"});
+  CHECK(contents.point_array_order == std::vector<std::string>{"velocity", "pressure", "id", "neighbours", "phase"});
   const auto& v = contents.point_arrays.at("velocity");
   CHECK(v.type == "Float64");
   CHECK(v.components == 3);
@@ -129,7 +131,7 @@ TEST_CASE("a 3-D cloud round-trips through write_vtu") {
   cloud.dimension = 3;
   cloud.positions = positions.data();
   cloud.fields = {make_field("velocity", velocity, 3), make_field("density", density), make_field("id", ids),
-                  make_field("count", counts), make_field("flag", flags), make_field("pair", pair, 2),
+                  make_field("count", counts),         make_field("flag", flags),      make_field("pair", pair, 2),
                   make_field("tensor", tensor, 4)};
   wcmps::output::write_vtu(folder / "p.vtu", cloud, 12.5);
 

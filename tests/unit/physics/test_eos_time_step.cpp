@@ -20,7 +20,9 @@ using namespace wcmps::physics_test;
 namespace {
 constexpr Real rel_tol = 1e-14;
 
-Real tait(Real rho, Real c0, Real gamma, Real n, Real n0) { return rho * c0 * c0 / gamma * (std::pow(n / n0, gamma) - 1); }
+Real tait(Real rho, Real c0, Real gamma, Real n, Real n0) {
+  return rho * c0 * c0 / gamma * (std::pow(n / n0, gamma) - 1);
+}
 }  // namespace
 
 TEST_CASE("physics: Tait EOS follows its closed form with and without the clamp") {
@@ -144,7 +146,8 @@ TEST_CASE("physics: Simulation time_step_limit uses the scene sound speed - visc
     // The artificial viscosity's own explicit limit: dl^2 / (2D nu_av) C_r, nu_av = alpha c0 dl.
     // With alpha_av = 1: nu_av = 19.8 * 0.005 = 0.099 m^2/s, limit 0.2 * 2.5e-5 / (4 * 0.099)
     // = 1.26e-5 s < acoustic 5.05e-5 s. It is reported as "viscous".
-    auto sim = make_simulation<2>(with_overrides(base, {"hooks=[{\"model\":\"artificial_viscosity\",\"alpha\":1}]"}), b);
+    auto sim =
+        make_simulation<2>(with_overrides(base, {"hooks=[{\"model\":\"artificial_viscosity\",\"alpha\":1}]"}), b);
     const Real nu_av = 1.0 * sim->sound_speed() * dl;
     const TimeStepLimit l = sim->time_step_limit();
     CHECK(l.limiter == "viscous");

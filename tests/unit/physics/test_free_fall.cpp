@@ -44,10 +44,10 @@ Json lone_particle_scene(Real dt_max) {
 }
 
 struct FallResult {
-  Real y_error_vs_exact = 0;     // y_sim - (y0 + g t^2 / 2) at t_end
-  Real max_dev_discrete_y = 0;   // max over steps of |y_sim - y_discrete|
-  Real max_dev_discrete_u = 0;   // max over steps of |v_sim - v_discrete|
-  Real max_dev_recurrence = 0;   // max over steps of |(x, y, u, v)_sim - same recurrence replayed here|
+  Real y_error_vs_exact = 0;    // y_sim - (y0 + g t^2 / 2) at t_end
+  Real max_dev_discrete_y = 0;  // max over steps of |y_sim - y_discrete|
+  Real max_dev_discrete_u = 0;  // max over steps of |v_sim - v_discrete|
+  Real max_dev_recurrence = 0;  // max over steps of |(x, y, u, v)_sim - same recurrence replayed here|
   bool always_dt_max = true;
   Real x_drift = 0;
 };
@@ -76,7 +76,8 @@ FallResult fall(Real dt, Real t_end) {
     const Real v_discrete = nn * dt * g;
     r.max_dev_discrete_y = std::max(r.max_dev_discrete_y, std::abs(x[1] - y_discrete));
     r.max_dev_discrete_u = std::max(r.max_dev_discrete_u, std::abs(u[1] - v_discrete));
-    r.max_dev_recurrence = std::max({r.max_dev_recurrence, (x - xr).cwiseAbs().maxCoeff(), (u - ur).cwiseAbs().maxCoeff()});
+    r.max_dev_recurrence =
+        std::max({r.max_dev_recurrence, (x - xr).cwiseAbs().maxCoeff(), (u - ur).cwiseAbs().maxCoeff()});
     r.x_drift = std::max(r.x_drift, std::abs(x[0] - x0[0]) + std::abs(u[0]));
   }
   const Real t = static_cast<Real>(steps) * dt;
@@ -94,8 +95,8 @@ FallResult fall(Real dt, Real t_end) {
 TEST_CASE("physics: free fall follows the discrete solution of Algorithm 1 and converges at first order") {
   const ThreadCount one_thread(1);  // one particle: threads are overhead only
   const Real t_end = 0.5, g = 9.81;
-  const FallResult coarse = fall(1e-4, t_end);   // 5000 steps
-  const FallResult fine = fall(5e-5, t_end);     // 10000 steps
+  const FallResult coarse = fall(1e-4, t_end);  // 5000 steps
+  const FallResult fine = fall(5e-5, t_end);    // 10000 steps
   for (const FallResult* r : {&coarse, &fine}) {
     CHECK(r->always_dt_max);
     // Round-off: y ~ 1 m accumulated over <= 1e4 steps of ~1e-16 relative each: <= 1e-12 m; the
@@ -110,13 +111,13 @@ TEST_CASE("physics: free fall follows the discrete solution of Algorithm 1 and c
     CHECK(r->x_drift == 0);
   }
   // Error against g t^2 / 2 is - g dt t / 2 (the particle is ahead: it has fallen further).
-  MESSAGE("free fall at t = 0.5 s: error vs g t^2/2 = " << coarse.y_error_vs_exact << " m (dt = 1e-4 s), "
-                                                        << fine.y_error_vs_exact << " m (dt = 5e-5 s); max deviation from "
-                                                        << "the discrete solution y, v: " << coarse.max_dev_discrete_y << " m, "
-                                                        << coarse.max_dev_discrete_u << " m/s (dt = 1e-4 s), "
-                                                        << fine.max_dev_discrete_y << " m, " << fine.max_dev_discrete_u
-                                                        << " m/s (dt = 5e-5 s); from the replayed recurrence: "
-                                                        << std::max(coarse.max_dev_recurrence, fine.max_dev_recurrence));
+  MESSAGE("free fall at t = 0.5 s: error vs g t^2/2 = "
+          << coarse.y_error_vs_exact << " m (dt = 1e-4 s), " << fine.y_error_vs_exact
+          << " m (dt = 5e-5 s); max deviation from "
+          << "the discrete solution y, v: " << coarse.max_dev_discrete_y << " m, " << coarse.max_dev_discrete_u
+          << " m/s (dt = 1e-4 s), " << fine.max_dev_discrete_y << " m, " << fine.max_dev_discrete_u
+          << " m/s (dt = 5e-5 s); from the replayed recurrence: "
+          << std::max(coarse.max_dev_recurrence, fine.max_dev_recurrence));
   CHECK(coarse.y_error_vs_exact == rel(-g * 1e-4 * t_end / 2, 1e-6));
   CHECK(fine.y_error_vs_exact == rel(-g * 5e-5 * t_end / 2, 1e-6));
   // First order: the error halves when dt halves (to round-off: 1e-6 of the ratio).

@@ -69,9 +69,9 @@ Json tiny_scene() {
 void write_json(const fs::path& path, const Json& j) { wcmps::testing::write_text_file(path, j.dump(2)); }
 
 // The built-in plugins, in the order of their files' names (the loader's order within a folder).
-const std::vector<std::string> builtin_plugin_names{"artificial_viscosity", "effective_pressure", "gate",
-                                                    "mu_i", "newtonian", "particle_collision",
-                                                    "periodic", "viscoplastic", "wall"};
+const std::vector<std::string> builtin_plugin_names{
+    "artificial_viscosity", "effective_pressure", "gate",         "mu_i", "newtonian",
+    "particle_collision",   "periodic",           "viscoplastic", "wall"};
 
 // A plugin found in an earlier search folder, then the built-in ones.
 std::vector<std::string> with_first(const std::string& name) {
@@ -96,7 +96,8 @@ TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and re
     CHECK(infos[i].path == canonical_string(builtin_plugin(infos[i].name)));
   }
   CHECK(registry.shadowed().empty());
-  CHECK(registry.names(ModelKind::rheology) == std::vector<std::string>{"bingham", "herschel_bulkley", "mu_i", "newtonian"});
+  CHECK(registry.names(ModelKind::rheology) ==
+        std::vector<std::string>{"bingham", "herschel_bulkley", "mu_i", "newtonian"});
   CHECK(registry.names(ModelKind::boundary) == std::vector<std::string>{"gate", "periodic", "wall"});
   CHECK(registry.names(ModelKind::effective_pressure) ==
         std::vector<std::string>{"smoothed_dynamic", "static", "submerged_dynamic", "submerged_static"});
@@ -122,7 +123,7 @@ TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and re
   CHECK(std::find(shapes.begin(), shapes.end(), "box") != shapes.end());
   CHECK(wall.factories);
   CHECK_THROWS_AS((wall.create<ModelKind::rheology, 2>(wcmps::ParameterValues{}, wcmps::SceneContext<2>{})),
-                  std::logic_error);  // a boundary is not built as a rheology
+                  std::logic_error);                                 // a boundary is not built as a rheology
   CHECK(registry.try_find(ModelKind::rheology, "wall") == nullptr);  // names are per kind
 
   // The factory behind the dlopen'ed code works: a Newtonian model fills eta = viscosity.
@@ -223,7 +224,9 @@ TEST_CASE("plugin loader: refuses junk files named lib-something.so and files th
   const OutputTestFolder tmp("loader_junk");
   wcmps::testing::write_text_file(tmp / "libjunk.so", wcmps::testing::garbage_bytes());
   wcmps::testing::write_text_file(tmp / "libempty.so", "");
-  wcmps::testing::write_text_file(tmp / "libtruncated.so", std::string("\x7f" "ELF\x02\x01\x01", 7));
+  wcmps::testing::write_text_file(tmp / "libtruncated.so", std::string("\x7f"
+                                                                       "ELF\x02\x01\x01",
+                                                                       7));
   fs::create_directories(tmp / "libfolder.so");
   Registry registry;
   PluginLoader loader(registry);
@@ -317,9 +320,9 @@ TEST_CASE("plugin loader: a plugin folder loads only its lib-prefixed .so files 
   // liba_shadow.so sorts before libb_user.so, so the shadow plugin registers user_constant first.
   fs::copy_file(test_plugin("shadow_rheology_plugin"), tmp / "liba_shadow.so");
   fs::copy_file(test_plugin("user_rheology_plugin"), tmp / "libb_user.so");
-  fs::copy_file(test_plugin("bad_api_version_plugin"), tmp / "bad_api.so");        // no lib prefix
-  fs::copy_file(test_plugin("bad_api_version_plugin"), tmp / "libbad_api.so.1");   // not *.so
-  fs::copy_file(test_plugin("bad_api_version_plugin"), tmp / "libbad_api.txt");    // not *.so
+  fs::copy_file(test_plugin("bad_api_version_plugin"), tmp / "bad_api.so");       // no lib prefix
+  fs::copy_file(test_plugin("bad_api_version_plugin"), tmp / "libbad_api.so.1");  // not *.so
+  fs::copy_file(test_plugin("bad_api_version_plugin"), tmp / "libbad_api.txt");   // not *.so
   wcmps::testing::write_text_file(tmp / "README.txt", "not a plugin\n");
   Registry registry;
   PluginLoader loader(registry);
@@ -411,7 +414,8 @@ TEST_CASE("registry: the first registration of a model name wins and later ones 
   }
 }
 
-TEST_CASE("plugin loader: a user plugin named by a scene's plugin_paths relative to the scene file is loaded and used") {
+TEST_CASE(
+    "plugin loader: a user plugin named by a scene's plugin_paths relative to the scene file is loaded and used") {
   const ScopedEnv env("WCMPS_PLUGIN_PATH", std::nullopt);
   const OutputTestFolder tmp("loader_user");
   const fs::path scene_dir = tmp / "scenes" / "deep";
@@ -481,8 +485,7 @@ TEST_CASE("plugin loader: a user plugin named by a scene's plugin_paths relative
     WCMPS_CHECK_CONTAINS(msg, "(0, 10]");
     WCMPS_CHECK_CONTAINS(msg, "found 20");
     // An override of the plugin's parameter is validated by the same table.
-    CHECK_NOTHROW((void)wcmps::load_scene(scene_dir / "bad.json", {"phases[0].rheology.factor=1"}, r, l)
-                      .phases.size());
+    CHECK_NOTHROW((void)wcmps::load_scene(scene_dir / "bad.json", {"phases[0].rheology.factor=1"}, r, l).phases.size());
   }
 }
 

@@ -25,8 +25,6 @@ using wcmps::testing::input_error_of;
 
 namespace {
 
-
-
 // A table with one parameter of every kind, most with defaults.
 ParameterTable full_table() {
   ParameterTable t;
@@ -108,17 +106,21 @@ TEST_CASE("parameter tables: a missing required key names the path, what was exp
 
 TEST_CASE("parameter tables: a value of the wrong type is refused with the expected type and the value found") {
   const ParameterTable t = full_table();
-  CHECK(error_of(t, Json{{"speed", "fast"}}) == "scene.json: sec.speed: expected a real number in (0, inf) [m/s], found \"fast\"");
+  CHECK(error_of(t, Json{{"speed", "fast"}}) ==
+        "scene.json: sec.speed: expected a real number in (0, inf) [m/s], found \"fast\"");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"speed", true}}), "sec.speed: expected a real number");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"speed", Json::array({1})}}), "found [1]");
-  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"speed", nullptr}}), "sec.speed: expected a real number in (0, inf) [m/s], found null");
+  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"speed", nullptr}}),
+                       "sec.speed: expected a real number in (0, inf) [m/s], found null");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"count", 2.5}}), "sec.count: expected an integer in [1, 100], found 2.5");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"count", "3"}}), "sec.count: expected an integer");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"flag", 1}}), "sec.flag: expected true or false, found 1");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"label", 5}}), "sec.label: expected a string, found 5");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"kernel", 1}}), "sec.kernel: expected one of: spiky, koshizuka, found 1");
-  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"rgb", Json::array({0.1, "x", 0.3})}}), "sec.rgb: expected an array of 3 real numbers");
-  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"rgb", 0.5}}), "sec.rgb: expected an array of 3 real numbers in [0, 1] [-], found 0.5");
+  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"rgb", Json::array({0.1, "x", 0.3})}}),
+                       "sec.rgb: expected an array of 3 real numbers");
+  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"rgb", 0.5}}),
+                       "sec.rgb: expected an array of 3 real numbers in [0, 1] [-], found 0.5");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"tags", Json::array({"a", 2})}}), "sec.tags: expected an array of strings");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"tags", "a"}}), "sec.tags: expected an array of strings, found \"a\"");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"extra", Json::array()}}), "sec.extra: expected an object, found []");
@@ -153,7 +155,8 @@ TEST_CASE("parameter tables: ranges with open and closed ends") {
 
   // Through a table: each end is enforced as declared.
   const ParameterTable t = time_table();
-  CHECK(error_of(t, Json{{"t_end", 1}, {"cfl", 0}}) == "scene.json: sec.cfl: expected a real number in (0, 1] [-], found 0");
+  CHECK(error_of(t, Json{{"t_end", 1}, {"cfl", 0}}) ==
+        "scene.json: sec.cfl: expected a real number in (0, 1] [-], found 0");
   CHECK(t.validate(Json{{"t_end", 1}, {"cfl", 1}}, "sec", "f").real("cfl") == 1.0);
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"t_end", 1}, {"cfl", 1.5}}), "found 1.5");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"t_end", 1}, {"cfl", -0.1}}), "sec.cfl: expected a real number in (0, 1]");
@@ -167,8 +170,10 @@ TEST_CASE("parameter tables: ranges with open and closed ends") {
   WCMPS_CHECK_CONTAINS(error_of(full, Json{{"count", 0}}), "sec.count: expected an integer in [1, 100], found 0");
   WCMPS_CHECK_CONTAINS(error_of(full, Json{{"count", 101}}), "found 101");
   // Every element of a vector is range-checked.
-  WCMPS_CHECK_CONTAINS(error_of(full, Json{{"rgb", Json::array({0.0, 1.0, 1.5})}}), "sec.rgb: expected an array of 3 real numbers in [0, 1]");
-  CHECK(full.validate(Json{{"rgb", Json::array({0.0, 1.0, 0.5})}}, "sec", "f").vector("rgb") == std::vector<double>{0, 1, 0.5});
+  WCMPS_CHECK_CONTAINS(error_of(full, Json{{"rgb", Json::array({0.0, 1.0, 1.5})}}),
+                       "sec.rgb: expected an array of 3 real numbers in [0, 1]");
+  CHECK(full.validate(Json{{"rgb", Json::array({0.0, 1.0, 0.5})}}, "sec", "f").vector("rgb") ==
+        std::vector<double>{0, 1, 0.5});
 }
 
 TEST_CASE("parameter tables: a choice not in the list is refused with the choices and a did-you-mean") {
@@ -191,9 +196,11 @@ TEST_CASE("parameter tables: vector lengths, fixed, any, and -1 for the scene's 
   // Length -1: the dimension.
   CHECK(error_of(t, Json{{"origin", Json::array({1, 2, 3})}}, 2) ==
         "scene.json: sec.origin: expected an array of 2 real numbers [m], found [1,2,3] (3 values)");
-  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"origin", Json::array({1, 2})}}, 3), "expected an array of 3 real numbers [m], found [1,2] (2 values)");
+  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"origin", Json::array({1, 2})}}, 3),
+                       "expected an array of 3 real numbers [m], found [1,2] (2 values)");
   CHECK(t.validate(Json{{"origin", Json::array({1, 2})}}, "sec", "f", 2).vector("origin") == std::vector<double>{1, 2});
-  CHECK(t.validate(Json{{"origin", Json::array({1, 2, 3})}}, "sec", "f", 3).vector("origin") == std::vector<double>{1, 2, 3});
+  CHECK(t.validate(Json{{"origin", Json::array({1, 2, 3})}}, "sec", "f", 3).vector("origin") ==
+        std::vector<double>{1, 2, 3});
   // Dimension not known yet (0): any length passes.
   CHECK(t.validate(Json{{"origin", Json::array({1, 2, 3, 4})}}, "sec", "f", 0).vector("origin").size() == 4);
   // Length 0: any length.
@@ -219,10 +226,12 @@ TEST_CASE("parameter tables: an optional real may be absent or null, and is rang
   const ParameterValues given = t.validate(Json{{"t_end", 1}, {"dt_max", 0.001}}, "sec", "f");
   REQUIRE(given.optional_real("dt_max").has_value());
   CHECK(*given.optional_real("dt_max") == 0.001);
-  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"t_end", 1}, {"dt_max", 0}}), "sec.dt_max: expected a real number in (0, inf) [s], found 0");
+  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"t_end", 1}, {"dt_max", 0}}),
+                       "sec.dt_max: expected a real number in (0, inf) [s], found 0");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"t_end", 1}, {"dt_max", "small"}}), "found \"small\"");
   // A required real is not optional: null is refused.
-  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"t_end", nullptr}}), "sec.t_end: expected a real number in (0, inf) [s], found null");
+  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"t_end", nullptr}}),
+                       "sec.t_end: expected a real number in (0, inf) [s], found null");
 }
 
 TEST_CASE("parameter tables: an unknown key is refused with a did-you-mean and the sorted allowed keys") {
@@ -235,8 +244,9 @@ TEST_CASE("parameter tables: an unknown key is refused with a did-you-mean and t
   WCMPS_CHECK_CONTAINS(far, "sec.output_directory: unknown key; the keys allowed here are: cfl, dt_max, t_end");
   WCMPS_CHECK_NOT_CONTAINS(far, "did you mean");
   // At the top level the path is the key.
-  CHECK(input_error_of([&] { (void)t.validate(Json{{"t_ned", 1}}, "", "f.json"); })
-            .rfind("f.json: t_ned: unknown key (did you mean 't_end'?)", 0) == 0);
+  CHECK(input_error_of([&] {
+          (void)t.validate(Json{{"t_ned", 1}}, "", "f.json");
+        }).rfind("f.json: t_ned: unknown key (did you mean 't_end'?)", 0) == 0);
   // Keys in `ignored` pass through into the resolved object.
   const ParameterValues v = t.validate(Json{{"t_end", 1}, {"model", "x"}}, "sec", "f", 0, {"model"});
   CHECK(v.resolved()["model"] == "x");
@@ -331,7 +341,8 @@ TEST_CASE("parameter tables: an integer that does not fit a 64-bit Index is refu
   ParameterTable t;
   t.integer("n", 0, Range::any(), "unbounded integer");
   WCMPS_CHECK_CONTAINS(error_of(t, Json{{"n", 1e30}}), "sec.n: expected an integer");
-  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"n", std::numeric_limits<std::uint64_t>::max()}}), "sec.n: expected an integer");
+  WCMPS_CHECK_CONTAINS(error_of(t, Json{{"n", std::numeric_limits<std::uint64_t>::max()}}),
+                       "sec.n: expected an integer");
   // The largest values that fit are kept exactly.
   CHECK(t.validate(Json{{"n", std::numeric_limits<std::int64_t>::max()}}, "sec", "f").integer("n") ==
         std::numeric_limits<std::int64_t>::max());
@@ -365,21 +376,24 @@ std::string rule_error(const Json& object) {
 
 TEST_CASE("parameter tables: rules across keys (one of, required if, only if, needs) name the key and the rule") {
   // Every rule met: nothing thrown, the values as given.
-  const ParameterValues ok = rule_table().validate(Json{{"velocity", {1.0, 0.0}}, {"m", 50.0}}, "model", "scene.json", 2);
+  const ParameterValues ok =
+      rule_table().validate(Json{{"velocity", {1.0, 0.0}}, {"m", 50.0}}, "model", "scene.json", 2);
   CHECK(ok.real("m") == 50.0);
   CHECK_NOTHROW(rule_table().validate(Json{{"path", Json::array()}, {"regularisation", "biviscous"}}, "model", "s", 2));
   // one_of: both given.
   const std::string both = rule_error(Json{{"velocity", {1.0, 0.0}}, {"path", {{0, 0, 0}, {1, 0, 1}}}, {"m", 1.0}});
-  WCMPS_CHECK_CONTAINS(both, "scene.json: model.path: give either velocity or path, not both (a constant velocity, or a "
-                             "path) (found velocity = [1.0,0.0], path = [[0,0,0],[1,0,1]])");
+  WCMPS_CHECK_CONTAINS(both,
+                       "scene.json: model.path: give either velocity or path, not both (a constant velocity, or a "
+                       "path) (found velocity = [1.0,0.0], path = [[0,0,0],[1,0,1]])");
   // required_if: m missing with the exponential; the expected value with the scene's dimension.
   WCMPS_CHECK_CONTAINS(rule_error(Json::object()),
                        "scene.json: model.m: missing required key for regularisation \"exponential\": expected a real "
                        "number in (0, inf) [s] (Papanastasiou's m)");
   // only_if: m given with the bi-viscous law.
-  WCMPS_CHECK_CONTAINS(rule_error(Json{{"regularisation", "biviscous"}, {"m", 5.0}}),
-                       "scene.json: model.m: not used by regularisation \"biviscous\" (only by \"exponential\"); remove "
-                       "it (found 5.0)");
+  WCMPS_CHECK_CONTAINS(
+      rule_error(Json{{"regularisation", "biviscous"}, {"m", 5.0}}),
+      "scene.json: model.m: not used by regularisation \"biviscous\" (only by \"exponential\"); remove "
+      "it (found 5.0)");
   // needs: the list without the coefficient; an empty list counts as not given.
   WCMPS_CHECK_CONTAINS(rule_error(Json{{"m", 1.0}, {"faces", {"+x"}}}),
                        "scene.json: model.faces: given without friction (the coefficient it applies)");

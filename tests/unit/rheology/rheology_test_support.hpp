@@ -66,15 +66,20 @@ inline RheologyPoint evaluate_one(const RheologyModel& model, Real s, Real p) {
 }
 
 /// The shear stress 2 eta ||E'|| of simple shear (tau_xy = eta du/dy, ||E'|| = |du/dy| / 2).
-inline Real shear_stress(const RheologyModel& model, Real s, Real p) { return 2.0 * evaluate_one(model, s, p).viscosity * s; }
+inline Real shear_stress(const RheologyModel& model, Real s, Real p) {
+  return 2.0 * evaluate_one(model, s, p).viscosity * s;
+}
 
 /// |a - b| / |b|.
-inline double relative_error(long double a, long double b) { return static_cast<double>(std::fabs(a - b) / std::fabs(b)); }
+inline double relative_error(long double a, long double b) {
+  return static_cast<double>(std::fabs(a - b) / std::fabs(b));
+}
 
 /// s = 10^k for k = lo..hi, `per_decade` points per decade (the last is 10^hi).
 inline std::vector<Real> decades(int lo, int hi, int per_decade = 1) {
   std::vector<Real> out;
-  for (int k = lo * per_decade; k <= hi * per_decade; ++k) out.push_back(std::pow(10.0, static_cast<Real>(k) / per_decade));
+  for (int k = lo * per_decade; k <= hi * per_decade; ++k)
+    out.push_back(std::pow(10.0, static_cast<Real>(k) / per_decade));
   return out;
 }
 

@@ -21,8 +21,8 @@ namespace {
 constexpr long double mu_s = 0.3819L, mu_2 = 0.6435L, I0 = 0.279L, d = 1.15e-3L, rho_g = 2500.0L;
 
 Json glass_beads(Real eta_0, Real m, Real eta_max) {
-  return Json{{"mu_s", 0.3819}, {"mu_2", 0.6435}, {"I0", 0.279}, {"grain_diameter", 1.15e-3},
-              {"grain_density", 2500.0}, {"m", m}, {"eta_max", eta_max}, {"eta_0", eta_0}};
+  return Json{{"mu_s", 0.3819},          {"mu_2", 0.6435}, {"I0", 0.279},        {"grain_diameter", 1.15e-3},
+              {"grain_density", 2500.0}, {"m", m},         {"eta_max", eta_max}, {"eta_0", eta_0}};
 }
 
 // Jop et al. 2006: mu(I) = mu_s + (mu_2 - mu_s) / (1 + I0 / I).
@@ -55,7 +55,8 @@ TEST_CASE("rheology: mu_i stress over pressure is mu(I) in simple shear") {
       // The I of the rate actually passed (s was rounded to double).
       const long double I_used = 2.0L * s * d / std::sqrt(p / rho_g);
       const long double mu = mu_of_I(I_used);
-      worst_departure = std::max(worst_departure, mu * std::exp(-static_cast<long double>(m) * s) + 2.0L * eta_0 * s / p);
+      worst_departure =
+          std::max(worst_departure, mu * std::exp(-static_cast<long double>(m) * s) + 2.0L * eta_0 * s / p);
       CHECK(relative_error(shear_stress(*model, s, pd) / pd, mu) < tol);
       // The yield stress it reports is the static one, mu_s p'.
       CHECK(relative_error(out.yield_stress, mu_s * p) < 1e-14);  // mu_s and mu_s p' each rounded once

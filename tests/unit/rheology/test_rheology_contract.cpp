@@ -32,7 +32,11 @@ const std::map<std::string, std::vector<Json>>& samples() {
       {"herschel_bulkley",
        {// The paper's dry reference material (docs/paper_notes.md, "Dry reference model").
         {{"eta_0", 1.5}, {"beta", 0.4}, {"m", 50.0}, {"eta_max", 3000.0}, {"friction_angle_deg", 22.0}},
-        {{"regularisation", "biviscous"}, {"eta_0", 1.5}, {"beta", 0.4}, {"eta_max", 3000.0}, {"cohesion", 10.0},
+        {{"regularisation", "biviscous"},
+         {"eta_0", 1.5},
+         {"beta", 0.4},
+         {"eta_max", 3000.0},
+         {"cohesion", 10.0},
          {"mu_s", 0.4}},
         {{"eta_0", 0.25}, {"beta", 1.0}, {"m", 200.0}, {"mu_s", 0.5}},  // no cap: bound +inf
         {{"eta_0", 2.0}, {"beta", 0.1}, {"m", 1e6}, {"eta_max", 1e5}, {"cohesion", 5.0}}}},
@@ -44,10 +48,21 @@ const std::map<std::string, std::vector<Json>>& samples() {
         {{"eta_0", 1e-3}, {"m", 50.0}, {"friction_angle_deg", 22.0}, {"friction_law", "tan"}, {"eta_max", 1e4}}}},
       {"mu_i",
        {// docs/reference_data.md section 5 (Jop et al. 2006) with the beads of section 3.
-        {{"mu_s", 0.3819}, {"mu_2", 0.6435}, {"I0", 0.279}, {"grain_diameter", 1.15e-3}, {"grain_density", 2500.0},
-         {"m", 50.0}, {"eta_max", 1e4}},
-        {{"mu_s", 0.3819}, {"mu_2", 0.6435}, {"I0", 0.279}, {"grain_diameter", 1.15e-3}, {"grain_density", 2500.0},
-         {"m", 1e6}, {"eta_max", 1e8}, {"eta_0", 1e-9}}}},
+        {{"mu_s", 0.3819},
+         {"mu_2", 0.6435},
+         {"I0", 0.279},
+         {"grain_diameter", 1.15e-3},
+         {"grain_density", 2500.0},
+         {"m", 50.0},
+         {"eta_max", 1e4}},
+        {{"mu_s", 0.3819},
+         {"mu_2", 0.6435},
+         {"I0", 0.279},
+         {"grain_diameter", 1.15e-3},
+         {"grain_density", 2500.0},
+         {"m", 1e6},
+         {"eta_max", 1e8},
+         {"eta_0", 1e-9}}}},
   };
   return table;
 }
@@ -59,7 +74,8 @@ bool contains(const std::vector<std::string>& v, const std::string& x) {
 // Models that break the contract on purpose, one way each.
 struct Decreasing final : RheologyModel {  // eta = 1 / (1 + s)^2: the stress s / (1 + s)^2 falls for s > 1
   void evaluate(const RheologyBlock& b) const noexcept override {
-    for (std::size_t i = 0; i < b.count; ++i) b.viscosity[i] = 1 / ((1 + b.strain_rate_norm[i]) * (1 + b.strain_rate_norm[i]));
+    for (std::size_t i = 0; i < b.count; ++i)
+      b.viscosity[i] = 1 / ((1 + b.strain_rate_norm[i]) * (1 + b.strain_rate_norm[i]));
   }
 };
 struct AboveBound final : RheologyModel {  // eta = 2 with a claimed bound of 1

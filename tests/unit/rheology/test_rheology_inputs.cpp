@@ -27,14 +27,31 @@ std::vector<std::pair<std::string, Json>> extreme_configurations() {
        {{"regularisation", "biviscous"}, {"eta_0", 1.5}, {"beta", 0.4}, {"eta_max", 1e4}, {"mu_s", 0.5}}},
       {"bingham", {{"eta_0", 0.25}, {"m", 1e6}, {"mu_s", 0.5}}},
       {"bingham", {{"eta_0", 0.25}, {"m", 1e6}, {"cohesion", 1.0}}},
-      {"bingham", {{"eta_0", 0.25}, {"m", 1e6}}},  // no yield stress at all
+      {"bingham", {{"eta_0", 0.25}, {"m", 1e6}}},                                           // no yield stress at all
       {"bingham", {{"regularisation", "biviscous"}, {"eta_0", 0.25}, {"eta_max", 100.0}}},  // 0 / 0 at s = 0
-      {"bingham", {{"regularisation", "biviscous"}, {"eta_0", 0.25}, {"eta_max", 100.0}, {"friction_angle_deg", 30.0},
-                   {"friction_law", "tan"}}},
-      {"mu_i", {{"mu_s", 0.3819}, {"mu_2", 0.6435}, {"I0", 0.279}, {"grain_diameter", 1.15e-3},
-                {"grain_density", 2500.0}, {"m", 1e6}, {"eta_max", 1e4}}},
-      {"mu_i", {{"mu_s", 0.0}, {"mu_2", 0.0}, {"I0", 0.279}, {"grain_diameter", 1.15e-3}, {"grain_density", 2500.0},
-                {"m", 1e6}, {"eta_max", 1e4}, {"eta_0", 1e-30}}},
+      {"bingham",
+       {{"regularisation", "biviscous"},
+        {"eta_0", 0.25},
+        {"eta_max", 100.0},
+        {"friction_angle_deg", 30.0},
+        {"friction_law", "tan"}}},
+      {"mu_i",
+       {{"mu_s", 0.3819},
+        {"mu_2", 0.6435},
+        {"I0", 0.279},
+        {"grain_diameter", 1.15e-3},
+        {"grain_density", 2500.0},
+        {"m", 1e6},
+        {"eta_max", 1e4}}},
+      {"mu_i",
+       {{"mu_s", 0.0},
+        {"mu_2", 0.0},
+        {"I0", 0.279},
+        {"grain_diameter", 1.15e-3},
+        {"grain_density", 2500.0},
+        {"m", 1e6},
+        {"eta_max", 1e4},
+        {"eta_0", 1e-30}}},
   };
 }
 }  // namespace
@@ -98,7 +115,8 @@ TEST_CASE("rheology: bad parameters are InputErrors naming the key") {
     const std::string e = b.error_of("herschel_bulkley", p);
     WCMPS_CHECK_CONTAINS(e, at + "friction_angle_deg: give either mu_s or friction_angle_deg, not both");
     WCMPS_CHECK_CONTAINS(e, "mu_s = 0.4");
-    const std::string e2 = b.error_of("bingham", Json{{"eta_0", 0.25}, {"m", 50.0}, {"mu_s", 0.4}, {"friction_angle_deg", 22.0}});
+    const std::string e2 =
+        b.error_of("bingham", Json{{"eta_0", 0.25}, {"m", 50.0}, {"mu_s", 0.4}, {"friction_angle_deg", 22.0}});
     WCMPS_CHECK_CONTAINS(e2, "not both");
   }
   SUBCASE("m: required by the exponential regularisation, refused by the bi-viscous one") {
@@ -119,16 +137,18 @@ TEST_CASE("rheology: bad parameters are InputErrors naming the key") {
     WCMPS_CHECK_CONTAINS(e, "test.json: " + at + "beta: expected a real number in (0, 1]");
     Json angle = hb;
     angle["friction_angle_deg"] = 90.0;
-    WCMPS_CHECK_CONTAINS(b.error_of("herschel_bulkley", angle), at + "friction_angle_deg: expected a real number in [0, 90)");
+    WCMPS_CHECK_CONTAINS(b.error_of("herschel_bulkley", angle),
+                         at + "friction_angle_deg: expected a real number in [0, 90)");
     Json typo = hb;
     typo["eta_mx"] = 1.0;
     WCMPS_CHECK_CONTAINS(b.error_of("herschel_bulkley", typo), at + "eta_mx: unknown key (did you mean 'eta_max'?)");
     // bingham has no beta.
-    WCMPS_CHECK_CONTAINS(b.error_of("bingham", Json{{"eta_0", 0.25}, {"m", 50.0}, {"beta", 0.5}}), at + "beta: unknown key");
+    WCMPS_CHECK_CONTAINS(b.error_of("bingham", Json{{"eta_0", 0.25}, {"m", 50.0}, {"beta", 0.5}}),
+                         at + "beta: unknown key");
   }
   SUBCASE("mu_i") {
-    const Json mi{{"mu_s", 0.3819}, {"mu_2", 0.6435}, {"I0", 0.279}, {"grain_diameter", 1.15e-3},
-                  {"grain_density", 2500.0}, {"m", 50.0}, {"eta_max", 1e4}};
+    const Json mi{{"mu_s", 0.3819},          {"mu_2", 0.6435}, {"I0", 0.279},   {"grain_diameter", 1.15e-3},
+                  {"grain_density", 2500.0}, {"m", 50.0},      {"eta_max", 1e4}};
     CHECK_NOTHROW((void)b.make("mu_i", mi));
     Json no_cap = mi;
     no_cap.erase("eta_max");

@@ -63,7 +63,7 @@ TEST_CASE("rheology: exponential Bingham viscosity at rest is eta_0 + m tau_y / 
   const BuiltinRheologies b;
   const auto model = b.make("bingham", poiseuille_bingham());
   const long double expected = 0.25L + 200.0L * 1.0L / 2;  // 100.25
-  for (Real s : {0.0, 1e-300, 5e-324})  // the limit, a tiny rate, the smallest subnormal
+  for (Real s : {0.0, 1e-300, 5e-324})                     // the limit, a tiny rate, the smallest subnormal
     CHECK(relative_error(evaluate_one(*model, s, 0.0).viscosity, expected) < closed_form_tol);
   // With a friction term the value at rest follows tau_y = c + mu_s p': 0.25 + 200 (1 + 0.5 * 1000) / 2.
   const auto friction = b.make("bingham", Json{{"eta_0", 0.25}, {"m", 200.0}, {"cohesion", 1.0}, {"mu_s", 0.5}});
@@ -76,8 +76,8 @@ TEST_CASE("rheology: exponential Bingham viscosity at rest is eta_0 + m tau_y / 
   CHECK(model->viscosity_bound() == evaluate_one(*model, 0.0, 0.0).viscosity);
   CHECK(relative_error(model->viscosity_bound(), expected) < closed_form_tol);
   CHECK(friction->viscosity_bound() == inf);
-  const auto capped = b.make("bingham", Json{{"eta_0", 0.25}, {"m", 200.0}, {"cohesion", 1.0}, {"mu_s", 0.5},
-                                             {"eta_max", 50.0}});
+  const auto capped =
+      b.make("bingham", Json{{"eta_0", 0.25}, {"m", 200.0}, {"cohesion", 1.0}, {"mu_s", 0.5}, {"eta_max", 50.0}});
   CHECK(capped->viscosity_bound() == 50.0);
   CHECK(evaluate_one(*capped, 0.0, 1000.0).viscosity == 50.0);
   // A cap above the natural bound does not raise it.
@@ -149,18 +149,21 @@ TEST_CASE("rheology: herschel_bulkley beta 0.4 exponential is min(eta_max, the r
 TEST_CASE("rheology: bi-viscous regularisation is min(eta_max, tau_y / (2 s) + eta_0 s^(beta - 1)), continuous") {
   const BuiltinRheologies b;
   SUBCASE("herschel_bulkley, beta 0.4, cohesion and friction") {
-    const auto model = b.make("herschel_bulkley", Json{{"regularisation", "biviscous"}, {"eta_0", 1.5}, {"beta", 0.4},
-                                                       {"eta_max", 1000.0}, {"cohesion", 10.0}, {"mu_s", 0.3}});
+    const auto model = b.make("herschel_bulkley", Json{{"regularisation", "biviscous"},
+                                                       {"eta_0", 1.5},
+                                                       {"beta", 0.4},
+                                                       {"eta_max", 1000.0},
+                                                       {"cohesion", 10.0},
+                                                       {"mu_s", 0.3}});
     const long double p_eff = 200.0L, tau_y = 10.0L + 0.3L * p_eff;
-    check_capped_law(*model, static_cast<Real>(p_eff), 1000.0, [&](Real s) {
-      return tau_y / (2 * s) + 1.5L * std::pow(static_cast<long double>(s), -0.6L);
-    });
+    check_capped_law(*model, static_cast<Real>(p_eff), 1000.0,
+                     [&](Real s) { return tau_y / (2 * s) + 1.5L * std::pow(static_cast<long double>(s), -0.6L); });
     CHECK(evaluate_one(*model, 0.0, 200.0).viscosity == 1000.0);
     CHECK(model->viscosity_bound() == 1000.0);
   }
   SUBCASE("bingham: the stress min(2 eta_max s, tau_y + 2 eta_0 s) is continuous at the switch") {
-    const auto model = b.make("bingham", Json{{"regularisation", "biviscous"}, {"eta_0", 0.25}, {"cohesion", 1.0},
-                                              {"eta_max", 50.0}});
+    const auto model =
+        b.make("bingham", Json{{"regularisation", "biviscous"}, {"eta_0", 0.25}, {"cohesion", 1.0}, {"eta_max", 50.0}});
     // The switch: 2 eta_max s* = tau_y + 2 eta_0 s*.
     const Real s_star = 1.0 / (2.0 * (50.0 - 0.25));
     const long double stress_star = 2.0L * 50.0L * s_star;
@@ -170,7 +173,8 @@ TEST_CASE("rheology: bi-viscous regularisation is min(eta_max, tau_y / (2 s) + e
     CHECK(relative_error(shear_stress(*model, s_star * (1 + 1e-9), 0.0), stress_star) < 1e-8);
     // Far on each side, the two branches exactly.
     CHECK(relative_error(shear_stress(*model, s_star / 10, 0.0), 2.0L * 50.0L * (s_star / 10)) < closed_form_tol);
-    CHECK(relative_error(shear_stress(*model, s_star * 10, 0.0), 1.0L + 2.0L * 0.25L * (s_star * 10)) < closed_form_tol);
+    CHECK(relative_error(shear_stress(*model, s_star * 10, 0.0), 1.0L + 2.0L * 0.25L * (s_star * 10)) <
+          closed_form_tol);
     CHECK(evaluate_one(*model, 0.0, 0.0).viscosity == 50.0);
   }
   SUBCASE("bingham without yield stress: the limit at rest is eta_0, never 0 / 0") {

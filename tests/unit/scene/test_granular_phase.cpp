@@ -70,9 +70,11 @@ TEST_CASE("scene: granular keys that do not fit are errors naming the key") {
   WCMPS_CHECK_CONTAINS(error([](Json& s) { s["phases"][1]["density"] = 1930; }), "not both");
   WCMPS_CHECK_CONTAINS(error([](Json& s) { s["phases"][1].erase("phi0"); }), "no phi0");
   WCMPS_CHECK_CONTAINS(error([](Json& s) { s["phases"][1]["pore_fluid"] = "watr"; }), "did you mean 'water'");
-  WCMPS_CHECK_CONTAINS(error([](Json& s) { s["phases"][1]["pore_fluid"] = "beads"; }), "no fluid phase named \"beads\"");
+  WCMPS_CHECK_CONTAINS(error([](Json& s) { s["phases"][1]["pore_fluid"] = "beads"; }),
+                       "no fluid phase named \"beads\"");
   WCMPS_CHECK_CONTAINS(error([](Json& s) { s["phases"][1]["phi0"] = 1.5; }), "phases[1].phi0");
-  WCMPS_CHECK_CONTAINS(error([](Json& s) { s["phases"][0].erase("density"); }), "phases[0].density: missing required key");
+  WCMPS_CHECK_CONTAINS(error([](Json& s) { s["phases"][0].erase("density"); }),
+                       "phases[0].density: missing required key");
 }
 
 TEST_CASE("scene: a parabolic initial velocity profile shapes the body's velocity") {

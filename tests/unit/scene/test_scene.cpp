@@ -108,7 +108,8 @@ TEST_CASE("scene: --set overrides change, add and replace values along key and i
   CHECK(s["description"] == "with spaces, quoted");
   wcmps::apply_override(s, "time.dt_max=null");
   CHECK(s["time"]["dt_max"].is_null());
-  wcmps::apply_override(s, "phases[0]={\"name\": \"oil\", \"density\": 900, \"rheology\": {\"model\": \"newtonian\", \"viscosity\": 1}}");
+  wcmps::apply_override(
+      s, "phases[0]={\"name\": \"oil\", \"density\": 900, \"rheology\": {\"model\": \"newtonian\", \"viscosity\": 1}}");
   CHECK(s["phases"][0]["name"] == "oil");
   CHECK(s["phases"].size() == 1);
   // A new key is added as is: validation will refuse it as unknown.
@@ -123,10 +124,12 @@ TEST_CASE("scene: a bad --set path or value is bad input naming the assignment")
   WCMPS_CHECK_CONTAINS(override_error(s, "time..t_end=1"), "--set time..t_end: '' is not a valid path element");
   WCMPS_CHECK_CONTAINS(override_error(s, "1x=2"), "'1x' is not a valid path element");
   WCMPS_CHECK_CONTAINS(override_error(s, "time.t_end.x=1"), "--set time.t_end.x: 'time.t_end' is not an object");
-  WCMPS_CHECK_CONTAINS(override_error(s, "phases[3].density=1"), "--set phases[3].density: 'phases' has no element [3]");
+  WCMPS_CHECK_CONTAINS(override_error(s, "phases[3].density=1"),
+                       "--set phases[3].density: 'phases' has no element [3]");
   WCMPS_CHECK_CONTAINS(override_error(s, "time[0]=1"), "'time' has no element [0]");
   WCMPS_CHECK_CONTAINS(override_error(s, "missing[0].x=1"), "'missing' does not exist");
-  WCMPS_CHECK_CONTAINS(override_error(s, "time.t_end={"), "--set time.t_end: value '{' is neither JSON nor a bare word");
+  WCMPS_CHECK_CONTAINS(override_error(s, "time.t_end={"),
+                       "--set time.t_end: value '{' is neither JSON nor a bare word");
   WCMPS_CHECK_CONTAINS(override_error(s, "time.t_end=two words"), "neither JSON nor a bare word");
 }
 
@@ -172,7 +175,7 @@ TEST_CASE("scene: the validated scene holds every default") {
   CHECK(s.numerics.viscous_operator == wcmps::ViscousOperator::harmonic_mean);
   CHECK(s.numerics.viscous_integration == wcmps::ViscousIntegration::automatic);
   CHECK(s.numerics.sort_interval == 10);
-  CHECK(s.hooks.empty());  // no step hook (artificial viscosity, DPC, ...) unless asked for
+  CHECK(s.hooks.empty());                   // no step hook (artificial viscosity, DPC, ...) unless asked for
   CHECK_FALSE(s.output.front.has_value());  // no recorder unless asked for
   CHECK_FALSE(s.output.profile.has_value());
   CHECK(s.numerics.eos.gamma == 7.0);
@@ -278,15 +281,25 @@ TEST_CASE("scene: inconsistent sections are refused with the key path") {
   WCMPS_CHECK_CONTAINS(error("bodies[0].shape=polygon"), "tiny.json: bodies[0].vertices: expected at least 3 vertices");
   WCMPS_CHECK_CONTAINS(error("bodies[0].shape=polygon", "bodies[0].vertices=[[0,0],[1,0],[1]]"),
                        "tiny.json: bodies[0].vertices[2]: expected [x, y] (2 real numbers) [m], found [1]");
-  WCMPS_CHECK_CONTAINS(error("bodies[0].phase=watr"), "tiny.json: bodies[0].phase: no phase named \"watr\" (did you mean 'water'?); phases: water");
-  WCMPS_CHECK_CONTAINS(error("output.formats=[\"vtu\",\"pdf\"]"), "tiny.json: output.formats[1]: expected one of: vtu, csv, found \"pdf\"");
-  WCMPS_CHECK_CONTAINS(error("phases[0].rheology={\"viscosity\":1}"), "tiny.json: phases[0].rheology.model: missing required key");
-  WCMPS_CHECK_CONTAINS(error("phases[0].rheology.model=3"), "tiny.json: phases[0].rheology.model: expected a string naming a rheology model, found 3");
+  WCMPS_CHECK_CONTAINS(error("bodies[0].phase=watr"),
+                       "tiny.json: bodies[0].phase: no phase named \"watr\" (did you mean 'water'?); phases: water");
+  WCMPS_CHECK_CONTAINS(error("output.formats=[\"vtu\",\"pdf\"]"),
+                       "tiny.json: output.formats[1]: expected one of: vtu, csv, found \"pdf\"");
+  WCMPS_CHECK_CONTAINS(error("phases[0].rheology={\"viscosity\":1}"),
+                       "tiny.json: phases[0].rheology.model: missing required key");
+  WCMPS_CHECK_CONTAINS(error("phases[0].rheology.model=3"),
+                       "tiny.json: phases[0].rheology.model: expected a string naming a rheology model, found 3");
   WCMPS_CHECK_CONTAINS(error("phases[0].rheology.model=newtonain"),
-                       "tiny.json: phases[0].rheology.model: unknown rheology model 'newtonain' (did you mean 'newtonian'?); known rheology models: ");
-  WCMPS_CHECK_CONTAINS(error("boundaries[0].model=walls"), "tiny.json: boundaries[0].model: unknown boundary model 'walls' (did you mean 'wall'?); known boundary models: gate, periodic, wall");
-  WCMPS_CHECK_CONTAINS(error("boundaries[0].slip=freeslip"), "tiny.json: boundaries[0].slip: expected one of: no_slip, free_slip, found \"freeslip\" (did you mean 'free_slip'?)");
-  WCMPS_CHECK_CONTAINS(error("effective_pressure={\"model\":\"mu_i\"}"), "tiny.json: effective_pressure.model: unknown effective_pressure model 'mu_i'");
+                       "tiny.json: phases[0].rheology.model: unknown rheology model 'newtonain' (did you mean "
+                       "'newtonian'?); known rheology models: ");
+  WCMPS_CHECK_CONTAINS(error("boundaries[0].model=walls"),
+                       "tiny.json: boundaries[0].model: unknown boundary model 'walls' (did you mean 'wall'?); known "
+                       "boundary models: gate, periodic, wall");
+  WCMPS_CHECK_CONTAINS(error("boundaries[0].slip=freeslip"),
+                       "tiny.json: boundaries[0].slip: expected one of: no_slip, free_slip, found \"freeslip\" (did "
+                       "you mean 'free_slip'?)");
+  WCMPS_CHECK_CONTAINS(error("effective_pressure={\"model\":\"mu_i\"}"),
+                       "tiny.json: effective_pressure.model: unknown effective_pressure model 'mu_i'");
   // The optional physics that became step hooks: the old keys say where they went.
   WCMPS_CHECK_CONTAINS(error("numerics.collision_distance=1"),
                        "tiny.json: numerics.collision_distance: the DPC collision term is a step hook now");
@@ -297,8 +310,10 @@ TEST_CASE("scene: inconsistent sections are refused with the key path") {
   WCMPS_CHECK_CONTAINS(error("hooks=[{\"model\":\"artificial_viscosty\"}]"),
                        "tiny.json: hooks[0].model: unknown step_hook model 'artificial_viscosty' (did you mean "
                        "'artificial_viscosity'?)");
-  WCMPS_CHECK_CONTAINS(error("hooks=[{\"model\":\"artificial_viscosity\"}]"), "tiny.json: hooks[0].alpha: missing required key");
-  WCMPS_CHECK_CONTAINS(error("phases[0].rheology.viscosty=1"), "tiny.json: phases[0].rheology.viscosty: unknown key (did you mean 'viscosity'?)");
+  WCMPS_CHECK_CONTAINS(error("hooks=[{\"model\":\"artificial_viscosity\"}]"),
+                       "tiny.json: hooks[0].alpha: missing required key");
+  WCMPS_CHECK_CONTAINS(error("phases[0].rheology.viscosty=1"),
+                       "tiny.json: phases[0].rheology.viscosty: unknown key (did you mean 'viscosity'?)");
   {
     Json s = tiny_scene();
     s["phases"].push_back(s["phases"][0]);
@@ -321,7 +336,8 @@ TEST_CASE("scene: load_scene reads the file, applies overrides in order and vali
   wcmps::Registry registry;
   wcmps::PluginLoader loader(registry);
   const fs::path file = fs::path(WCMPS_TEST_DATA_DIR) / "scenes" / "tiny_tank.json";
-  const wcmps::Scene s = wcmps::load_scene(file, {"time.t_end=0.5", "time.t_end=0.25", "numerics.alpha=0.75"}, registry, loader);
+  const wcmps::Scene s =
+      wcmps::load_scene(file, {"time.t_end=0.5", "time.t_end=0.25", "numerics.alpha=0.75"}, registry, loader);
   CHECK(s.time.t_end == 0.25);
   CHECK(s.numerics.alpha == 0.75);
   CHECK(s.resolved["time"]["t_end"] == 0.25);

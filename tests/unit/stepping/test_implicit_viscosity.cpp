@@ -49,7 +49,8 @@ TEST_CASE("implicit viscosity: the matrix is symmetric positive definite and CG 
     REQUIRE(m > 300);
     Eigen::MatrixXd A(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
     for (std::size_t r = 0; r < m; ++r)
-      for (std::size_t c = 0; c < m; ++c) A(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = op.entry(r, c);
+      for (std::size_t c = 0; c < m; ++c)
+        A(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = op.entry(r, c);
     // Symmetric exactly: c_ij is computed from the same pair in both rows.
     CHECK((A - A.transpose()).cwiseAbs().maxCoeff() == 0.0);
     // Positive definite: the Cholesky factorisation exists (and the matrix is diagonally dominant).

@@ -3,8 +3,8 @@
 // momentum kept, no change for separating, sliding or distant pairs, walls of infinite mass.
 #include <doctest/doctest.h>
 
-#include "support/mps_test_support.hpp"
 #include "plugins/step_hook/particle_collision/particle_collision.hpp"
+#include "support/mps_test_support.hpp"
 
 #include <cmath>
 #include <vector>

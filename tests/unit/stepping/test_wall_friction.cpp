@@ -96,7 +96,8 @@ TEST_CASE("wall coupling: operator II scales the ghost part by s_i where a wall 
   std::vector<Mat<2>> scratch(n);
   viscous_term<2>(ViscousOperator::harmonic_mean, plain, f_plain, scratch);
   viscous_term<2>(ViscousOperator::harmonic_mean, scaled, f_scaled, scratch);
-  CHECK_THROWS_AS(viscous_term<2>(ViscousOperator::stress_divergence, scaled, f_scaled, scratch), std::invalid_argument);
+  CHECK_THROWS_AS(viscous_term<2>(ViscousOperator::stress_divergence, scaled, f_scaled, scratch),
+                  std::invalid_argument);
 
   ImplicitViscousOperator<2> a_plain, a_scaled;
   const Real dt = 1e-3;
@@ -168,7 +169,8 @@ TEST_CASE("wall friction: the Coulomb hook of the wall plugin sets s_i = min(1, 
   const auto scaled = ps.add(fields::wall_coupling_scaled);
 
   const ModelEntry& e = registry.find(ModelKind::step_hook, "coulomb_wall_friction");
-  const auto hook = e.create<ModelKind::step_hook, 2>(e.parameters.validate(Json::object(), "boundaries[0]", "test"), scene);
+  const auto hook =
+      e.create<ModelKind::step_hook, 2>(e.parameters.validate(Json::object(), "boundaries[0]", "test"), scene);
   CHECK(hook->points() == std::vector<HookPoint>{HookPoint::after_viscosity});
   ModelSetup<2> setup(scene, 10.0, ps, "boundaries[0]");  // operator II by default
   hook->setup(setup);

@@ -140,8 +140,14 @@ TEST_CASE("physics: periodic layer between two wall boxes wraps positions and ke
       REQUIRE(s.x[k][1] >= 0.0);
       REQUIRE(s.x[k][1] <= layer_depth);
       Real dx = s.x[k][0] - prev.x[k][0];
-      if (dx < -L / 2) { dx += L; ++wraps; }
-      if (dx > L / 2) { dx -= L; ++wraps; }
+      if (dx < -L / 2) {
+        dx += L;
+        ++wraps;
+      }
+      if (dx > L / 2) {
+        dx -= L;
+        ++wraps;
+      }
       travelled[k] += dx;
     }
     prev = s;
@@ -221,7 +227,7 @@ TEST_CASE("physics: wall boxes spanning a periodic axis have no faces at the sea
     const Vec<2> x = sim->particles().position()[static_cast<std::size_t>(j)];
     CAPTURE(x[0]);
     CAPTURE(x[1]);
-    CHECK(x[1] >= 0.0);  // back on (or above) the wall surface y = 0
+    CHECK(x[1] >= 0.0);                     // back on (or above) the wall surface y = 0
     CHECK(std::abs(x[0] - 0.0004) < 1e-6);  // not moved along the periodic axis
   }
 }

@@ -80,21 +80,24 @@ Real slope(const std::vector<std::pair<Real, Real>>& tu, Real t_from) {
 
 }  // namespace
 
-TEST_CASE("physics: a layer slides on a Coulomb floor at a = g (sin(theta) - mu_w cos(theta)), and stays below the limit") {
+TEST_CASE(
+    "physics: a layer slides on a Coulomb floor at a = g (sin(theta) - mu_w cos(theta)), and stays below the limit") {
   const Real theta = 20, mu_w = 0.2;
   const Real th = theta * std::numbers::pi / 180;
   const Real exact = g0 * (std::sin(th) - mu_w * std::cos(th));  // 1.51 m/s^2
   const auto sliding = mean_velocity(theta, mu_w);
   const Real a = slope(sliding, 0.03);
   const Real u_end = sliding.back().second;
-  MESSAGE("theta 20 deg, mu_w 0.2: a = " << a << " m/s^2 against " << exact << "; mean velocity at t = 0.1 s " << u_end << " m/s");
+  MESSAGE("theta 20 deg, mu_w 0.2: a = " << a << " m/s^2 against " << exact << "; mean velocity at t = 0.1 s " << u_end
+                                         << " m/s");
   CHECK(a == rel(exact, 0.10));
 
   // Below the limit (tan 20 deg = 0.36 < mu_w = 0.5), and on a no-slip floor with no limit, the
   // layer stays: its mean velocity at t = 0.1 s is under 2 % of the sliding layer's.
   const auto held = mean_velocity(theta, 0.5);
   const auto no_limit = mean_velocity(theta, std::nullopt);
-  MESSAGE("mean velocity at t = 0.1 s: mu_w 0.5 " << held.back().second << " m/s, no limit " << no_limit.back().second << " m/s");
+  MESSAGE("mean velocity at t = 0.1 s: mu_w 0.5 " << held.back().second << " m/s, no limit " << no_limit.back().second
+                                                  << " m/s");
   CHECK(std::abs(held.back().second) < 0.02 * u_end);
   CHECK(std::abs(no_limit.back().second) < 0.02 * u_end);
 }
@@ -109,7 +112,8 @@ TEST_CASE("scene: a wall's friction needs a no-slip wall, operator II and an eff
   op["numerics"]["viscous_integration"] = "explicit";
   CHECK_THROWS_WITH_AS(make_simulation<2>(op, b), doctest::Contains("harmonic_mean"), InputError);
   Json water = incline_scene(20, 0.2);
-  water["phases"][0] = Json::parse(R"({ "name": "beads", "density": 1000.0, "rheology": { "model": "newtonian", "viscosity": 0.001 } })");
+  water["phases"][0] = Json::parse(
+      R"({ "name": "beads", "density": 1000.0, "rheology": { "model": "newtonian", "viscosity": 0.001 } })");
   water.erase("effective_pressure");
   CHECK_THROWS_WITH_AS(make_simulation<2>(water, b), doctest::Contains("effective_pressure"), InputError);
   Json negative = incline_scene(20, -0.1);

@@ -64,7 +64,8 @@ TEST_CASE("physics: dam break conserves the phase particle count and the total m
   CHECK(total_mass(s, dl) == m0);
   // The flow did start (so the run was not trivially static): the column has begun to fall.
   CHECK(sim->diagnostics().max_speed > 0.05);
-  MESSAGE("dam break after 200 steps: t = " << sim->time() << " s, max speed " << sim->diagnostics().max_speed << " m/s");
+  MESSAGE("dam break after 200 steps: t = " << sim->time() << " s, max speed " << sim->diagnostics().max_speed
+                                            << " m/s");
 }
 
 TEST_CASE("physics: dam break is bitwise identical on 1 and 2 threads") {
@@ -97,10 +98,10 @@ TEST_CASE("physics: dam break is bitwise identical on 1 and 2 threads") {
     // The other code paths of the step: the artificial viscosity hook and the two-pass stress
     // divergence; at dl = 5 mm (800 particles, a quarter of the cost): thread-count dependence
     // does not need many particles, only more than one per thread and per cell row.
-    const Json scene = with_overrides(config("dam_break.json"),
-                                      {"particle_spacing=0.005",
-                                       "hooks=[{\"model\":\"artificial_viscosity\",\"alpha\":0.1}]",
-                                       "numerics.viscous_operator=stress_divergence"});
+    const Json scene =
+        with_overrides(config("dam_break.json"),
+                       {"particle_spacing=0.005", "hooks=[{\"model\":\"artificial_viscosity\",\"alpha\":0.1}]",
+                        "numerics.viscous_operator=stress_divergence"});
     same_on_1_and_2_threads(scene);
   }
 }
@@ -157,9 +158,9 @@ TEST_CASE("physics: dam break phase particles never enter the tank walls through
   // The impact happened within the run (else the test did not test the right wall).
   CHECK(t_impact > 0);
   CHECK(t_impact < 0.3);  // measured 0.266 s; the run must contain the impact and some run-up
-  MESSAGE("coarse dam break: impact on the right wall at t = " << t_impact << " s; " << sim->steps() << " steps in "
-                                                                << sw.seconds() << " s; wall push-backs: "
-                                                                << sim->diagnostics().wall_crossings << " in "
-                                                                << steps_with_pushback << " steps (first at t = " << first_pushback_t << " s); max Mach "
-                                                                << sim->max_mach() << "; first guard fault at t = " << first_fault_t);
+  MESSAGE("coarse dam break: impact on the right wall at t = "
+          << t_impact << " s; " << sim->steps() << " steps in " << sw.seconds()
+          << " s; wall push-backs: " << sim->diagnostics().wall_crossings << " in " << steps_with_pushback
+          << " steps (first at t = " << first_pushback_t << " s); max Mach " << sim->max_mach()
+          << "; first guard fault at t = " << first_fault_t);
 }

@@ -113,7 +113,7 @@ TEST_CASE("physics: hydrostatic column settles to rho g (H - y) within 5 % RMS a
   MESSAGE("hydrostatic column at t = " << sim->time() << " s (" << sim->steps() << " steps, " << sw.seconds()
                                        << " s wall): pressure RMS error " << last.rms << " (bias " << last.bias
                                        << "), max |n/n0 - 1| " << last.max_dn << "; over t in [0.6, 0.7] s: worst RMS "
-                                       << worst_rms << " at t = " << worst_rms_t << " s, mean RMS " << mean_rms << ", mean bias " << mean_bias
-                                       << ", worst density error " << worst_dn
+                                       << worst_rms << " at t = " << worst_rms_t << " s, mean RMS " << mean_rms
+                                       << ", mean bias " << mean_bias << ", worst density error " << worst_dn
                                        << "; max speed now " << d.max_speed << " m/s, max Mach " << sim->max_mach());
 }

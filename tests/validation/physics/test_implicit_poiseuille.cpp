@@ -108,7 +108,8 @@ TEST_CASE("implicit viscosity: refused for operators I and III with a clear mess
   PluginLoader loader(registry);
   for (const char* op : {"target_viscosity", "stress_divergence"}) {
     try {
-      poiseuille(registry, loader, {"numerics.viscous_integration=implicit", std::string("numerics.viscous_operator=") + op});
+      poiseuille(registry, loader,
+                 {"numerics.viscous_integration=implicit", std::string("numerics.viscous_operator=") + op});
       FAIL("expected InputError");
     } catch (const InputError& e) {
       const std::string msg = e.what();
@@ -125,8 +126,9 @@ TEST_CASE("implicit viscosity: refused for operators I and III with a clear mess
 TEST_CASE("implicit viscosity: a solve that cannot converge is reported, never accepted") {
   Registry registry;
   PluginLoader loader(registry);
-  Simulation<2> sim(poiseuille(registry, loader, {"numerics.implicit.max_iterations=1", "numerics.implicit.tolerance=1e-14"}),
-                    registry);
+  Simulation<2> sim(
+      poiseuille(registry, loader, {"numerics.implicit.max_iterations=1", "numerics.implicit.tolerance=1e-14"}),
+      registry);
   sim.step(1.0);
   CHECK_FALSE(sim.last_solve().converged);
   CHECK(sim.last_solve().iterations == 1);
@@ -144,10 +146,11 @@ TEST_CASE("implicit viscosity: agrees with explicit on the dam break, closer as 
     std::map<Index, Vec<2>> u[2];
     Real umax = 0;
     for (int m = 0; m < 2; ++m) {
-      const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json",
-                                     {"particle_spacing=0.005", "time.t_end=0.02", cfl,
-                                      m ? "numerics.viscous_integration=implicit" : "numerics.viscous_integration=explicit"},
-                                     registry, loader);
+      const Scene scene =
+          load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json",
+                     {"particle_spacing=0.005", "time.t_end=0.02", cfl,
+                      m ? "numerics.viscous_integration=implicit" : "numerics.viscous_integration=explicit"},
+                     registry, loader);
       Simulation<2> sim(scene, registry);
       REQUIRE(sim.implicit_viscosity() == (m == 1));
       while (sim.time() < 0.02 - 1e-12) {

@@ -10,16 +10,15 @@ using namespace wcmps::physics_test;
 namespace {
 
 struct BedError {
-  Real rms = 0;        // RMS of p' - exact over the granular particles, / exact at the foot
-  Real max_speed = 0;  // of the granular particles at the end [m/s]
+  Real rms = 0;              // RMS of p' - exact over the granular particles, / exact at the foot
+  Real max_speed = 0;        // of the granular particles at the end [m/s]
   Real rho_b_over_drho = 0;  // rho_b / (phi0 (rho_g - rho_f)) of the beads
 };
 
 BedError settle(const std::vector<std::string>& overrides) {
   const ThreadCount one_thread(1);  // see physics_support.hpp
   Builtins b;
-  auto sim = make_simulation<2>(with_overrides(config("submerged_bed.json"), overrides), b,
-                                "submerged_bed.json");
+  auto sim = make_simulation<2>(with_overrides(config("submerged_bed.json"), overrides), b, "submerged_bed.json");
   run_to_end(*sim, [](const Simulation<2>&) {});
   const ParticleSet<2>& ps = sim->particles();
   const PhaseInfo& beads = sim->context().phases.at(1);
@@ -50,7 +49,8 @@ TEST_CASE("physics: submerged bed at rest, effective pressure of submerged_dynam
   for (const std::string model : {"submerged_dynamic", "submerged_static"}) {
     CAPTURE(model);
     const BedError e = settle({"effective_pressure.model=" + model});
-    MESSAGE(model << ": RMS error of p' " << 100 * e.rms << " % of its foot value; grains' max speed " << e.max_speed << " m/s");
+    MESSAGE(model << ": RMS error of p' " << 100 * e.rms << " % of its foot value; grains' max speed " << e.max_speed
+                  << " m/s");
     CHECK(e.max_speed < 0.01);  // at rest
     CHECK(e.rms < 0.05);
     if (model == "submerged_dynamic") paper = e;
@@ -65,9 +65,12 @@ TEST_CASE("physics: submerged bed at rest, effective pressure of submerged_dynam
   // (docs/validation.md section 2 gives the figure). What is checked: the bed is at rest, and the
   // hydrostatic form's error is the bulk ratio's amplified by rho_b / Delta rho within 15 % (the
   // beds settle under slightly different yield stresses): it adds no error of its own.
-  const BedError hyd = settle({"effective_pressure.model=submerged_dynamic", "effective_pressure.pore_pressure=hydrostatic"});
-  MESSAGE("submerged_dynamic, hydrostatic pore pressure: RMS error of p' " << 100 * hyd.rms << " % of its foot value; "
-          "grains' max speed " << hyd.max_speed << " m/s");
+  const BedError hyd =
+      settle({"effective_pressure.model=submerged_dynamic", "effective_pressure.pore_pressure=hydrostatic"});
+  MESSAGE("submerged_dynamic, hydrostatic pore pressure: RMS error of p' " << 100 * hyd.rms
+                                                                           << " % of its foot value; "
+                                                                              "grains' max speed "
+                                                                           << hyd.max_speed << " m/s");
   CHECK(hyd.rho_b_over_drho == doctest::Approx(1930.0 / 930.0));
   CHECK(hyd.max_speed < 0.01);
   CHECK(hyd.rms / paper.rms > 0.85 * hyd.rho_b_over_drho);

@@ -21,8 +21,8 @@ TEST_CASE("dam break scene runs to T = 3 and writes front.csv") {
   Registry registry;
   PluginLoader loader(registry);
   // dl = L/20 instead of L/40: four times fewer particles, same geometry and physics.
-  const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json", {"particle_spacing=0.005"},
-                                 registry, loader);
+  const Scene scene =
+      load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json", {"particle_spacing=0.005"}, registry, loader);
   const fs::path out_dir = fs::temp_directory_path() / fs::path("wcmps_dam_break_" + std::to_string(::getpid()));
   fs::remove_all(out_dir);
   {

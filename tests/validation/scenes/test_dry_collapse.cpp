@@ -30,7 +30,8 @@ Real cell(const wcmps::testing::Csv& csv, std::size_t row, const std::string& na
 
 }  // namespace
 
-TEST_CASE("dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, front stop time and area against the references") {
+TEST_CASE(
+    "dry collapse D1 at d_p = 1.5 d_g: runout, truncated height, front stop time and area against the references") {
   // One thread: under ctest -j2 a second OpenMP thread per test oversubscribes the 2 CI cores.
   const wcmps::testing::ThreadCount one_thread(1);
   Registry registry;

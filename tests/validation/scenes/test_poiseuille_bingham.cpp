@@ -26,7 +26,8 @@ TEST_CASE("poiseuille bingham scene: tau_y = 1 at d_p = 0.025 matches the analyt
   PluginLoader loader(registry);
   const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/poiseuille_bingham.json",
                                  {"particle_spacing=0.025", "output.formats=[]"}, registry, loader);
-  const fs::path out_dir = fs::temp_directory_path() / fs::path("wcmps_poiseuille_bingham_" + std::to_string(::getpid()));
+  const fs::path out_dir =
+      fs::temp_directory_path() / fs::path("wcmps_poiseuille_bingham_" + std::to_string(::getpid()));
   fs::remove_all(out_dir);
   {
     Simulation<2> sim(scene, registry);

@@ -47,10 +47,10 @@ class CollapseRecorder final : public Recorder<D> {
  private:
   FrontSpec spec_;
   Real spacing_ = 0;
-  Real time_scale_ = 1;                          // tau_c = sqrt(h0 / g)
+  Real time_scale_ = 1;  // tau_c = sqrt(h0 / g)
   std::vector<CollapseSample> history_;
   std::vector<SurfacePoint> last_profile_;
-  std::pair<Real, Real> last_{0, 0};             // L, H
+  std::pair<Real, Real> last_{0, 0};  // L, H
   Index profiles_written_ = 0;
 };
 

@@ -9,9 +9,9 @@
 namespace wcmps {
 
 struct FrontMeasure {
-  Real front = 0;            // largest coordinate along the axis of the main body [m]
-  Real max_height = 0;       // largest coordinate along the last axis of the main body [m]
-  std::size_t bulk_size = 0; // particles in the main body
+  Real front = 0;                    // largest coordinate along the axis of the main body [m]
+  Real max_height = 0;               // largest coordinate along the last axis of the main body [m]
+  std::size_t bulk_size = 0;         // particles in the main body
   std::vector<std::size_t> members;  // their indices in the particle set (current order)
 };
 

@@ -29,7 +29,10 @@ class Recorder {
   /// One output (the initial state included).
   virtual void record(const RecordInput<D>& in, output::RunOutput& out) = 0;
   /// The end of the run (not after a fault).
-  virtual void finish(const RecordInput<D>& in, output::RunOutput& out) { (void)in; (void)out; }
+  virtual void finish(const RecordInput<D>& in, output::RunOutput& out) {
+    (void)in;
+    (void)out;
+  }
 };
 
 /// The recorders the scene names (scene.output), in a fixed order.

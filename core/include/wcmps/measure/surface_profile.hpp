@@ -17,13 +17,15 @@ struct SurfacePoint {
 /// h(x) of the particles `members` (indices into particles): columns [origin + k dl, origin + (k+1) dl),
 /// h = max(height) + dl/2 - base, heights along the last axis; only columns that hold a particle.
 template <int D>
-std::vector<SurfacePoint> surface_profile(const ParticleSet<D>& particles, std::span<const std::size_t> members, int axis,
-                                          Real origin, Real base, Real spacing);
+std::vector<SurfacePoint> surface_profile(const ParticleSet<D>& particles, std::span<const std::size_t> members,
+                                          int axis, Real origin, Real base, Real spacing);
 
 /// The area under the profile, sum h dl (2-D: the body's area in the plane) [m^2].
 Real profile_area(const std::vector<SurfacePoint>& profile, Real spacing) noexcept;
 
-extern template std::vector<SurfacePoint> surface_profile<2>(const ParticleSet<2>&, std::span<const std::size_t>, int, Real, Real, Real);
-extern template std::vector<SurfacePoint> surface_profile<3>(const ParticleSet<3>&, std::span<const std::size_t>, int, Real, Real, Real);
+extern template std::vector<SurfacePoint> surface_profile<2>(const ParticleSet<2>&, std::span<const std::size_t>, int,
+                                                             Real, Real, Real);
+extern template std::vector<SurfacePoint> surface_profile<3>(const ParticleSet<3>&, std::span<const std::size_t>, int,
+                                                             Real, Real, Real);
 
 }  // namespace wcmps

@@ -20,10 +20,10 @@ struct ProfileBin {
 
 struct ProfileSpec {
   int phase = 0;
-  int along = 0;           // the flow axis
-  int across = 1;          // the axis of the bins
-  Real lower = 0;          // first bin edge [m]
-  Real bin_width = 0;      // [m]
+  int along = 0;       // the flow axis
+  int across = 1;      // the axis of the bins
+  Real lower = 0;      // first bin edge [m]
+  Real bin_width = 0;  // [m]
   std::size_t bins = 0;
 };
 
@@ -34,10 +34,10 @@ std::vector<ProfileBin> velocity_profile(const ParticleSet<D>& particles, const 
 
 /// Error of a measured profile against an analytic one.
 struct ProfileError {
-  Real rmse = 0;                          // RMS over the non-empty bins of (u - u_exact) / u0
-  Real reference_velocity = 0;            // u0: the analytic plug (centre-line) velocity
-  std::size_t bins = 0;                   // non-empty bins compared
-  Real plug_half_width = 0;               // kinematic: half the width of the unsheared bins (see below)
+  Real rmse = 0;                             // RMS over the non-empty bins of (u - u_exact) / u0
+  Real reference_velocity = 0;               // u0: the analytic plug (centre-line) velocity
+  std::size_t bins = 0;                      // non-empty bins compared
+  Real plug_half_width = 0;                  // kinematic: half the width of the unsheared bins (see below)
   std::optional<Real> unyielded_half_width;  // half the width of the bins with yielded_fraction < 1/2
 };
 
@@ -51,7 +51,9 @@ inline constexpr Real plug_shear_fraction = 0.01;
 ProfileError profile_error(const std::vector<ProfileBin>& profile, const BinghamPoiseuille& exact, Real bin_width,
                            bool have_yielded);
 
-extern template std::vector<ProfileBin> velocity_profile<2>(const ParticleSet<2>&, const ProfileSpec&, const std::vector<std::uint8_t>*);
-extern template std::vector<ProfileBin> velocity_profile<3>(const ParticleSet<3>&, const ProfileSpec&, const std::vector<std::uint8_t>*);
+extern template std::vector<ProfileBin> velocity_profile<2>(const ParticleSet<2>&, const ProfileSpec&,
+                                                            const std::vector<std::uint8_t>*);
+extern template std::vector<ProfileBin> velocity_profile<3>(const ParticleSet<3>&, const ProfileSpec&,
+                                                            const std::vector<std::uint8_t>*);
 
 }  // namespace wcmps

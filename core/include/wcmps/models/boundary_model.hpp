@@ -56,7 +56,10 @@ class BoundaryModel {
  public:
   virtual ~BoundaryModel();
   /// Ghost particles on the lattice outside the flow region, enough layers to fill r_e.
-  virtual GhostLayer<D> generate(const SceneContext<D>& scene) const { (void)scene; return {}; }
+  virtual GhostLayer<D> generate(const SceneContext<D>& scene) const {
+    (void)scene;
+    return {};
+  }
   /// The axis this boundary makes periodic, if any (the grid then wraps it).
   virtual std::optional<int> periodic_axis() const { return std::nullopt; }
   /// The particle fields the boundary reads and writes besides its ghosts' core fields.
@@ -69,11 +72,15 @@ class BoundaryModel {
   /// Whether move() moves the ghosts (the core skips the call otherwise).
   virtual bool moves() const { return false; }
   /// Prescribed motion of this boundary's ghosts at ctx.time (a moving gate).
-  virtual void move(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept { (void)ctx; (void)ghosts; }
+  virtual void move(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept {
+    (void)ctx;
+    (void)ghosts;
+  }
   /// Sets pressure and velocity of this boundary's ghosts from the flow (at t, and again at t + dt
   /// before the correction).
   virtual void update_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts) const noexcept {
-    (void)ctx; (void)ghosts;
+    (void)ctx;
+    (void)ghosts;
   }
   /// Whether constrain() can move a particle (the core skips the call otherwise).
   virtual bool constrains() const { return false; }
@@ -81,7 +88,9 @@ class BoundaryModel {
   /// returns how many had crossed into it (the core counts these and reports them). Particle i
   /// writes only its own position and velocity.
   virtual Index constrain(const SceneContext<D>& scene, const ConstrainBlock<D>& block) const noexcept {
-    (void)scene; (void)block; return 0;
+    (void)scene;
+    (void)block;
+    return 0;
   }
 };
 

@@ -16,7 +16,9 @@ template <int D>
 void extrapolate_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts, WallSlip slip,
                         const Vec<D>& wall_velocity, bool clamp_negative_pressure) noexcept;
 
-extern template void extrapolate_ghosts<2>(const StepContext<2>&, const GhostAccess<2>&, WallSlip, const Vec<2>&, bool) noexcept;
-extern template void extrapolate_ghosts<3>(const StepContext<3>&, const GhostAccess<3>&, WallSlip, const Vec<3>&, bool) noexcept;
+extern template void extrapolate_ghosts<2>(const StepContext<2>&, const GhostAccess<2>&, WallSlip, const Vec<2>&,
+                                           bool) noexcept;
+extern template void extrapolate_ghosts<3>(const StepContext<3>&, const GhostAccess<3>&, WallSlip, const Vec<3>&,
+                                           bool) noexcept;
 
 }  // namespace wcmps

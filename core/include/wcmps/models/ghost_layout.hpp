@@ -32,8 +32,16 @@ inline bool push_out_of_box(Vec<D>& x, Vec<D>& u, const Vec<D>& min, const Vec<D
   Real best = std::numeric_limits<Real>::infinity();
   for (int a = 0; a < D; ++a) {
     if (seam[static_cast<std::size_t>(a)]) continue;
-    if (x[a] - min[a] < best) { best = x[a] - min[a]; axis = a; upper = false; }
-    if (max[a] - x[a] < best) { best = max[a] - x[a]; axis = a; upper = true; }
+    if (x[a] - min[a] < best) {
+      best = x[a] - min[a];
+      axis = a;
+      upper = false;
+    }
+    if (max[a] - x[a] < best) {
+      best = max[a] - x[a];
+      axis = a;
+      upper = true;
+    }
   }
   const Real v = box_velocity[axis];
   x[axis] = upper ? max[axis] : min[axis];

@@ -12,9 +12,11 @@
 
 namespace wcmps {
 
-template <int D> class ParticleSet;
+template <int D>
+class ParticleSet;
 namespace mps {
-template <int D> class CellGrid;
+template <int D>
+class CellGrid;
 struct Kernel;
 enum class KernelType;  // mps/kernel.hpp
 }  // namespace mps
@@ -23,7 +25,7 @@ enum class KernelType;  // mps/kernel.hpp
 struct PhaseInfo {
   std::string name;
   PhaseKind kind = PhaseKind::fluid;
-  Real density = 0;   // rho_f for a fluid phase, bulk rho_b for a granular phase [kg/m^3]
+  Real density = 0;  // rho_f for a fluid phase, bulk rho_b for a granular phase [kg/m^3]
   // Granular phases (Sec. 3.2): rho_b = phi0 rho_g + (1 - phi0) rho_f.
   Real grain_density = 0;       // rho_g [kg/m^3]; 0 when the scene gives only the bulk density
   Real phi0 = 0;                // initial (uniform) grain volume fraction; 0 when not given
@@ -34,17 +36,17 @@ struct PhaseInfo {
 /// Constants fixed when the scene is built (spacing, kernel, lattice constants, gravity, phases).
 template <int D>
 struct SceneContext {
-  Real spacing = 0;        // particle spacing dl [m]
-  Real re = 0;             // kernel radius r_e [m]
-  Real n0 = 0;             // lattice number density
-  Real lambda = 0;         // Laplacian correction [m^2]
+  Real spacing = 0;  // particle spacing dl [m]
+  Real re = 0;       // kernel radius r_e [m]
+  Real n0 = 0;       // lattice number density
+  Real lambda = 0;   // Laplacian correction [m^2]
   Vec<D> gravity = Vec<D>::Zero();
   Vec<D> domain_min = Vec<D>::Zero();
   Vec<D> domain_max = Vec<D>::Zero();
   std::vector<PhaseInfo> phases;
   bool clamp_negative_pressure = true;  // numerics.eos.clamp_negative_pressure
-  mps::KernelType kernel{};  // numerics.kernel (value 0: spiky, mps/kernel.hpp)
-  ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;   // numerics.viscous_operator
+  mps::KernelType kernel{};             // numerics.kernel (value 0: spiky, mps/kernel.hpp)
+  ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;  // numerics.viscous_operator
   /// Axes made periodic by a boundary model (set before any ghost is generated).
   std::array<bool, D> periodic{};
 };

@@ -63,9 +63,10 @@ class ModelSetup {
   FieldHandle<T> require(FieldName<T> name) const {
     const FieldHandle<T> h = particles_.find(name);
     if (!h)
-      throw std::logic_error(fmt::format("{}: the particle field '{}' was not declared by the model (FieldUse) and "
-                                         "does not exist",
-                                         path_, name.name));
+      throw std::logic_error(
+          fmt::format("{}: the particle field '{}' was not declared by the model (FieldUse) and "
+                      "does not exist",
+                      path_, name.name));
     return h;
   }
 

@@ -13,11 +13,12 @@ namespace wcmps {
 /// A block of particles of one phase: inputs the core gathered, outputs the model fills.
 struct RheologyBlock {
   std::size_t count = 0;
-  const Real* strain_rate_norm = nullptr;    // ||E'|| [1/s] (Eq. srt, erratum 6); zeros unless the model reads "strain_rate"
+  const Real* strain_rate_norm =
+      nullptr;  // ||E'|| [1/s] (Eq. srt, erratum 6); zeros unless the model reads "strain_rate"
   const Real* effective_pressure = nullptr;  // p' [Pa]; null unless the model reads "effective_pressure"
   Real* viscosity = nullptr;                 // out: eta [Pa s]
-  Real* yield_stress = nullptr;              // out: tau_y [Pa]; null unless asked for (the core zeroes it before the call)
-  std::uint8_t* yielded = nullptr;           // out: 1 where ||tau|| > tau_y; null unless asked for (zeroed before the call)
+  Real* yield_stress = nullptr;     // out: tau_y [Pa]; null unless asked for (the core zeroes it before the call)
+  std::uint8_t* yielded = nullptr;  // out: 1 where ||tau|| > tau_y; null unless asked for (zeroed before the call)
 };
 
 class RheologyModel {

@@ -121,15 +121,13 @@ class CellGrid {
 
   /// As for_each_neighbour, around an arbitrary point x: every particle j with |r_j - x| < re.
   template <class F>
-  void for_each_neighbour_of_point(std::span<const Vec<D>> positions, const Vec<D>& x, Real re,
-                                   F&& f) const {
+  void for_each_neighbour_of_point(std::span<const Vec<D>> positions, const Vec<D>& x, Real re, F&& f) const {
     visit(positions, x, cell_index(x), Index{-1}, re, f);
   }
 
  private:
   template <class F>
-  void visit(std::span<const Vec<D>> positions, const Vec<D>& x, Index cell, Index skip, Real re,
-             F& f) const {
+  void visit(std::span<const Vec<D>> positions, const Vec<D>& x, Index cell, Index skip, Real re, F& f) const {
     const std::array<Index, D> c = cell_coords(cell);
     // The (up to) three distinct cells along each axis around c.
     std::array<std::array<Index, 3>, D> around{};
@@ -160,24 +158,20 @@ class CellGrid {
     };
     // Along axis 0 (the fastest) the cells around c are consecutive in memory unless the axis
     // wraps: one range per row then.
-    const bool consecutive =
-        around[0][static_cast<std::size_t>(count[0] - 1)] - around[0][0] == Index{count[0] - 1};
+    const bool consecutive = around[0][static_cast<std::size_t>(count[0] - 1)] - around[0][0] == Index{count[0] - 1};
     auto scan_row = [&](Index row) {
       if (consecutive) {
         scan(cell_start_[static_cast<std::size_t>(row + around[0][0])],
-             cell_start_[static_cast<std::size_t>(
-                 row + around[0][static_cast<std::size_t>(count[0] - 1)] + 1)]);
+             cell_start_[static_cast<std::size_t>(row + around[0][static_cast<std::size_t>(count[0] - 1)] + 1)]);
       } else {
         for (int a = 0; a < count[0]; ++a) {
-          const auto cell_id =
-              static_cast<std::size_t>(row + around[0][static_cast<std::size_t>(a)]);
+          const auto cell_id = static_cast<std::size_t>(row + around[0][static_cast<std::size_t>(a)]);
           scan(cell_start_[cell_id], cell_start_[cell_id + 1]);
         }
       }
     };
     if constexpr (D == 2) {
-      for (int b = 0; b < count[1]; ++b)
-        scan_row(around[1][static_cast<std::size_t>(b)] * cells_[0]);
+      for (int b = 0; b < count[1]; ++b) scan_row(around[1][static_cast<std::size_t>(b)] * cells_[0]);
     } else {
       for (int e = 0; e < count[2]; ++e) {
         const Index plane = around[2][static_cast<std::size_t>(e)] * cells_[1];

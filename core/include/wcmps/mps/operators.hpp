@@ -44,24 +44,24 @@ using ActiveMask = std::span<const std::uint8_t>;
 
 /// Eq. (n): number density <n>_i = sum_{j!=i} W(r_ij, r_e).
 template <int D>
-void number_density(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel,
-                    FieldOut<Real> n, ActiveMask active = {});
+void number_density(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldOut<Real> n,
+                    ActiveMask active = {});
 
 /// Eq. (weighted average): <f>_i = (1/n0) sum_{j!=i} f_j W(r_ij, r_e) (paper's normalisation by
 /// n0, so <1>_i = n_i / n0; see smoothed() for the normalisation by the kernel sum).
 template <int D>
-void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                      FieldIn<Real> f, FieldOut<Real> out, ActiveMask active = {});
+void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Real> f,
+                      FieldOut<Real> out, ActiveMask active = {});
 /// The same, component-wise, for a vector field.
 template <int D>
-void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                      FieldIn<Vec<D>> f, FieldOut<Vec<D>> out, ActiveMask active = {});
+void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> f,
+                      FieldOut<Vec<D>> out, ActiveMask active = {});
 
 /// Eq. (gradient, erratum 1): <grad f>_i = (D/n0) sum_{j!=i} (f_j - f_i)/r_ij e_ij W(r_ij, r_e),
 /// e_ij = r_ij_vector / r_ij, r_ij_vector = r_j - r_i.
 template <int D>
-void gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-              FieldIn<Real> f, FieldOut<Vec<D>> out, ActiveMask active = {});
+void gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Real> f,
+              FieldOut<Vec<D>> out, ActiveMask active = {});
 
 /// Eq. (p_grad, erratum 3): <grad p>_i / rho_i =
 ///   D/(rho_i n0) sum_{j!=i} (p_j - p_hat_i)/r_ij e_ij W(r_ij, r_e),
@@ -71,29 +71,28 @@ void gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, 
 /// Subtracting p_hat_i instead of p_i makes every pair term repulsive (p_j - p_hat_i >= 0); on a
 /// complete symmetric neighbourhood the p_hat_i part sums to zero (sum e_ij W / r_ij = 0).
 template <int D>
-void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                       FieldIn<Real> p, FieldIn<Real> rho, FieldOut<Vec<D>> out,
-                       ActiveMask active = {});
+void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Real> p,
+                       FieldIn<Real> rho, FieldOut<Vec<D>> out, ActiveMask active = {});
 
 /// Eq. (divergence): <div F>_i = (D/n0) sum_{j!=i} (F_j - F_i)/r_ij . e_ij W(r_ij, r_e).
 template <int D>
-void divergence(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                FieldIn<Vec<D>> f, FieldOut<Real> out, ActiveMask active = {});
+void divergence(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> f,
+                FieldOut<Real> out, ActiveMask active = {});
 
 /// Eq. (Laplacian): <lap f>_i = (2D/(lambda n0)) sum_{j!=i} (f_j - f_i) W(r_ij, r_e), scalar f.
 template <int D>
-void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-               Real lambda, FieldIn<Real> f, FieldOut<Real> out, ActiveMask active = {});
+void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, Real lambda, FieldIn<Real> f,
+               FieldOut<Real> out, ActiveMask active = {});
 /// Eq. (Laplacian): the vector Laplacian <lap F>_i = (2D/(lambda n0)) sum (F_j - F_i) W.
 template <int D>
-void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-               Real lambda, FieldIn<Vec<D>> f, FieldOut<Vec<D>> out, ActiveMask active = {});
+void laplacian(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, Real lambda,
+               FieldIn<Vec<D>> f, FieldOut<Vec<D>> out, ActiveMask active = {});
 
 /// Eq. (srt, erratum 6): E_i = D/(2 n0) sum_{j!=i} W_ij / r_ij^2 (u_ij (x) r_ij + r_ij (x) u_ij),
 /// u_ij = u_j - u_i, r_ij = r_j - r_i (for D = 2 the paper's matrix). Exactly symmetric.
 template <int D>
-void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                 FieldIn<Vec<D>> u, FieldOut<Mat<D>> out, ActiveMask active = {});
+void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> u,
+                 FieldOut<Mat<D>> out, ActiveMask active = {});
 
 /// Erratum 6: ||E'|| = sqrt(0.5 E':E') with the deviator E' = E - tr(E)/D I.
 /// (Simple shear u = (gdot y, 0): ||E'|| = |gdot|/2.)
@@ -108,12 +107,12 @@ void strain_rate_norm(FieldIn<Mat<D>> e, FieldOut<Real> out, ActiveMask active =
 /// the neighbourhood is incomplete (free surface) and p' does not scale with the neighbour count.
 /// 0 where particle i has no neighbour (sum W = 0).
 template <int D>
-void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Real> f,
-              FieldOut<Real> out, ActiveMask active = {});
+void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Real> f, FieldOut<Real> out,
+              ActiveMask active = {});
 /// The same, component-wise, for a vector field.
 template <int D>
-void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Vec<D>> f,
-              FieldOut<Vec<D>> out, ActiveMask active = {});
+void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, FieldIn<Vec<D>> f, FieldOut<Vec<D>> out,
+              ActiveMask active = {});
 
 /// Eq. (vf): the particle volume fraction phi_p,i = (n_i / n0) sum_{j in granular} W_ij /
 /// sum_{j not wall} W_ij, clamped to [0, 1]. Ghost walls count in n_i (they complete the
@@ -122,37 +121,36 @@ void smoothed(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, 
 /// in the ratio (1 if granular, else 0).
 template <int D>
 void volume_fraction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
-                     std::span<const std::uint8_t> granular, std::span<const std::uint8_t> wall,
-                     FieldOut<Real> out, ActiveMask active = {});
+                     std::span<const std::uint8_t> granular, std::span<const std::uint8_t> wall, FieldOut<Real> out,
+                     ActiveMask active = {});
 
-#define WCMPS_MPS_OPERATORS_INSTANTIATE(PREFIX, D)                                                 \
-  PREFIX void number_density<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&,                \
-                                FieldOut<Real>, ActiveMask);                                       \
-  PREFIX void weighted_average<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real,        \
-                                  FieldIn<Real>, FieldOut<Real>, ActiveMask);                      \
-  PREFIX void weighted_average<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real,        \
-                                  FieldIn<Vec<D>>, FieldOut<Vec<D>>, ActiveMask);                  \
-  PREFIX void gradient<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Real>, \
-                          FieldOut<Vec<D>>, ActiveMask);                                           \
-  PREFIX void pressure_gradient<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real,       \
-                                   FieldIn<Real>, FieldIn<Real>, FieldOut<Vec<D>>, ActiveMask);    \
-  PREFIX void divergence<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real,              \
-                            FieldIn<Vec<D>>, FieldOut<Real>, ActiveMask);                          \
-  PREFIX void laplacian<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, Real,         \
-                           FieldIn<Real>, FieldOut<Real>, ActiveMask);                             \
-  PREFIX void laplacian<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, Real,         \
-                           FieldIn<Vec<D>>, FieldOut<Vec<D>>, ActiveMask);                         \
-  PREFIX void strain_rate<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real,             \
-                             FieldIn<Vec<D>>, FieldOut<Mat<D>>, ActiveMask);                       \
-  PREFIX Real strain_rate_norm<D>(const Mat<D>&) noexcept;                                         \
-  PREFIX void strain_rate_norm<D>(FieldIn<Mat<D>>, FieldOut<Real>, ActiveMask);                    \
-  PREFIX void smoothed<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldIn<Real>,       \
-                          FieldOut<Real>, ActiveMask);                                             \
-  PREFIX void smoothed<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldIn<Vec<D>>,     \
-                          FieldOut<Vec<D>>, ActiveMask);                                           \
-  PREFIX void volume_fraction<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real,         \
-                                 std::span<const std::uint8_t>, std::span<const std::uint8_t>,     \
-                                 FieldOut<Real>, ActiveMask);
+#define WCMPS_MPS_OPERATORS_INSTANTIATE(PREFIX, D)                                                                     \
+  PREFIX void number_density<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldOut<Real>, ActiveMask);       \
+  PREFIX void weighted_average<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Real>,             \
+                                  FieldOut<Real>, ActiveMask);                                                         \
+  PREFIX void weighted_average<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Vec<D>>,           \
+                                  FieldOut<Vec<D>>, ActiveMask);                                                       \
+  PREFIX void gradient<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Real>, FieldOut<Vec<D>>,   \
+                          ActiveMask);                                                                                 \
+  PREFIX void pressure_gradient<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Real>,            \
+                                   FieldIn<Real>, FieldOut<Vec<D>>, ActiveMask);                                       \
+  PREFIX void divergence<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Vec<D>>, FieldOut<Real>, \
+                            ActiveMask);                                                                               \
+  PREFIX void laplacian<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, Real, FieldIn<Real>,              \
+                           FieldOut<Real>, ActiveMask);                                                                \
+  PREFIX void laplacian<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, Real, FieldIn<Vec<D>>,            \
+                           FieldOut<Vec<D>>, ActiveMask);                                                              \
+  PREFIX void strain_rate<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Vec<D>>,                \
+                             FieldOut<Mat<D>>, ActiveMask);                                                            \
+  PREFIX Real strain_rate_norm<D>(const Mat<D>&) noexcept;                                                             \
+  PREFIX void strain_rate_norm<D>(FieldIn<Mat<D>>, FieldOut<Real>, ActiveMask);                                        \
+  PREFIX void smoothed<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldIn<Real>, FieldOut<Real>,           \
+                          ActiveMask);                                                                                 \
+  PREFIX void smoothed<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldIn<Vec<D>>, FieldOut<Vec<D>>,       \
+                          ActiveMask);                                                                                 \
+  PREFIX void volume_fraction<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real,                             \
+                                 std::span<const std::uint8_t>, std::span<const std::uint8_t>, FieldOut<Real>,         \
+                                 ActiveMask);
 
 WCMPS_MPS_OPERATORS_INSTANTIATE(extern template, 2)
 WCMPS_MPS_OPERATORS_INSTANTIATE(extern template, 3)

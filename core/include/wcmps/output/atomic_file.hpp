@@ -53,8 +53,7 @@ class AtomicFile {
 };
 
 /// Writes all `size` bytes to an open stream; throws IoError naming `path` if fwrite falls short.
-void write_to_stream(std::FILE* stream, const void* data, std::size_t size,
-                     const std::filesystem::path& path);
+void write_to_stream(std::FILE* stream, const void* data, std::size_t size, const std::filesystem::path& path);
 
 /// Flushes an open stream's buffer (where a full disk usually shows); throws IoError naming `path`.
 void flush_stream(std::FILE* stream, const std::filesystem::path& path);

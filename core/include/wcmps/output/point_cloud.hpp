@@ -19,19 +19,19 @@ enum class ScalarType { Float64, Int64, Int32, UInt8 };
 
 /// One named per-point quantity: `count * components` values, row per point.
 struct PointField {
-  std::string name;                           // e.g. "velocity", "pressure", "phase"
+  std::string name;  // e.g. "velocity", "pressure", "phase"
   ScalarType type = ScalarType::Float64;
-  int components = 1;                         // 1 for scalars, D for vectors
-  const void* data = nullptr;                 // count*components values, contiguous, row per point
-  std::vector<std::string> component_names;   // CSV column names; empty -> name (scalar) or name_0, name_1...
-  std::vector<std::string> labels;            // integer fields only: CSV writes labels[value] (phase names)
+  int components = 1;                        // 1 for scalars, D for vectors
+  const void* data = nullptr;                // count*components values, contiguous, row per point
+  std::vector<std::string> component_names;  // CSV column names; empty -> name (scalar) or name_0, name_1...
+  std::vector<std::string> labels;           // integer fields only: CSV writes labels[value] (phase names)
 };
 
 /// The particles as the writers see them.
 struct PointCloud {
   std::size_t count = 0;
-  int dimension = 2;                          // 2 or 3
-  const Real* positions = nullptr;            // count*dimension values, row per point
+  int dimension = 2;                // 2 or 3
+  const Real* positions = nullptr;  // count*dimension values, row per point
   std::vector<PointField> fields;
 };
 
@@ -68,7 +68,7 @@ constexpr ScalarType scalar_type_of() {
 template <class T>
 PointField make_field(std::string name, const T* data, int components = 1,
                       std::vector<std::string> component_names = {}, std::vector<std::string> labels = {}) {
-  return PointField{std::move(name), scalar_type_of<T>(), components, data, std::move(component_names),
+  return PointField{std::move(name),  scalar_type_of<T>(), components, data, std::move(component_names),
                     std::move(labels)};
 }
 
@@ -95,17 +95,16 @@ inline void check_point_cloud(const PointCloud& cloud) {
   for (const PointField& field : cloud.fields) {
     if (field.name.empty()) throw std::invalid_argument("point cloud: a field has no name");
     if (field.components < 1) {
-      throw std::invalid_argument("point cloud: field '" + field.name + "' has " +
-                                  std::to_string(field.components) + " components");
+      throw std::invalid_argument("point cloud: field '" + field.name + "' has " + std::to_string(field.components) +
+                                  " components");
     }
     if (cloud.count > 0 && field.data == nullptr) {
       throw std::invalid_argument("point cloud: field '" + field.name + "' has no data");
     }
-    if (!field.component_names.empty() &&
-        field.component_names.size() != static_cast<std::size_t>(field.components)) {
-      throw std::invalid_argument("point cloud: field '" + field.name + "' has " +
-                                  std::to_string(field.components) + " components but " +
-                                  std::to_string(field.component_names.size()) + " component names");
+    if (!field.component_names.empty() && field.component_names.size() != static_cast<std::size_t>(field.components)) {
+      throw std::invalid_argument("point cloud: field '" + field.name + "' has " + std::to_string(field.components) +
+                                  " components but " + std::to_string(field.component_names.size()) +
+                                  " component names");
     }
     if (!field.labels.empty() && !is_integer(field.type)) {
       throw std::invalid_argument("point cloud: field '" + field.name + "' has labels but is not an integer field");

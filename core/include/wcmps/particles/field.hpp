@@ -19,7 +19,8 @@ enum class FieldType { float64, int64, int32, uint8 };
 /// Type-erased field: name, layout and the operations every field supports.
 class FieldBase {
  public:
-  FieldBase(std::string name, FieldType type, int components) : name_(std::move(name)), type_(type), components_(components) {}
+  FieldBase(std::string name, FieldType type, int components)
+      : name_(std::move(name)), type_(type), components_(components) {}
   virtual ~FieldBase() = default;
   const std::string& name() const { return name_; }
   FieldType type() const { return type_; }
@@ -38,17 +39,41 @@ class FieldBase {
 };
 
 /// The zero of a field's element type (Eigen vectors are not zero-initialised by T{}).
-template <class T> T zero_value() {
-  if constexpr (std::is_arithmetic_v<T>) return T{0};
-  else return T::Zero();
+template <class T>
+T zero_value() {
+  if constexpr (std::is_arithmetic_v<T>)
+    return T{0};
+  else
+    return T::Zero();
 }
 
-template <class T> struct FieldTraits;
-template <> struct FieldTraits<Real> { static constexpr FieldType type = FieldType::float64; static constexpr int components = 1; };
-template <> struct FieldTraits<Index> { static constexpr FieldType type = FieldType::int64; static constexpr int components = 1; };
-template <> struct FieldTraits<std::int32_t> { static constexpr FieldType type = FieldType::int32; static constexpr int components = 1; };
-template <> struct FieldTraits<std::uint8_t> { static constexpr FieldType type = FieldType::uint8; static constexpr int components = 1; };
-template <int D> struct FieldTraits<Vec<D>> { static constexpr FieldType type = FieldType::float64; static constexpr int components = D; };
+template <class T>
+struct FieldTraits;
+template <>
+struct FieldTraits<Real> {
+  static constexpr FieldType type = FieldType::float64;
+  static constexpr int components = 1;
+};
+template <>
+struct FieldTraits<Index> {
+  static constexpr FieldType type = FieldType::int64;
+  static constexpr int components = 1;
+};
+template <>
+struct FieldTraits<std::int32_t> {
+  static constexpr FieldType type = FieldType::int32;
+  static constexpr int components = 1;
+};
+template <>
+struct FieldTraits<std::uint8_t> {
+  static constexpr FieldType type = FieldType::uint8;
+  static constexpr int components = 1;
+};
+template <int D>
+struct FieldTraits<Vec<D>> {
+  static constexpr FieldType type = FieldType::float64;
+  static constexpr int components = D;
+};
 
 /// A typed field: a std::vector<T> with the FieldBase operations.
 template <class T>

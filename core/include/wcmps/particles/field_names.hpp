@@ -14,7 +14,7 @@ namespace wcmps::fields {
 // Core fields, always present (ParticleSet).
 inline constexpr FieldName<Index> id{"id"};
 inline constexpr FieldName<std::int32_t> phase{"phase"};  // phase index, or boundary index for ghosts
-inline constexpr FieldName<std::uint8_t> kind{"kind"};     // ParticleKind
+inline constexpr FieldName<std::uint8_t> kind{"kind"};    // ParticleKind
 inline constexpr FieldName<Real> pressure{"pressure"};
 inline constexpr FieldName<Real> number_density{"number_density"};
 inline constexpr FieldName<Real> density{"density"};

@@ -32,21 +32,31 @@ class ParticleSet {
   void permute(std::span<const Index> order);
 
   /// Adds a field (or returns the existing one of the same type); throws if the name is taken by another type.
-  template <class T> std::vector<T>& add_field(const std::string& name);
+  template <class T>
+  std::vector<T>& add_field(const std::string& name);
   /// The field of that name; throws std::out_of_range naming it if absent or of another type.
-  template <class T> std::vector<T>& field(const std::string& name);
-  template <class T> const std::vector<T>& field(const std::string& name) const;
+  template <class T>
+  std::vector<T>& field(const std::string& name);
+  template <class T>
+  const std::vector<T>& field(const std::string& name) const;
   bool has_field(const std::string& name) const;
   const std::vector<std::unique_ptr<FieldBase>>& fields() const { return fields_; }
 
   /// Typed handles (field_handle.hpp), for code that reaches a field every step: add() adds the
   /// field (or returns the existing one of the same type); handle() finds it and throws
   /// std::out_of_range naming it if absent; find() returns an invalid handle instead.
-  template <class T> FieldHandle<T> add(FieldName<T> name) { return FieldHandle<T>(register_field<T>(std::string(name.name))); }
-  template <class T> FieldHandle<T> handle(FieldName<T> name);
-  template <class T> FieldHandle<const T> handle(FieldName<T> name) const;
-  template <class T> FieldHandle<T> find(FieldName<T> name) noexcept;
-  template <class T> FieldHandle<const T> find(FieldName<T> name) const noexcept;
+  template <class T>
+  FieldHandle<T> add(FieldName<T> name) {
+    return FieldHandle<T>(register_field<T>(std::string(name.name)));
+  }
+  template <class T>
+  FieldHandle<T> handle(FieldName<T> name);
+  template <class T>
+  FieldHandle<const T> handle(FieldName<T> name) const;
+  template <class T>
+  FieldHandle<T> find(FieldName<T> name) noexcept;
+  template <class T>
+  FieldHandle<const T> find(FieldName<T> name) const noexcept;
 
   // Core fields (Eq. numbers refer to the paper).
   std::vector<Vec<D>>& position() { return position_->data; }
@@ -55,8 +65,8 @@ class ParticleSet {
   std::vector<Real>& number_density() { return number_density_->data; }
   std::vector<Real>& density() { return density_->data; }
   std::vector<Index>& id() { return id_->data; }
-  std::vector<std::int32_t>& phase() { return phase_->data; }       // phase index, or boundary index for walls
-  std::vector<std::uint8_t>& kind() { return kind_->data; }         // ParticleKind
+  std::vector<std::int32_t>& phase() { return phase_->data; }  // phase index, or boundary index for walls
+  std::vector<std::uint8_t>& kind() { return kind_->data; }    // ParticleKind
   const std::vector<Vec<D>>& position() const { return position_->data; }
   const std::vector<Vec<D>>& velocity() const { return velocity_->data; }
   const std::vector<Real>& pressure() const { return pressure_->data; }
@@ -69,7 +79,8 @@ class ParticleSet {
   bool is_wall(std::size_t i) const { return kind_->data[i] == static_cast<std::uint8_t>(ParticleKind::wall); }
 
  private:
-  template <class T> Field<T>* register_field(const std::string& name);
+  template <class T>
+  Field<T>* register_field(const std::string& name);
   std::vector<std::unique_ptr<FieldBase>> fields_;
   Field<Vec<D>>* position_;
   Field<Vec<D>>* velocity_;

@@ -36,18 +36,19 @@
 #define WCMPS_FP_EIGEN_VEC "vec"
 #endif
 
-#define WCMPS_FP_EIGEN                                                                                 \
+#define WCMPS_FP_EIGEN                                                                               \
   "eigen-" WCMPS_FP_STR(EIGEN_WORLD_VERSION) "." WCMPS_FP_STR(EIGEN_MAJOR_VERSION) "." WCMPS_FP_STR( \
       EIGEN_MINOR_VERSION) "-align" WCMPS_FP_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) "-" WCMPS_FP_EIGEN_VEC
 
-#define WCMPS_FP_JSON                                                                                   \
-  "nlohmann-" WCMPS_FP_STR(NLOHMANN_JSON_VERSION_MAJOR) "." WCMPS_FP_STR(NLOHMANN_JSON_VERSION_MINOR) "." \
-      WCMPS_FP_STR(NLOHMANN_JSON_VERSION_PATCH)
+#define WCMPS_FP_JSON                                                     \
+  "nlohmann-" WCMPS_FP_STR(NLOHMANN_JSON_VERSION_MAJOR) "." WCMPS_FP_STR( \
+      NLOHMANN_JSON_VERSION_MINOR) "." WCMPS_FP_STR(NLOHMANN_JSON_VERSION_PATCH)
 
 #define WCMPS_FP_REAL "real-double"
 
 /// The fingerprint of the translation unit that expands it.
-#define WCMPS_BUILD_FINGERPRINT WCMPS_FP_COMPILER ";" WCMPS_FP_STDLIB ";" WCMPS_FP_EIGEN ";" WCMPS_FP_JSON ";" WCMPS_FP_REAL
+#define WCMPS_BUILD_FINGERPRINT \
+  WCMPS_FP_COMPILER ";" WCMPS_FP_STDLIB ";" WCMPS_FP_EIGEN ";" WCMPS_FP_JSON ";" WCMPS_FP_REAL
 
 static_assert(std::is_same_v<wcmps::Real, double>, "WCMPS_FP_REAL must name the scalar type");
 

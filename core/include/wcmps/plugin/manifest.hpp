@@ -20,12 +20,12 @@ struct PluginManifest {
     std::string name;
     std::string summary;
   };
-  std::string plugin;                // the plugin's name, from its descriptor
-  std::string version;               // the plugin's version
-  std::uint32_t api_version = 0;     // the plugin API version it was built for
-  std::string fingerprint;           // its build fingerprint
-  std::uintmax_t file_size = 0;      // of the shared object the manifest describes
-  std::int64_t file_mtime = 0;       // its modification time (file_clock ticks)
+  std::string plugin;             // the plugin's name, from its descriptor
+  std::string version;            // the plugin's version
+  std::uint32_t api_version = 0;  // the plugin API version it was built for
+  std::string fingerprint;        // its build fingerprint
+  std::uintmax_t file_size = 0;   // of the shared object the manifest describes
+  std::int64_t file_mtime = 0;    // its modification time (file_clock ticks)
   std::vector<Model> models;
 };
 
@@ -34,7 +34,8 @@ std::filesystem::path manifest_path(const std::filesystem::path& plugin_file);
 
 /// The manifest of a plugin that has been loaded into `registry`: its descriptor's fields and the
 /// models it registered there, with the file's size and time as they are now.
-PluginManifest make_manifest(const std::filesystem::path& plugin_file, const PluginInfo& info, const Registry& registry);
+PluginManifest make_manifest(const std::filesystem::path& plugin_file, const PluginInfo& info,
+                             const Registry& registry);
 
 /// The manifest as the JSON text written beside the plugin (at manifest_path; the driver writes it).
 std::string manifest_text(const std::filesystem::path& plugin_file, const PluginManifest& manifest);

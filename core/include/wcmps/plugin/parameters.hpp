@@ -40,11 +40,11 @@ struct Range {
 struct ParameterSpec {
   std::string name;
   ParameterType type = ParameterType::real;
-  std::string unit;                  // SI unit, "-" for dimensionless, "" for non-numeric
-  std::optional<Json> default_value; // empty: required
-  Range range;                       // numeric types, and each element of a vector
-  std::vector<std::string> choices;  // ParameterType::choice
-  int length = 0;                    // vector: required length (0 = any, -1 = the scene's dimension)
+  std::string unit;                   // SI unit, "-" for dimensionless, "" for non-numeric
+  std::optional<Json> default_value;  // empty: required
+  Range range;                        // numeric types, and each element of a vector
+  std::vector<std::string> choices;   // ParameterType::choice
+  int length = 0;                     // vector: required length (0 = any, -1 = the scene's dimension)
   std::string doc;
 
   bool required() const { return !default_value.has_value(); }
@@ -108,8 +108,10 @@ class ParameterTable {
   ParameterTable& integer(std::string name, std::optional<Index> def, Range range, std::string doc);
   ParameterTable& boolean(std::string name, std::optional<bool> def, std::string doc);
   ParameterTable& string(std::string name, std::optional<std::string> def, std::string doc);
-  ParameterTable& choice(std::string name, std::vector<std::string> choices, std::optional<std::string> def, std::string doc);
-  ParameterTable& vector(std::string name, std::string unit, int length, std::optional<std::vector<Real>> def, Range range, std::string doc);
+  ParameterTable& choice(std::string name, std::vector<std::string> choices, std::optional<std::string> def,
+                         std::string doc);
+  ParameterTable& vector(std::string name, std::string unit, int length, std::optional<std::vector<Real>> def,
+                         Range range, std::string doc);
   /// A vector that may be left unset (null): its meaning depends on other keys or is derived.
   ParameterTable& optional_vector(std::string name, std::string unit, int length, Range range, std::string doc);
   ParameterTable& string_list(std::string name, std::optional<std::vector<std::string>> def, std::string doc);
@@ -120,7 +122,8 @@ class ParameterTable {
   /// one_of: at most one of the keys (exactly one when required) may be given.
   ParameterTable& one_of(std::vector<std::string> keys, bool required, std::string why = "");
   /// required_if: `key` must be given when `other` (a choice or string) has one of `values`.
-  ParameterTable& required_if(std::string key, std::string other, std::vector<std::string> values, std::string why = "");
+  ParameterTable& required_if(std::string key, std::string other, std::vector<std::string> values,
+                              std::string why = "");
   /// only_if: `key` may be given only when `other` has one of `values`.
   ParameterTable& only_if(std::string key, std::string other, std::vector<std::string> values, std::string why = "");
   /// needs: `key` may be given only together with `other`.

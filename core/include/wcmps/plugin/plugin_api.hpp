@@ -35,9 +35,9 @@ typedef const wcmps_plugin_descriptor* (*wcmps_plugin_entry_fn)();
 
 /// Defines the plugin's entry point. Use once per plugin shared object:
 ///   WCMPS_PLUGIN("newtonian", "1.0.0", register_models)
-#define WCMPS_PLUGIN(NAME, VERSION, REGISTER_FN)                                                            \
-  extern "C" __attribute__((visibility("default"))) const wcmps_plugin_descriptor* wcmps_plugin_entry() { \
-    static const wcmps_plugin_descriptor descriptor{WCMPS_PLUGIN_API_VERSION, WCMPS_BUILD_FINGERPRINT, NAME,  \
-                                                    VERSION, &REGISTER_FN};                                \
-    return &descriptor;                                                                                     \
+#define WCMPS_PLUGIN(NAME, VERSION, REGISTER_FN)                                                                      \
+  extern "C" __attribute__((visibility("default"))) const wcmps_plugin_descriptor* wcmps_plugin_entry() {             \
+    static const wcmps_plugin_descriptor descriptor{WCMPS_PLUGIN_API_VERSION, WCMPS_BUILD_FINGERPRINT, NAME, VERSION, \
+                                                    &REGISTER_FN};                                                    \
+    return &descriptor;                                                                                               \
   }

@@ -22,32 +22,51 @@
 namespace wcmps {
 
 enum class ModelKind { rheology, effective_pressure, boundary, step_hook };
-inline constexpr ModelKind all_model_kinds[] = {ModelKind::rheology, ModelKind::effective_pressure,
-                                                ModelKind::boundary, ModelKind::step_hook};
+inline constexpr ModelKind all_model_kinds[] = {ModelKind::rheology, ModelKind::effective_pressure, ModelKind::boundary,
+                                                ModelKind::step_hook};
 /// "rheology", "effective_pressure", "boundary", "step_hook".
 const char* kind_name(ModelKind kind);
 
 /// The interface a model of kind K implements in D dimensions.
-template <ModelKind K, int D> struct ModelInterface;
-template <int D> struct ModelInterface<ModelKind::rheology, D> { using type = RheologyModel; };
-template <int D> struct ModelInterface<ModelKind::effective_pressure, D> { using type = EffectivePressureModel<D>; };
-template <int D> struct ModelInterface<ModelKind::boundary, D> { using type = BoundaryModel<D>; };
-template <int D> struct ModelInterface<ModelKind::step_hook, D> { using type = StepHook<D>; };
+template <ModelKind K, int D>
+struct ModelInterface;
+template <int D>
+struct ModelInterface<ModelKind::rheology, D> {
+  using type = RheologyModel;
+};
+template <int D>
+struct ModelInterface<ModelKind::effective_pressure, D> {
+  using type = EffectivePressureModel<D>;
+};
+template <int D>
+struct ModelInterface<ModelKind::boundary, D> {
+  using type = BoundaryModel<D>;
+};
+template <int D>
+struct ModelInterface<ModelKind::step_hook, D> {
+  using type = StepHook<D>;
+};
 template <ModelKind K, int D>
 using ModelInterfaceOf = typename ModelInterface<K, D>::type;
 
 /// The factory of a model of kind K in D dimensions.
 template <ModelKind K, int D>
-using ModelFactory = std::function<std::unique_ptr<ModelInterfaceOf<K, D>>(const ParameterValues&, const SceneContext<D>&)>;
+using ModelFactory =
+    std::function<std::unique_ptr<ModelInterfaceOf<K, D>>(const ParameterValues&, const SceneContext<D>&)>;
 
 /// The kind whose interface model class M (instantiated for D = 2) implements.
 template <class M>
 constexpr ModelKind model_kind_of() {
-  if constexpr (std::is_base_of_v<RheologyModel, M>) return ModelKind::rheology;
-  else if constexpr (std::is_base_of_v<EffectivePressureModel<2>, M>) return ModelKind::effective_pressure;
-  else if constexpr (std::is_base_of_v<BoundaryModel<2>, M>) return ModelKind::boundary;
-  else if constexpr (std::is_base_of_v<StepHook<2>, M>) return ModelKind::step_hook;
-  else static_assert(sizeof(M) == 0, "a model class derives from one of the model interfaces");
+  if constexpr (std::is_base_of_v<RheologyModel, M>)
+    return ModelKind::rheology;
+  else if constexpr (std::is_base_of_v<EffectivePressureModel<2>, M>)
+    return ModelKind::effective_pressure;
+  else if constexpr (std::is_base_of_v<BoundaryModel<2>, M>)
+    return ModelKind::boundary;
+  else if constexpr (std::is_base_of_v<StepHook<2>, M>)
+    return ModelKind::step_hook;
+  else
+    static_assert(sizeof(M) == 0, "a model class derives from one of the model interfaces");
 }
 
 /// The plugin a model came from (recorded in the run's output).
@@ -81,8 +100,10 @@ struct ModelEntry {
   std::unique_ptr<ModelInterfaceOf<K, D>> create(const ParameterValues& p, const SceneContext<D>& scene) const {
     if (kind != K || !factories) throw std::logic_error("model '" + name + "' is not of the kind asked for");
     const auto& f = static_cast<const Factories<K>&>(*factories);  // the kind is checked above
-    if constexpr (D == 2) return f.make2(p, scene);
-    else return f.make3(p, scene);
+    if constexpr (D == 2)
+      return f.make2(p, scene);
+    else
+      return f.make3(p, scene);
   }
 };
 
@@ -144,8 +165,10 @@ class Registry {
 namespace detail {
 template <class M, int D>
 std::unique_ptr<M> make_model(const ParameterValues& p, const SceneContext<D>& s) {
-  if constexpr (std::is_constructible_v<M, const ParameterValues&, const SceneContext<D>&>) return std::make_unique<M>(p, s);
-  else return std::make_unique<M>(p);
+  if constexpr (std::is_constructible_v<M, const ParameterValues&, const SceneContext<D>&>)
+    return std::make_unique<M>(p, s);
+  else
+    return std::make_unique<M>(p);
 }
 }  // namespace detail
 
@@ -174,7 +197,8 @@ bool Registry::add(std::string name, std::string summary, ParameterTable table) 
 
 template <class M>
 bool Registry::add(std::string name, std::string summary, ParameterTable table) {
-  static_assert(model_kind_of<M>() == ModelKind::rheology, "only a rheology is dimension-free; register a class template");
+  static_assert(model_kind_of<M>() == ModelKind::rheology,
+                "only a rheology is dimension-free; register a class template");
   return add_entry<ModelKind::rheology, M, M>(std::move(name), std::move(summary), std::move(table));
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // The scene: everything one simulation needs, read from one JSON file, validated strictly, with
 // every default filled in. Dimension-free: vectors are std::vector<Real> of length D.
+#include "wcmps/base/options.hpp"
 #include "wcmps/mps/kernel.hpp"
 #include "wcmps/plugin/parameters.hpp"
-#include "wcmps/base/options.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -23,7 +23,7 @@ struct ModelChoice {
 struct PhaseSpec {
   std::string name;
   PhaseKind kind = PhaseKind::fluid;
-  Real density = 0;   // rho_f, or the bulk rho_b of a granular phase (given or derived) [kg/m^3]
+  Real density = 0;             // rho_f, or the bulk rho_b of a granular phase (given or derived) [kg/m^3]
   Real grain_density = 0;       // rho_g (granular; 0 when not given) [kg/m^3]
   Real phi0 = 0;                // initial grain volume fraction (granular; 0 when not given)
   std::string pore_fluid;       // fluid phase in the pores (granular; empty: dry)
@@ -43,15 +43,15 @@ struct BodySpec {
   std::string phase;
   int phase_index = 0;
   BodyShape shape = BodyShape::box;
-  std::vector<Real> min, max;                  // box
-  std::vector<std::vector<Real>> vertices;     // polygon (2-D)
-  std::vector<Real> velocity;                  // initial velocity [m/s]
+  std::vector<Real> min, max;                       // box
+  std::vector<std::vector<Real>> vertices;          // polygon (2-D)
+  std::vector<Real> velocity;                       // initial velocity [m/s]
   std::optional<VelocityProfile> velocity_profile;  // unset: uniform
 };
 
 struct TimeSpec {
-  Real t_end = 0;          // [s]
-  Real cfl = 0;            // C_r
+  Real t_end = 0;              // [s]
+  Real cfl = 0;                // C_r
   std::optional<Real> dt_max;  // [s]
 };
 
@@ -69,10 +69,10 @@ struct ImplicitSpec {
 
 struct NumericsSpec {
   mps::KernelType kernel = mps::KernelType::spiky;
-  Real re_over_spacing = 0;      // r_e / dl
-  Real alpha = 0;                // relaxation factor of Algorithm 1
+  Real re_over_spacing = 0;  // r_e / dl
+  Real alpha = 0;            // relaxation factor of Algorithm 1
   ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;
-  Index sort_interval = 0;       // steps between reorderings of particles by cell
+  Index sort_interval = 0;  // steps between reorderings of particles by cell
   EosSpec eos;
   ViscousIntegration viscous_integration = ViscousIntegration::automatic;
   ImplicitSpec implicit;
@@ -90,7 +90,7 @@ struct FrontSpec {
   std::optional<Real> base;    // the bed, along the last axis [m]
   std::optional<Real> l0;      // initial column length [m]
   std::optional<Real> h0;      // initial column height [m]
-  Real stop_fraction = 0.01;   // the flow has stopped once the phase's kinetic energy stays below this share of its peak
+  Real stop_fraction = 0.01;  // the flow has stopped once the phase's kinetic energy stays below this share of its peak
 };
 
 /// output.profile.reference: the analytic Bingham Poiseuille flow to compare with (erratum 5 of
@@ -108,16 +108,16 @@ struct ProfileOutputSpec {
   std::string phase;
   int along = 0;
   int across = 1;
-  std::optional<Real> bin;                    // [m]; unset: the particle spacing
-  std::optional<PoiseuilleReference> reference; // analytic profile to compare with
+  std::optional<Real> bin;                       // [m]; unset: the particle spacing
+  std::optional<PoiseuilleReference> reference;  // analytic profile to compare with
   int phase_index = 0;
 };
 
 struct OutputSpec {
-  std::optional<Real> interval;        // [s]; derived: t_end / 100
-  std::vector<std::string> fields;     // extra fields to write ("all": every field the models provide)
-  std::vector<std::string> formats;    // "vtu", "csv"
-  Real progress_interval = 5;          // wall seconds between progress lines
+  std::optional<Real> interval;      // [s]; derived: t_end / 100
+  std::vector<std::string> fields;   // extra fields to write ("all": every field the models provide)
+  std::vector<std::string> formats;  // "vtu", "csv"
+  Real progress_interval = 5;        // wall seconds between progress lines
   std::optional<FrontSpec> front;
   std::optional<ProfileOutputSpec> profile;
 };
@@ -129,22 +129,22 @@ struct GuardSpec {
 };
 
 struct Scene {
-  std::filesystem::path source;        // the scene file
+  std::filesystem::path source;  // the scene file
   int dimension = 2;
-  Real spacing = 0;                    // dl [m]
+  Real spacing = 0;  // dl [m]
   std::vector<Real> domain_min, domain_max;
-  std::vector<Real> gravity;           // [m/s^2]
+  std::vector<Real> gravity;  // [m/s^2]
   TimeSpec time;
   std::vector<PhaseSpec> phases;
   std::vector<BodySpec> bodies;
   std::vector<ModelChoice> boundaries;
   std::optional<ModelChoice> effective_pressure;
-  std::vector<ModelChoice> hooks;      // step hooks, run in this order at their points of the step
+  std::vector<ModelChoice> hooks;  // step hooks, run in this order at their points of the step
   NumericsSpec numerics;
   OutputSpec output;
   GuardSpec guards;
   std::vector<std::filesystem::path> plugin_paths;  // absolute
-  Json resolved;                       // the whole scene with every default filled in
+  Json resolved;                                    // the whole scene with every default filled in
 };
 
 /// Reads and parses a JSON file; InputError with the file name, line and column on bad JSON.

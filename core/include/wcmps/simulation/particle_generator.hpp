@@ -14,8 +14,8 @@ namespace wcmps {
 struct GenerationReport {
   std::size_t phase_particles = 0;
   std::size_t wall_particles = 0;
-  std::size_t removed_inside_walls = 0;   // body lattice points covered by a wall
-  std::size_t removed_duplicates = 0;     // lattice points of two bodies (kept by the first)
+  std::size_t removed_inside_walls = 0;  // body lattice points covered by a wall
+  std::size_t removed_duplicates = 0;    // lattice points of two bodies (kept by the first)
 };
 
 /// Fills `particles` (empty) with the bodies and the boundaries' ghosts; adds the field
@@ -27,8 +27,10 @@ GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& c
                                     ParticleSet<D>& particles);
 
 extern template GenerationReport generate_particles<2>(const Scene&, const SceneContext<2>&,
-                                                       const std::vector<std::unique_ptr<BoundaryModel<2>>>&, ParticleSet<2>&);
+                                                       const std::vector<std::unique_ptr<BoundaryModel<2>>>&,
+                                                       ParticleSet<2>&);
 extern template GenerationReport generate_particles<3>(const Scene&, const SceneContext<3>&,
-                                                       const std::vector<std::unique_ptr<BoundaryModel<3>>>&, ParticleSet<3>&);
+                                                       const std::vector<std::unique_ptr<BoundaryModel<3>>>&,
+                                                       ParticleSet<3>&);
 
 }  // namespace wcmps

@@ -10,8 +10,8 @@
 namespace wcmps {
 
 struct RunOptions {
-  std::optional<Index> max_steps;   // stop after this many steps
-  bool progress = true;             // progress lines on the console
+  std::optional<Index> max_steps;  // stop after this many steps
+  bool progress = true;            // progress lines on the console
 };
 
 struct RunSummary {
@@ -19,7 +19,7 @@ struct RunSummary {
   Real time = 0;
   Real wall_seconds = 0;
   Real max_mach = 0;
-  std::string stopped_by;           // "t_end" | "max_steps"
+  std::string stopped_by;  // "t_end" | "max_steps"
 };
 
 /// Runs to the end time. Throws NumericalError (after writing the state at failure, the

@@ -33,7 +33,7 @@ namespace wcmps {
 
 /// A run-time fault found by the guards: what, which particle, where.
 struct Fault {
-  std::string cause;   // "NaN or Inf in velocity", "particle left the domain", ...
+  std::string cause;  // "NaN or Inf in velocity", "particle left the domain", ...
   Index particle_id = -1;
   std::string detail;  // position and values
 };
@@ -41,17 +41,17 @@ struct Fault {
 /// Figures of one output row of diagnostics.csv.
 struct Diagnostics {
   std::vector<std::size_t> count_per_phase;
-  Real kinetic_energy = 0;    // sum 1/2 m |u|^2 [J] (per metre of depth in 2-D)
-  Real potential_energy = 0;  // -sum m g.x [J]
-  Real max_speed = 0;         // [m/s]
-  Real max_density_error = 0; // max |n/n0 - 1| over phase particles
-  Index wall_crossings = 0;   // particles pushed back out of a wall so far
+  Real kinetic_energy = 0;            // sum 1/2 m |u|^2 [J] (per metre of depth in 2-D)
+  Real potential_energy = 0;          // -sum m g.x [J]
+  Real max_speed = 0;                 // [m/s]
+  Real max_density_error = 0;         // max |n/n0 - 1| over phase particles
+  Index wall_crossings = 0;           // particles pushed back out of a wall so far
   std::vector<HookDiagnostic> hooks;  // the hooks' own figures, in the order of the hooks
 };
 
 /// A per-particle array the simulation holds, for tests and benchmarks (memory_use()).
 struct ArrayUse {
-  std::string name;    // a particle field's name, or "scratch: <what>"
+  std::string name;  // a particle field's name, or "scratch: <what>"
   std::size_t bytes = 0;
 };
 
@@ -99,7 +99,11 @@ class Simulation {
   /// The last implicit solve (iterations, residual, converged); empty report when explicit.
   const ImplicitSolveReport& last_solve() const { return last_solve_; }
   /// CG iterations and solves since the last call, and the largest residual: for diagnostics.csv.
-  struct SolverStats { Index iterations = 0; Index solves = 0; Real max_residual = 0; };
+  struct SolverStats {
+    Index iterations = 0;
+    Index solves = 0;
+    Real max_residual = 0;
+  };
   SolverStats take_solver_stats();
   /// Names of the particle fields written to the output.
   const std::vector<std::string>& output_fields() const { return output_fields_; }
@@ -142,9 +146,9 @@ class Simulation {
   std::vector<std::unique_ptr<RheologyModel>> rheology_;           // one per phase
   std::unique_ptr<EffectivePressureModel<D>> effective_pressure_;  // may be null
   std::vector<std::unique_ptr<BoundaryModel<D>>> boundaries_;
-  std::vector<std::unique_ptr<StepHook<D>>> hooks_;                // in the order they run
+  std::vector<std::unique_ptr<StepHook<D>>> hooks_;  // in the order they run
   std::vector<std::string> hook_names_;
-  std::vector<std::string> hook_paths_;                            // where each hook comes from in the scene
+  std::vector<std::string> hook_paths_;                              // where each hook comes from in the scene
   std::array<std::vector<std::size_t>, hook_point_count> hooks_at_;  // per point, indices into hooks_
   std::vector<PluginInfo> plugins_used_;
   ParticleSet<D> particles_;

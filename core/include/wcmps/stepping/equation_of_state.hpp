@@ -10,7 +10,8 @@ struct TaitEos {
   Real sound_speed = 0;  // c0 [m/s]
   Real gamma = 7;
   Real n0 = 1;
-  bool clamp_negative = true;  // WC-MPS convention: p >= 0 at the free surface (docs/paper_notes.md, "Negative pressure")
+  bool clamp_negative =
+      true;  // WC-MPS convention: p >= 0 at the free surface (docs/paper_notes.md, "Negative pressure")
 
   /// Eq. (EOS): pressure of a particle of density rho with number density n.
   Real pressure(Real rho, Real n) const noexcept {

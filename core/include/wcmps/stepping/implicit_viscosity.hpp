@@ -54,10 +54,10 @@ class ImplicitViscousOperator {
   std::vector<Index> row_of_particle_;  // particle index -> compact row (-1: wall)
   std::vector<Index> row_start_;        // CSR
   std::vector<Index> col_;
-  std::vector<Real> value_;             // off-diagonal entries: -c_ij
-  std::vector<Real> diagonal_;          // rho_i/dt + sum_j c_ij (walls included)
-  std::vector<Vec<D>> wall_term_;       // sum over ghost j of c_ij u_j (right-hand side)
-  std::vector<Real> scale_;             // rho_i / dt
+  std::vector<Real> value_;        // off-diagonal entries: -c_ij
+  std::vector<Real> diagonal_;     // rho_i/dt + sum_j c_ij (walls included)
+  std::vector<Vec<D>> wall_term_;  // sum over ghost j of c_ij u_j (right-hand side)
+  std::vector<Real> scale_;        // rho_i / dt
 };
 
 extern template class ImplicitViscousOperator<2>;

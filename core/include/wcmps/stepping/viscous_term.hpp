@@ -8,10 +8,10 @@
 // Operator II also takes a scaled wall coupling (WallCouplingScale): the hook of a wall law (the
 // wall plugin's Coulomb friction) may scale particle i's couplings with some ghosts; the other
 // operators refuse it.
+#include "wcmps/base/options.hpp"
 #include "wcmps/base/real.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/kernel.hpp"
-#include "wcmps/base/options.hpp"
 
 #include <cstdint>
 #include <span>
@@ -49,7 +49,7 @@ struct ViscousInput {
   const mps::CellGrid<D>& grid;
   std::span<const Vec<D>> position;
   std::span<const Vec<D>> velocity;
-  std::span<const Real> viscosity;     // eta_i (phase particles; ignored for walls)
+  std::span<const Real> viscosity;  // eta_i (phase particles; ignored for walls)
   std::span<const std::uint8_t> is_wall;
   const mps::Kernel& kernel;
   Real n0 = 0;
