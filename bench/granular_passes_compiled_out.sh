@@ -6,7 +6,8 @@
 # rate, volume fraction and effective pressure calls compiled out of the step), then compares
 # the dam break (configs/dam_break.json, 1 thread) run by both trees' drivers:
 #   1. instructions executed inside Simulation::step over STEPS steps (valgrind --tool=callgrind,
-#      collecting in step() only): exact and repeatable, whatever else the machine does;
+#      collecting in step() only): nearly independent of what else the machine does (two runs of
+#      one binary differ by a few thousandths of a percent);
 #   2. wall time: wcmps_bench from both trees in turn, A B A B ..., PAIRS pairs, each pair's
 #      particle-steps per second and their ratio, and the median ratio with its range (the pairs
 #      keep a drift of the machine's speed from biasing the ratio; a shared machine's speed jumps
