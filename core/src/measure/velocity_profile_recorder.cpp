@@ -22,7 +22,7 @@ template <int D>
 void VelocityProfileRecorder<D>::finish(const RecordInput<D>& in, output::RunOutput& out) {
   const Real width = spec_.bin.value_or(spacing_);
   BinghamPoiseuille exact;  // the analytic profile, when the scene gives one
-  if (const auto& r = spec_.reference) exact = {r->force, r->eta_0, r->yield_stress, r->half_width, r->centre};
+  if (spec_.reference) exact = BinghamPoiseuille{*spec_.reference};
   ProfileSpec bins{spec_.phase_index, spec_.along, spec_.across, 0, width, 0};
   if (spec_.reference) {
     bins.lower = spec_.reference->centre - spec_.reference->half_width;

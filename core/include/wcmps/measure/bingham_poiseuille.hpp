@@ -3,19 +3,15 @@
 // of docs/paper_notes.md): walls at y = centre +- h, driving force f per unit volume, plastic viscosity
 // eta_0, yield stress tau_y; in simple shear tau_xy = tau_y + eta_0 du/dy.
 #include "wcmps/base/real.hpp"
+#include "wcmps/scene/poiseuille_reference.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace wcmps {
 
-struct BinghamPoiseuille {
-  Real force = 0;         // f_p [N/m^3]
-  Real eta_0 = 0;         // plastic viscosity [Pa s]
-  Real yield_stress = 0;  // tau_y [Pa]
-  Real half_width = 0;    // h [m]
-  Real centre = 0;        // the channel's centre line [m]
-
+/// The flow of the parameters f_p, eta_0, tau_y, h and the centre line.
+struct BinghamPoiseuille : PoiseuilleReference {
   /// Erratum 5: the plug half-width y0 = tau_y / f_p (capped at h: no flow when tau_y >= f_p h).
   Real plug_half_width() const noexcept { return std::min(yield_stress / force, half_width); }
   /// Erratum 5: the plug velocity u0 = f_p (h - y0)^2 / (2 eta_0).

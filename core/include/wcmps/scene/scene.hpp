@@ -4,6 +4,7 @@
 #include "wcmps/base/options.hpp"
 #include "wcmps/mps/kernel.hpp"
 #include "wcmps/plugin/parameters.hpp"
+#include "wcmps/scene/poiseuille_reference.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -91,16 +92,6 @@ struct FrontSpec {
   std::optional<Real> l0;      // initial column length [m]
   std::optional<Real> h0;      // initial column height [m]
   Real stop_fraction = 0.01;  // the flow has stopped once the phase's kinetic energy stays below this share of its peak
-};
-
-/// output.profile.reference: the analytic Bingham Poiseuille flow to compare with (erratum 5 of
-/// docs/paper_notes.md; measure/bingham_poiseuille.hpp evaluates it).
-struct PoiseuilleReference {
-  Real force = 0;         // f_p [N/m^3]
-  Real eta_0 = 0;         // plastic viscosity [Pa s]
-  Real yield_stress = 0;  // tau_y [Pa]
-  Real half_width = 0;    // h [m]
-  Real centre = 0;        // the channel's centre line [m]
 };
 
 /// output.profile: the velocity profile of a phase across a channel, written at the end of the run.
