@@ -63,6 +63,61 @@ const std::vector<std::string>& output_field_names() {
   return names;
 }
 
+// The output's request: "all" writes what the models compute anyway; a field named explicitly is
+// computed for it.
+struct OutputRequest {
+  const std::vector<std::string>& names;
+  bool all = contains(names, "all");
+  bool named(std::string_view f) const { return contains(names, f); }
+  bool wants(std::string_view f) const { return all || named(f); }
+};
+
+// Every field the output names exists in this scene, or can be computed for it.
+void check_output_fields(const OutputRequest& out, const FieldDemand& demand, bool effective_pressure,
+                         const std::string& src) {
+  std::vector<std::string> known = output_field_names();
+  if (demand.writes(fields::wall_coupling_scale.name)) known.emplace_back(fields::wall_coupling_scale.name);
+  for (std::size_t i = 0; i < out.names.size(); ++i) {
+    if (out.names[i] == "all" || contains(known, out.names[i])) continue;
+    const std::string guess = closest_match(out.names[i], known);
+    throw InputError(fmt::format("{}: output.fields[{}]: unknown field \"{}\"{}; fields: all, {}", src, i, out.names[i],
+                                 guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess), join(known)));
+  }
+  if (out.named(fields::yield_stress.name) && !demand.rheology_yield_stress)
+    throw InputError(
+        fmt::format("{}: output.fields: \"yield_stress\" is asked for but no phase's rheology provides it", src));
+  if (out.named(fields::yielded.name) && !demand.rheology_yielded)
+    throw InputError(
+        fmt::format("{}: output.fields: \"yielded\" (||tau|| > tau_y) is asked for but no phase's rheology "
+                    "provides it",
+                    src));
+  if (out.named(fields::effective_pressure.name) && !effective_pressure)
+    throw InputError(
+        fmt::format("{}: output.fields: \"effective_pressure\" is asked for but the scene has no "
+                    "effective_pressure model",
+                    src));
+}
+
+// Every field read is computed by somebody, or exists (the core's fields, a boundary's ghost fields).
+void check_reads(const FieldDemand& demand, bool effective_pressure,
+                 const std::vector<std::unique_ptr<FieldBase>>& existing, const std::string& src) {
+  for (const auto& [f, who] : demand.reader) {
+    if (f == fields::effective_pressure.name && !effective_pressure)
+      throw InputError(
+          fmt::format("{}: effective_pressure: {} reads the effective pressure p', which only an "
+                      "effective_pressure model computes; add an effective_pressure model to the scene",
+                      src, who));
+    const bool computed = f == fields::strain_rate.name || f == fields::volume_fraction.name ||
+                          f == fields::viscosity.name || demand.writes(f) ||
+                          (f == fields::yield_stress.name && demand.rheology_yield_stress) ||
+                          (f == fields::yielded.name && demand.rheology_yielded);
+    const bool exists = std::any_of(existing.begin(), existing.end(), [&](const auto& e) { return e->name() == f; });
+    if (!computed && !exists)
+      throw InputError(
+          fmt::format("{}: {} reads the particle field '{}', which nothing in this scene computes", src, who, f));
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -185,84 +240,48 @@ void Simulation<D>::build_models(const Registry& registry) {
   timers_.set_hooks(hook_names_);
 }
 
-// Who reads and writes which field. The core allocates a field only when somebody names it, runs
-// its own passes (strain rate, volume fraction) only for fields somebody reads, and refuses a
-// field that is read but that nothing in the scene computes.
+// Who reads and writes which field: the declarations (FieldUse) of the scene's models and hooks.
 template <int D>
-void Simulation<D>::resolve_fields() {
-  const std::string src = scene_.source.string();
-  std::map<std::string, std::string> reader;  // field -> the first model that reads it
-  std::set<std::string> written;              // fields some model or hook writes
+FieldDemand Simulation<D>::field_demand() const {
+  FieldDemand d;
   auto declare = [&](const FieldUse& use, const std::string& who) {
-    for (const auto& f : use.reads) reader.emplace(f, who);
-    for (const auto& f : use.writes) written.insert(f);
+    for (const auto& f : use.reads) d.reader.emplace(f, who);
+    for (const auto& f : use.writes) d.written.insert(f);
   };
-  bool rheology_yield_stress = false, rheology_yielded = false;
   for (std::size_t k = 0; k < rheology_.size(); ++k) {
     const FieldUse use = rheology_[k]->fields();
-    declare({use.reads, {}}, fmt::format("phases[{}].rheology", k));
-    rheology_yield_stress = rheology_yield_stress || contains(use.writes, fields::yield_stress.name);
-    rheology_yielded = rheology_yielded || contains(use.writes, fields::yielded.name);
+    declare({use.reads, {}}, fmt::format("phases[{}].rheology", k));  // its writes are asked for, below
+    d.rheology_yield_stress = d.rheology_yield_stress || contains(use.writes, fields::yield_stress.name);
+    d.rheology_yielded = d.rheology_yielded || contains(use.writes, fields::yielded.name);
   }
   if (effective_pressure_) {
     declare(effective_pressure_->fields(), "effective_pressure");
-    written.insert(std::string(fields::effective_pressure.name));
+    d.written.insert(std::string(fields::effective_pressure.name));
   }
   for (std::size_t b = 0; b < boundaries_.size(); ++b)
     declare(boundaries_[b]->fields(), fmt::format("boundaries[{}]", b));
   for (std::size_t k = 0; k < hooks_.size(); ++k)
     declare(hooks_[k]->fields(), fmt::format("{} (step hook {})", hook_paths_[k], hook_names_[k]));
+  return d;
+}
 
-  // The output: "all" writes what the models compute anyway; a field named explicitly is computed for it.
-  const auto& names = scene_.output.fields;
-  const bool all = contains(names, "all");
-  auto named = [&](std::string_view f) { return contains(names, f); };
-  auto wants = [&](std::string_view f) { return all || named(f); };
-  std::vector<std::string> known = output_field_names();
-  if (written.count(std::string(fields::wall_coupling_scale.name)))
-    known.emplace_back(fields::wall_coupling_scale.name);
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == "all" || contains(known, names[i])) continue;
-    const std::string guess = closest_match(names[i], known);
-    throw InputError(fmt::format("{}: output.fields[{}]: unknown field \"{}\"{}; fields: all, {}", src, i, names[i],
-                                 guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess), join(known)));
-  }
+// The core allocates a field only when somebody names it, runs its own passes (strain rate,
+// volume fraction) only for the fields somebody reads, and refuses a field that is read but that
+// nothing in the scene computes.
+template <int D>
+void Simulation<D>::resolve_fields() {
+  const std::string src = scene_.source.string();
+  const FieldDemand demand = field_demand();
+  const OutputRequest out{scene_.output.fields};
+  check_output_fields(out, demand, effective_pressure_ != nullptr, src);
+  check_reads(demand, effective_pressure_ != nullptr, particles_.fields(), src);
 
-  // What is computed.
-  const bool need_strain = reader.count(std::string(fields::strain_rate.name)) || named(fields::strain_rate.name);
-  const bool need_phi = reader.count(std::string(fields::volume_fraction.name)) || named(fields::volume_fraction.name);
-  const bool need_yield_stress = rheology_yield_stress && (wants(fields::yield_stress.name) ||
-                                                           reader.count(std::string(fields::yield_stress.name)));
+  const bool need_strain = demand.reads(fields::strain_rate.name) || out.named(fields::strain_rate.name);
+  const bool need_phi = demand.reads(fields::volume_fraction.name) || out.named(fields::volume_fraction.name);
+  const bool need_yield_stress =
+      demand.rheology_yield_stress && (out.wants(fields::yield_stress.name) || demand.reads(fields::yield_stress.name));
   const bool need_yielded =
-      rheology_yielded && (wants(fields::yielded.name) || reader.count(std::string(fields::yielded.name)));
-  if (named(fields::yield_stress.name) && !rheology_yield_stress)
-    throw InputError(
-        fmt::format("{}: output.fields: \"yield_stress\" is asked for but no phase's rheology provides it", src));
-  if (named(fields::yielded.name) && !rheology_yielded)
-    throw InputError(
-        fmt::format("{}: output.fields: \"yielded\" (||tau|| > tau_y) is asked for but no phase's rheology "
-                    "provides it",
-                    src));
-  if (named(fields::effective_pressure.name) && !effective_pressure_)
-    throw InputError(
-        fmt::format("{}: output.fields: \"effective_pressure\" is asked for but the scene has no "
-                    "effective_pressure model",
-                    src));
-  // Every field read is computed by somebody, or exists (the core's, a boundary's ghost fields).
-  for (const auto& [f, who] : reader) {
-    if (f == fields::effective_pressure.name && !effective_pressure_)
-      throw InputError(
-          fmt::format("{}: effective_pressure: {} reads the effective pressure p', which only an "
-                      "effective_pressure model computes; add an effective_pressure model to the scene",
-                      src, who));
-    const bool computed = f == fields::strain_rate.name || f == fields::volume_fraction.name ||
-                          f == fields::viscosity.name || written.count(f) ||
-                          (f == fields::yield_stress.name && rheology_yield_stress) ||
-                          (f == fields::yielded.name && rheology_yielded);
-    if (!computed && !particles_.has_field(f))
-      throw InputError(
-          fmt::format("{}: {} reads the particle field '{}', which nothing in this scene computes", src, who, f));
-  }
+      demand.rheology_yielded && (out.wants(fields::yielded.name) || demand.reads(fields::yielded.name));
   if constexpr (!granular_passes) {
     if (need_strain || need_phi || effective_pressure_)
       throw InputError(
@@ -279,21 +298,21 @@ void Simulation<D>::resolve_fields() {
   if (need_yield_stress) yield_stress_ = particles_.add(fields::yield_stress);
   if (need_phi) volume_fraction_ = particles_.add(fields::volume_fraction);
   if (need_yielded) yielded_ = particles_.add(fields::yielded);
-  if (written.count(std::string(fields::wall_coupling_scale.name))) {
+  if (demand.writes(fields::wall_coupling_scale.name)) {
     wall_scale_ = particles_.add(fields::wall_coupling_scale);
     wall_scaled_ = particles_.add(fields::wall_coupling_scaled);
   }
   wall_normal_ = particles_.handle(fields::wall_normal<D>);
 
-  // What is written: the order of output_field_names().
-  if (wants(fields::viscosity.name)) output_fields_.emplace_back(fields::viscosity.name);
-  if (strain_rate_ && wants(fields::strain_rate.name)) output_fields_.emplace_back(fields::strain_rate.name);
-  if (effective_pressure_field_ && wants(fields::effective_pressure.name))
+  // What is written, in the order of output_field_names().
+  if (out.wants(fields::viscosity.name)) output_fields_.emplace_back(fields::viscosity.name);
+  if (strain_rate_ && out.wants(fields::strain_rate.name)) output_fields_.emplace_back(fields::strain_rate.name);
+  if (effective_pressure_field_ && out.wants(fields::effective_pressure.name))
     output_fields_.emplace_back(fields::effective_pressure.name);
-  if (yield_stress_ && wants(fields::yield_stress.name)) output_fields_.emplace_back(fields::yield_stress.name);
-  if (volume_fraction_ && wants(fields::volume_fraction.name))
+  if (yield_stress_ && out.wants(fields::yield_stress.name)) output_fields_.emplace_back(fields::yield_stress.name);
+  if (volume_fraction_ && out.wants(fields::volume_fraction.name))
     output_fields_.emplace_back(fields::volume_fraction.name);
-  if (wall_scale_ && named(fields::wall_coupling_scale.name))
+  if (wall_scale_ && out.named(fields::wall_coupling_scale.name))
     output_fields_.emplace_back(fields::wall_coupling_scale.name);
 }
 
@@ -391,6 +410,7 @@ void Simulation<D>::setup_models() {
   template Simulation<D>::Simulation(const Scene&, const Registry&); \
   template Simulation<D>::~Simulation();                             \
   template void Simulation<D>::build_models(const Registry&);        \
+  template FieldDemand Simulation<D>::field_demand() const;          \
   template void Simulation<D>::resolve_fields();                     \
   template void Simulation<D>::build_grid();                         \
   template void Simulation<D>::derive_sound_speed();                 \

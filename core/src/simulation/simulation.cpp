@@ -81,9 +81,14 @@ void Simulation<D>::compute_viscosity() {
       effective_pressure_->evaluate(step_context(time_, last_dt_.dt), effective_pressure_field_.span());
     }
   }
+  evaluate_rheology();
+}
+
+// Eq. (ev): the rheology of each phase, per block of its particles, the inputs gathered
+// contiguously, one call per block.
+template <int D>
+void Simulation<D>::evaluate_rheology() {
   ScopedPassTimer pass(timers_, Pass::rheology);
-  // Eq. (ev): the rheology of each phase, per block of its particles, the inputs gathered
-  // contiguously, one call per block.
   const Real* strain = strain_rate_ ? strain_rate_.span().data() : nullptr;
   const Real* p_eff = effective_pressure_field_ ? effective_pressure_field_.span().data() : nullptr;
   Real* eta = viscosity_.span().data();

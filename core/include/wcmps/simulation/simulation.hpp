@@ -23,9 +23,12 @@
 #include "wcmps/stepping/viscous_term.hpp"
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -47,6 +50,17 @@ struct Diagnostics {
   Real max_density_error = 0;         // max |n/n0 - 1| over phase particles
   Index wall_crossings = 0;           // particles pushed back out of a wall so far
   std::vector<HookDiagnostic> hooks;  // the hooks' own figures, in the order of the hooks
+};
+
+/// Who reads and writes which particle field in a scene, from the FieldUse of its models and
+/// hooks (the set-up stage allocates the fields from it).
+struct FieldDemand {
+  std::map<std::string, std::string> reader;  // field -> the first model that reads it
+  std::set<std::string> written;              // fields some model or hook writes
+  bool rheology_yield_stress = false;         // some phase's rheology can write the yield stress
+  bool rheology_yielded = false;              // ... and the yielded flag
+  bool reads(std::string_view f) const { return reader.count(std::string(f)) > 0; }
+  bool writes(std::string_view f) const { return written.count(std::string(f)) > 0; }
 };
 
 /// A per-particle array the simulation holds, for tests and benchmarks (memory_use()).
@@ -113,6 +127,7 @@ class Simulation {
  private:
   // Set-up (setup.cpp).
   void build_models(const Registry& registry);
+  FieldDemand field_demand() const;
   void resolve_fields();
   void build_grid();
   void derive_sound_speed();
@@ -124,6 +139,7 @@ class Simulation {
   void find_neighbours();
   void update_ghosts(Real time);
   void compute_viscosity();
+  void evaluate_rheology();
   void compute_forces();
   Real choose_time_step(Real dt_cap);
   void predict(Real dt);
