@@ -74,10 +74,11 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
   if (o.max_steps) options.max_steps = static_cast<Index>(*o.max_steps);
   const RunSummary s = run_simulation<D>(sim, out, options);
   spdlog::info(
-      "done: {} steps to t = {:.6g} s ({}) in {:.1f} s wall, {:.3g} particle-steps/s; max Mach {:.3f}", s.steps, s.time,
-      s.stopped_by, s.wall_seconds,
+      "done: {} steps to t = {:.6g} s ({}) in {:.1f} s wall, {:.3g} particle-steps/s; max Mach {:.3f}, max density "
+      "error {:.3g}",
+      s.steps, s.time, s.stopped_by, s.wall_seconds,
       static_cast<double>(s.steps) * static_cast<double>(sim.particles().size()) / std::max(s.wall_seconds, 1e-9),
-      s.max_mach);
+      s.max_mach, s.max_density_error);
   std::string split;
   const StepTimers& t = sim.timers();
   const Real total = std::max(t.total(), 1e-12);
@@ -88,8 +89,6 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
   for (std::size_t k = 0; k < t.hook_names().size(); ++k)
     split += fmt::format(" hook:{} {:.1f}%", t.hook_names()[k], 100.0 * t.hook_seconds(k) / total);
   spdlog::info("time per stage of the step:{}", split);
-  if (s.max_mach > 0.1)
-    spdlog::warn("the Mach number reached {:.3f} > 0.1: raise numerics.eos.sound_speed", s.max_mach);
   spdlog::info("results in {}", std::filesystem::absolute(out.dir()).string());
   return exit_ok;
 }

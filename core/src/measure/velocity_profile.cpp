@@ -31,8 +31,8 @@ std::vector<ProfileBin> velocity_profile(const ParticleSet<D>& particles, const 
   return out;
 }
 
-ProfileError profile_error(const std::vector<ProfileBin>& profile, const BinghamPoiseuille& exact, Real bin_width,
-                           bool have_yielded) {
+ProfileError profile_error(const std::vector<ProfileBin>& profile, const HerschelBulkleyPoiseuille& exact,
+                           Real bin_width, bool have_yielded) {
   ProfileError e;
   e.reference_velocity = exact.plug_velocity();
   Real sq = 0;

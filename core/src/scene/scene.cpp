@@ -15,6 +15,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <utility>
 
 namespace wcmps {
 
@@ -83,20 +84,23 @@ std::map<std::string, ParameterTable> make_tables() {
       .real("progress_interval_s", "s", 5.0, Range::positive(), "wall-clock seconds between progress lines")
       .object("front", false, "measure the flow front of a phase into front.csv: {phase, axis, link_over_spacing}")
       .object("profile", false,
-              "at the end of the run, write the velocity profile of a phase across a channel into profile.csv: "
-              "{phase, along, across, bin, reference}");
+              "the velocity profile of a phase across a channel, at every output into profile_history.csv and at "
+              "the end into profile.csv: {phase, along, across, bin, reference}");
   t["profile"]
       .string("phase", std::nullopt, "the phase whose velocity is binned")
       .choice("along", {"x", "y", "z"}, "x", "the flow direction (the velocity component averaged)")
       .choice("across", {"x", "y", "z"}, "y", "the axis across the channel (the bins)")
       .optional_real("bin", "m", Range::positive(), "bin width (unset: one particle spacing)")
       .object("reference", false,
-              "analytic Bingham Poiseuille profile to compare with (docs/paper_notes.md, erratum 5): {force, eta_0, "
-              "yield_stress, half_width, centre}; profile_summary.json then holds the RMSE of u/u0");
+              "analytic Herschel-Bulkley Poiseuille profile to compare with (docs/paper_notes.md, erratum 5): {force, "
+              "eta_0, yield_stress, half_width, centre, beta}; profile_error.csv then holds the RMSE of u/u0 at every "
+              "output, profile_summary.json its value at the end and its largest over the last half of the run");
   t["profile_reference"]
       .real("force", "N/m^3", std::nullopt, Range::positive(), "driving force per unit volume f_p")
-      .real("eta_0", "Pa s", std::nullopt, Range::positive(), "plastic viscosity eta_0")
+      .real("eta_0", "Pa s^beta", std::nullopt, Range::positive(),
+            "consistency eta_0 of Eq. (H-B) (the plastic viscosity for beta = 1)")
       .real("yield_stress", "Pa", 0.0, Range::non_negative(), "yield stress tau_y (0: Newtonian)")
+      .real("beta", "-", 1.0, Range::open_closed(0, 2), "flow index beta of Eq. (H-B) (1: Bingham)")
       .real("half_width", "m", std::nullopt, Range::positive(), "channel half-width h (walls at centre +- h)")
       .real("centre", "m", 0.0, Range::any(), "the centre line, along the across axis");
   t["front"]
@@ -115,7 +119,15 @@ std::map<std::string, ParameterTable> make_tables() {
       .real("dt_min", "s", 1e-12, Range::positive(), "stop when the time step falls below this (time-step collapse)")
       .choice("wall_crossing", {"push_back", "stop"}, "push_back",
               "a particle that reaches into a wall: push it back to the wall surface (counted in diagnostics) or stop "
-              "the run");
+              "the run")
+      .real("max_mach", "-", 0.3, Range::positive(),
+            "stop when a phase particle's speed passes this share of the sound speed c0 (the weakly compressible "
+            "scheme holds for Mach << 1)")
+      .real("warn_mach", "-", 0.1, Range::positive(), "warn when the Mach number passes this (below max_mach)")
+      .real("max_density_error", "-", 0.1, Range::positive(),
+            "stop when a phase particle's compression n*/n0 - 1 passes this (the density error of the scheme)")
+      .real("warn_density_error", "-", 0.03, Range::positive(),
+            "warn when the density error passes this (below max_density_error)");
   t["phase"]
       .string("name", std::nullopt, "phase name (used by bodies and in the output)")
       .choice("kind", {"fluid", "granular"}, "fluid", "fluid or granular phase")
@@ -476,8 +488,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     if (!pr.json("reference").empty()) {
       ParameterValues ref =
           scene_table("profile_reference").validate(pr.json("reference"), "output.profile.reference", src, D);
-      prof.reference = PoiseuilleReference{ref.real("force"), ref.real("eta_0"), ref.real("yield_stress"),
-                                           ref.real("half_width"), ref.real("centre")};
+      prof.reference = PoiseuilleReference{ref.real("force"),      ref.real("eta_0"),  ref.real("yield_stress"),
+                                           ref.real("half_width"), ref.real("centre"), ref.real("beta")};
       if (prof.reference->yield_stress >= prof.reference->force * prof.reference->half_width)
         throw InputError(
             fmt::format("{}: output.profile.reference.yield_stress: expected tau_y < f_p h = {} (else "
@@ -494,7 +506,18 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   }
 
   ParameterValues guards = scene_table("guards").validate(top.json("guards"), "guards", src, D);
-  s.guards = {guards.optional_real("max_pressure"), guards.real("dt_min"), guards.string("wall_crossing") == "stop"};
+  s.guards = {guards.optional_real("max_pressure"),
+              guards.real("dt_min"),
+              guards.string("wall_crossing") == "stop",
+              guards.real("max_mach"),
+              guards.real("warn_mach"),
+              guards.real("max_density_error"),
+              guards.real("warn_density_error")};
+  for (const auto& [warn, stop] :
+       {std::pair{"warn_mach", "max_mach"}, std::pair{"warn_density_error", "max_density_error"}})
+    if (!(guards.real(warn) < guards.real(stop)))
+      throw InputError(fmt::format("{}: guards.{}: expected a level below guards.{} = {}, found {}", src, warn, stop,
+                                   guards.real(stop), guards.real(warn)));
   resolved["guards"] = guards.resolved();
 
   // Phases.

@@ -49,6 +49,57 @@ void record_diagnostics(Simulation<D>& sim, output::RunOutput& out, Real wall) {
   out.flush_tables();
 }
 
+// A warning that repeats only when its figure has grown by a quarter since the last one, so that
+// a run hovering above the level logs a handful of lines, not one a step.
+class GrowingWarning {
+ public:
+  explicit GrowingWarning(Real level) : level_(level) {}
+  bool due(Real value) {
+    if (!(value > level_) || !(value > 1.25 * last_)) return false;
+    last_ = value;
+    return true;
+  }
+
+ private:
+  Real level_ = 0, last_ = 0;
+};
+
+// The weakly compressible scheme's limits after a step (guards.max_mach, max_density_error): the
+// fault with its remedy, or nothing; warnings above the warn_* levels.
+template <int D>
+std::optional<std::string> compressibility_fault(const Simulation<D>& sim, GrowingWarning& mach_warning,
+                                                 GrowingWarning& density_warning) {
+  const GuardSpec& g = sim.scene().guards;
+  const Real c0 = sim.sound_speed(), mach = sim.last_step_mach(), error = sim.last_step_compression();
+  const auto where = fmt::format("at step {}, t = {} s", sim.steps(), sim.time());
+  // The sound speed that brings the figure down to the warning level: Mach ~ 1 / c0, and the
+  // compression of Eq. (EOS) ~ 1 / c0^2 (p ~ rho c0^2 (n/n0 - 1)).
+  const auto mach_remedy = [&]() {
+    return fmt::format(
+        "raise numerics.eos.sound_speed (now c0 = {:.4g} m/s) to at least {:.4g} m/s ({} times the speed reached so "
+        "far; unset, it is 10 sqrt(2 g H) with H the bodies' height), or lower time.cfl (now {}) if the speed is "
+        "spurious",
+        c0, mach * c0 / g.warn_mach, 1 / g.warn_mach, sim.scene().time.cfl);
+  };
+  const auto density_remedy = [&]() {
+    return fmt::format(
+        "raise numerics.eos.sound_speed (now c0 = {:.4g} m/s) to at least {:.4g} m/s, or lower time.cfl (now {})", c0,
+        c0 * std::sqrt(error / g.warn_density_error), sim.scene().time.cfl);
+  };
+  if (mach > g.max_mach)
+    return fmt::format("Mach number {:.3g} > guards.max_mach = {} {} (speed {:.4g} m/s): {}", mach, g.max_mach, where,
+                       mach * c0, mach_remedy());
+  if (error > g.max_density_error)
+    return fmt::format("density error (compression n*/n0 - 1) {:.3g} > guards.max_density_error = {} {}: {}", error,
+                       g.max_density_error, where, density_remedy());
+  if (mach_warning.due(mach))
+    spdlog::warn("Mach number {:.3g} > guards.warn_mach = {} {}: {}", mach, g.warn_mach, where, mach_remedy());
+  if (density_warning.due(error))
+    spdlog::warn("density error {:.3g} > guards.warn_density_error = {} {}: {}", error, g.warn_density_error, where,
+                 density_remedy());
+  return std::nullopt;
+}
+
 template <int D>
 RecordInput<D> record_input(const Simulation<D>& sim) {
   return RecordInput<D>{sim.time(), sim.particles(), sim.context()};
@@ -81,6 +132,7 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
   Real wall_at_progress = 0;
   RunSummary summary;
   summary.stopped_by = "t_end";
+  GrowingWarning mach_warning(scene.guards.warn_mach), density_warning(scene.guards.warn_density_error);
 
   auto fail = [&](const std::string& cause) {
     spdlog::error("{}", cause);
@@ -112,6 +164,7 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
     if (auto fault = sim.check_guards())
       fail(fmt::format("{} at step {}, t = {} s: particle id {}: {}", fault->cause, sim.steps(), sim.time(),
                        fault->particle_id, fault->detail));
+    if (auto fault = compressibility_fault(sim, mach_warning, density_warning)) fail(*fault);
     if (sim.time() >= next_output - eps) {
       record();
       last_output_time = sim.time();
@@ -136,6 +189,7 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
   summary.time = sim.time();
   summary.wall_seconds = wall();
   summary.max_mach = sim.max_mach();
+  summary.max_density_error = sim.max_compression();
   return summary;
 }
 

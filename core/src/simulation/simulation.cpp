@@ -222,11 +222,17 @@ void Simulation<D>::update_pressure() {
   const auto& rho = particles_.density();
   mps::number_density<D>(grid_, particles_.position(), kernel_, n_star, phase_mask_);  // Eq. (n)
   const auto N = static_cast<Index>(particles_.size());
-#pragma omp parallel for schedule(static)
+  const Real n0 = context_.n0;
+  Real compression = 0;
+#pragma omp parallel for schedule(static) reduction(max : compression)
   for (Index i = 0; i < N; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    if (phase_mask_[ui]) p[ui] = eos_.pressure(rho[ui], n_star[ui]);  // Eq. (EOS)
+    if (!phase_mask_[ui]) continue;
+    p[ui] = eos_.pressure(rho[ui], n_star[ui]);  // Eq. (EOS)
+    compression = std::max(compression, n_star[ui] / n0 - 1);
   }
+  last_compression_ = compression;
+  max_compression_ = std::max(max_compression_, compression);
 }
 
 template <int D>
@@ -269,7 +275,8 @@ void Simulation<D>::move_particles(Real dt) {
   }
   wall_crossings_ += crossings;
   last_step_crossings_ = crossings;
-  max_mach_ = std::max(max_mach_, std::sqrt(vmax2) / eos_.sound_speed);
+  last_mach_ = std::sqrt(vmax2) / eos_.sound_speed;
+  max_mach_ = std::max(max_mach_, last_mach_);
 }
 
 template <int D>

@@ -23,6 +23,7 @@ struct Settings {
   bool biviscous = false;
   Real eta_0 = 0, beta = 1, m = 0;
   Real eta_max = infinity;  // +inf: no cap
+  Real eta_min = 0;         // a floor where the law vanishes (beta > 1 without yield stress, at rest)
   Real cohesion = 0, mu_s = 0;
 };
 
@@ -47,6 +48,20 @@ Settings read_settings(const ParameterValues& p, Real beta) {
     throw InputError(fmt::format("{}.eta_max: expected a cap above the plastic viscosity eta_0 = {} Pa s, found {}",
                                  path, s.eta_0, *eta_max));
   s.eta_max = eta_max.value_or(infinity);
+  // Shear-thickening (beta > 1): eta_0 ||E'||^(beta - 1) vanishes at rest, and where the yield
+  // stress is 0 too the viscosity would be 0, which the viscous operators (a harmonic mean of
+  // eta_i and eta_j) cannot take: a floor is needed then.
+  const std::optional<Real> eta_min = p.optional_real("eta_min");
+  if (!eta_min && beta > 1 && s.cohesion == 0)
+    throw InputError(
+        fmt::format("{}.eta_min: missing required key when beta > 1 without cohesion (found beta = {}): eta_0 "
+                    "||E'||^(beta - 1) vanishes as ||E'|| -> 0 where the yield stress is 0; expected a real number in "
+                    "(0, inf) [Pa s] (the viscosity floor)",
+                    path, beta));
+  if (eta_min && !(*eta_min < s.eta_max))
+    throw InputError(
+        fmt::format("{}.eta_min: expected a floor below eta_max = {} Pa s, found {}", path, s.eta_max, *eta_min));
+  s.eta_min = eta_min.value_or(0);
 
   const std::optional<Real> mu_s = p.optional_real("mu_s");
   const std::optional<Real> angle = p.optional_real("friction_angle_deg");
@@ -95,7 +110,7 @@ class Viscoplastic : public RheologyModel {
     const Real* p = s_.mu_s > 0 ? b.effective_pressure : nullptr;
     for (std::size_t i = 0; i < b.count; ++i) {
       const Real tau_y = drucker_prager_yield_stress(s_.cohesion, s_.mu_s, p ? p[i] : 0.0);
-      const Real eta = law(b.strain_rate_norm[i], tau_y);
+      const Real eta = floored(law(b.strain_rate_norm[i], tau_y), s_.eta_min);
       b.viscosity[i] = eta;
       if (b.yield_stress) b.yield_stress[i] = tau_y;
       if (b.yielded) b.yielded[i] = yielded(eta, b.strain_rate_norm[i], tau_y) ? 1 : 0;
@@ -119,8 +134,9 @@ ParameterTable viscoplastic_table(bool herschel_bulkley) {
   ParameterTable t;
   if (herschel_bulkley) {
     t.real("eta_0", "Pa s^beta", std::nullopt, Range::positive(), "consistency index eta_0 (Eq. H-B)");
-    t.real("beta", "-", std::nullopt, Range::open_closed(0, 1),
-           "flow behaviour index (Eq. H-B): 1 is Bingham, < 1 shear-thinning (then eta_max is required)");
+    t.real("beta", "-", std::nullopt, Range::open_closed(0, 2),
+           "flow behaviour index (Eq. H-B): 1 is Bingham, < 1 shear-thinning (then eta_max is required), > 1 "
+           "shear-thickening");
   } else {
     t.real("eta_0", "Pa s", std::nullopt, Range::positive(), "plastic viscosity eta_0 (Eq. H-B with beta = 1)");
   }
@@ -129,8 +145,13 @@ ParameterTable viscoplastic_table(bool herschel_bulkley) {
   t.optional_real("m", "s", Range::positive(),
                   "growth parameter m of the exponential regularisation (required with it, refused with biviscous)");
   t.optional_real("eta_max", "Pa s", Range::positive(),
-                  herschel_bulkley ? "viscosity cap: required for beta < 1 and for biviscous, optional otherwise"
+                  herschel_bulkley ? "viscosity cap: required for beta < 1 and for biviscous, optional otherwise (for "
+                                     "beta > 1 the viscous time-step limit follows the field's largest viscosity)"
                                    : "viscosity cap, above eta_0: required for biviscous, optional for exponential");
+  t.optional_real("eta_min", "Pa s", Range::positive(),
+                  herschel_bulkley ? "viscosity floor: required for beta > 1 without cohesion (the law vanishes at "
+                                     "rest), optional otherwise"
+                                   : "viscosity floor, optional");
   t.real("cohesion", "Pa", 0.0, Range::non_negative(), "cohesion c of the yield stress tau_y = c + mu_s p'");
   t.optional_real("mu_s", "-", Range::non_negative(),
                   "friction coefficient mu_s of tau_y = c + mu_s p'; unset with friction_angle_deg unset: mu_s = 0");

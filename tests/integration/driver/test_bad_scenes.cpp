@@ -129,6 +129,13 @@ TEST_CASE("driver bad scene: an out-of-range CFL number") {
   expect_bad_run(bad_scene("cfl_out_of_range.json"), {}, {"time.cfl: expected a real number in (0, 1] [-], found 1.5"});
 }
 
+TEST_CASE("driver bad scene: a guard's warning level at or above its stop level") {
+  expect_bad_run(test_scene("tiny_tank.json"), {"--set", "guards.warn_mach=0.5"},
+                 {"guards.warn_mach: expected a level below guards.max_mach = 0.3, found 0.5"});
+  expect_bad_run(test_scene("tiny_tank.json"), {"--set", "guards.max_density_error=0.01"},
+                 {"guards.warn_density_error: expected a level below guards.max_density_error = 0.01, found 0.03"});
+}
+
 TEST_CASE("driver bad scene: a vector of the wrong length") {
   expect_bad_run(bad_scene("wrong_vector_length.json"), {},
                  {"domain.min: expected an array of 2 real numbers [m]", "(3 values)"});

@@ -428,6 +428,43 @@ TEST_CASE("driver: guards.dt_min above any time step exits 3 with a time-step co
   CHECK(fs::is_regular_file(run.out / "particles" / "particles_failure.vtu"));
 }
 
+TEST_CASE("driver: a sound speed 100 times too low stops with exit 3 naming the limit and the sound speed to set") {
+  // The tiny tank's derived c0 is about 14 m/s; at 0.14 m/s the column collapses at Mach >> 1.
+  const Run run({"--quiet", "--set", "numerics.eos.sound_speed=0.14"});
+  CAPTURE(run.result.err);
+  CHECK(run.result.exit_code == 3);
+  const bool mach = run.result.err.find("> guards.max_mach = 0.3") != std::string::npos;
+  const bool density = run.result.err.find("> guards.max_density_error = 0.1") != std::string::npos;
+  CHECK((mach || density));
+  WCMPS_CHECK_CONTAINS(run.result.err, "raise numerics.eos.sound_speed (now c0 = 0.14 m/s) to at least ");
+  CHECK(fs::is_regular_file(run.out / "particles" / "particles_failure.vtu"));
+  // The limits are the scene's: raised far enough, the same run goes on (and warns).
+  const Run lax({"--quiet", "--max-steps", "20", "--set", "numerics.eos.sound_speed=0.14", "--set",
+                 "guards.max_mach=1e6", "--set", "guards.max_density_error=1e6"});
+  CHECK(lax.result.exit_code == 0);
+}
+
+TEST_CASE("driver: the density warning repeats only when the error has grown by a quarter") {
+  const Run run({"--set", "guards.warn_density_error=1e-7", "--set", "guards.warn_mach=1e-7"});
+  REQUIRE(run.result.exit_code == 0);
+  const std::string log = wcmps::testing::slurp(run.out / "log.txt");
+  std::size_t warnings = 0;
+  for (auto at = log.find("> guards.warn_density_error"); at != std::string::npos;
+       at = log.find("> guards.warn_density_error", at + 1))
+    ++warnings;
+  // The run's largest density error, from the summary line.
+  const auto at = log.find("max density error ");
+  REQUIRE(at != std::string::npos);
+  const double largest = std::stod(log.substr(at + 18));
+  CAPTURE(largest);
+  REQUIRE(largest > 1e-7);
+  // Each warning is at least 1.25 times the one before, the first above 1e-7: at most
+  // 1 + log(largest / 1e-7) / log(1.25) of them (the run has 142 steps).
+  CHECK(warnings >= 1);
+  CHECK(static_cast<double>(warnings) <= 1 + std::log(largest / 1e-7) / std::log(1.25));
+  WCMPS_CHECK_CONTAINS(log, "> guards.warn_mach = 1e-07");
+}
+
 TEST_CASE("driver: a user plugin named by the scene's plugin_paths runs and is recorded in plugins_used") {
   const OutputTestFolder tmp("e2e_user_plugin");
   const fs::path scene =

@@ -39,7 +39,10 @@ const std::map<std::string, std::vector<Json>>& samples() {
          {"cohesion", 10.0},
          {"mu_s", 0.4}},
         {{"eta_0", 0.25}, {"beta", 1.0}, {"m", 200.0}, {"mu_s", 0.5}},  // no cap: bound +inf
-        {{"eta_0", 2.0}, {"beta", 0.1}, {"m", 1e6}, {"eta_max", 1e5}, {"cohesion", 5.0}}}},
+        {{"eta_0", 2.0}, {"beta", 0.1}, {"m", 1e6}, {"eta_max", 1e5}, {"cohesion", 5.0}},
+        // Shear-thickening: unbounded without a cap; without cohesion, the floor at rest.
+        {{"eta_0", 0.2}, {"beta", 1.5}, {"m", 100.0}, {"cohesion", 2.0}},
+        {{"regularisation", "biviscous"}, {"eta_0", 0.2}, {"beta", 2.0}, {"eta_max", 10.0}, {"eta_min", 1e-3}}}},
       {"bingham",
        {// The paper's Poiseuille case: constant yield stress, natural bound eta_0 + m tau_y / 2.
         {{"eta_0", 0.25}, {"m", 200.0}, {"cohesion", 1.0}},

@@ -132,9 +132,9 @@ TEST_CASE("rheology: bad parameters are InputErrors naming the key") {
   }
   SUBCASE("ranges of the parameter table (the scene's own validation, with the file name)") {
     Json beta = hb;
-    beta["beta"] = 1.5;
+    beta["beta"] = 2.5;
     const std::string e = b.error_of("herschel_bulkley", beta);
-    WCMPS_CHECK_CONTAINS(e, "test.json: " + at + "beta: expected a real number in (0, 1]");
+    WCMPS_CHECK_CONTAINS(e, "test.json: " + at + "beta: expected a real number in (0, 2]");
     Json angle = hb;
     angle["friction_angle_deg"] = 90.0;
     WCMPS_CHECK_CONTAINS(b.error_of("herschel_bulkley", angle),

@@ -146,6 +146,48 @@ TEST_CASE("rheology: herschel_bulkley beta 0.4 exponential is min(eta_max, the r
   CHECK(model->viscosity_bound() == 1000.0);
 }
 
+TEST_CASE(
+    "rheology: herschel_bulkley shear-thickening (beta 1.5 and 2) is the regularised law, 0 at rest without yield "
+    "stress") {
+  const BuiltinRheologies b;
+  for (const Real beta : {1.5, 2.0}) {
+    CAPTURE(beta);
+    SUBCASE("exponential, cohesion, no cap") {
+      const auto model =
+          b.make("herschel_bulkley", Json{{"eta_0", 0.2}, {"beta", beta}, {"m", 100.0}, {"cohesion", 2.0}});
+      for (Real s : decades(-12, 6, 2)) {
+        CAPTURE(s);
+        CHECK(relative_error(evaluate_one(*model, s, 0.0).viscosity, exponential_hb(2.0L, 0.2L, beta, 100.0L, s)) <
+              closed_form_tol);
+      }
+      // At rest: the exponential factor's limit m tau_y / 2; the consistency term vanishes.
+      CHECK(evaluate_one(*model, 0.0, 0.0).viscosity == doctest::Approx(100.0 * 2.0 / 2).epsilon(1e-15));
+      // Unbounded as s grows: no bound is known.
+      CHECK(model->viscosity_bound() == inf);
+      // In simple shear (||E'|| = gdot / 2) the stress is tau_y + eta_0 2^(1 - beta) gdot^beta once m s >> 1.
+      const Real gdot = 50.0;
+      CHECK(relative_error(shear_stress(*model, gdot / 2, 0.0),
+                           2.0L + 0.2L * std::pow(2.0L, 1 - beta) * std::pow(static_cast<long double>(gdot), beta)) <
+            1e-9);
+    }
+    SUBCASE("biviscous without yield stress: the floor at rest, the law between, the cap at large s") {
+      const auto model = b.make(
+          "herschel_bulkley",
+          Json{{"regularisation", "biviscous"}, {"eta_0", 0.2}, {"beta", beta}, {"eta_max", 10.0}, {"eta_min", 1e-6}});
+      CHECK(evaluate_one(*model, 0.0, 0.0).viscosity == 1e-6);
+      // 0.2 s^(beta - 1) < 1e-6 below s = (5e-6)^(1 / (beta - 1)): 2.5e-11 (beta 1.5), 5e-6 (beta 2).
+      CHECK(evaluate_one(*model, 1e-12, 0.0).viscosity == 1e-6);
+      check_capped_law(*model, 0.0, 10.0,
+                       [&](Real s) { return std::max(1e-6L, 0.2L * std::pow(static_cast<long double>(s), beta - 1)); });
+      CHECK(model->viscosity_bound() == 10.0);
+      // Without the floor (and without cohesion) the law would vanish at rest: refused, naming the key.
+      const std::string e = b.error_of(
+          "herschel_bulkley", Json{{"regularisation", "biviscous"}, {"eta_0", 0.2}, {"beta", beta}, {"eta_max", 10.0}});
+      CHECK(e.find("eta_min: missing required key when beta > 1 without cohesion") != std::string::npos);
+    }
+  }
+}
+
 TEST_CASE("rheology: bi-viscous regularisation is min(eta_max, tau_y / (2 s) + eta_0 s^(beta - 1)), continuous") {
   const BuiltinRheologies b;
   SUBCASE("herschel_bulkley, beta 0.4, cohesion and friction") {

@@ -2,7 +2,7 @@
 // The velocity profile of a phase across a channel: the velocity along one axis averaged over the
 // particles in bins across another (one particle spacing wide by default), with the fraction of
 // yielded particles per bin, and its error against an analytic profile (Poiseuille validation).
-#include "wcmps/measure/bingham_poiseuille.hpp"
+#include "wcmps/measure/herschel_bulkley_poiseuille.hpp"
 #include "wcmps/particles/particle_set.hpp"
 
 #include <cstdint>
@@ -48,8 +48,8 @@ struct ProfileError {
 inline constexpr Real plug_shear_fraction = 0.01;
 
 /// Compares with the Bingham solution; the unyielded width only when yielded fractions were measured.
-ProfileError profile_error(const std::vector<ProfileBin>& profile, const BinghamPoiseuille& exact, Real bin_width,
-                           bool have_yielded);
+ProfileError profile_error(const std::vector<ProfileBin>& profile, const HerschelBulkleyPoiseuille& exact,
+                           Real bin_width, bool have_yielded);
 
 extern template std::vector<ProfileBin> velocity_profile<2>(const ParticleSet<2>&, const ProfileSpec&,
                                                             const std::vector<std::uint8_t>*);

@@ -1,8 +1,17 @@
 #pragma once
-// The velocity-profile recorder of output.profile: at the end of the run, profile.csv (the phase's
-// velocity binned across the channel, with the analytic velocity and the yielded share where
-// known) and, with a reference, profile_summary.json (the RMSE of u/u0, the plug widths).
+// The velocity-profile recorder of output.profile: the phase's velocity binned across the channel,
+// with the analytic velocity and the yielded share where known, at every output into
+// profile_history.csv (and, with a reference, the RMSE of u/u0 and the plug widths into
+// profile_error.csv); at the end into profile.csv, and profile_summary.json with the RMSE at the
+// end and its largest value over the last half of the run.
+#include "wcmps/measure/herschel_bulkley_poiseuille.hpp"
 #include "wcmps/measure/recorder.hpp"
+#include "wcmps/measure/velocity_profile.hpp"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace wcmps {
 
@@ -14,8 +23,19 @@ class VelocityProfileRecorder final : public Recorder<D> {
   void finish(const RecordInput<D>& in, output::RunOutput& out) override;
 
  private:
+  struct Measured {
+    std::vector<ProfileBin> profile;
+    bool have_yielded = false;
+    std::optional<ProfileError> error;  // with a reference
+  };
+  Measured measure(const RecordInput<D>& in) const;
+  std::vector<std::string> columns(bool have_yielded) const;
+  std::vector<output::CsvValue> row(const ProfileBin& b, bool have_yielded) const;
+
   ProfileOutputSpec spec_;
-  Real spacing_ = 0;
+  Real width_ = 0;                             // bin width [m]
+  HerschelBulkleyPoiseuille exact_;            // the analytic profile, when the scene gives one
+  std::vector<std::pair<Real, Real>> errors_;  // (t, RMSE of u/u0) at every output
 };
 
 extern template class VelocityProfileRecorder<2>;

@@ -117,6 +117,12 @@ struct GuardSpec {
   std::optional<Real> max_pressure;    // [Pa]
   Real dt_min = 0;                     // [s]: a time step below this is a time-step collapse
   bool stop_on_wall_crossing = false;  // else particles are pushed back to the wall surface
+  // The weakly compressible scheme's own limits (docs/validation.md, "Guards"): the Mach number
+  // |u| / c0 and the density error (largest compression n*/n0 - 1) of any phase particle in a
+  // step. Above max_* the run stops (exit 3); above warn_* a warning, each time the value has
+  // grown by a quarter since the last one.
+  Real max_mach = 0.3, warn_mach = 0.1;
+  Real max_density_error = 0.1, warn_density_error = 0.03;
 };
 
 struct Scene {

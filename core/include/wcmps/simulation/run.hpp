@@ -19,7 +19,8 @@ struct RunSummary {
   Real time = 0;
   Real wall_seconds = 0;
   Real max_mach = 0;
-  std::string stopped_by;  // "t_end" | "max_steps"
+  Real max_density_error = 0;  // the largest compression n*/n0 - 1 (guards.max_density_error)
+  std::string stopped_by;      // "t_end" | "max_steps"
 };
 
 /// Runs to the end time. Throws NumericalError (after writing the state at failure, the

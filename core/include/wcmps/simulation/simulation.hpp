@@ -97,7 +97,14 @@ class Simulation {
   Index steps() const { return steps_; }
   Real sound_speed() const { return eos_.sound_speed; }
   const TimeStepLimit& last_time_step() const { return last_dt_; }
+  /// The largest Mach number |u| / c0 of a phase particle over the run, and in the last step.
   Real max_mach() const { return max_mach_; }
+  Real last_step_mach() const { return last_mach_; }
+  /// The density error of the weakly compressible scheme: the largest compression n*/n0 - 1 of a
+  /// phase particle (Eq. EOS; an under-dense particle is at a free surface, not in error), over the
+  /// run and in the last step.
+  Real max_compression() const { return max_compression_; }
+  Real last_step_compression() const { return last_compression_; }
   const GenerationReport& generation() const { return generation_; }
   /// Plugins whose models this scene uses.
   std::vector<PluginInfo> plugins_used() const { return plugins_used_; }
@@ -197,7 +204,8 @@ class Simulation {
   Real time_ = 0;
   Index steps_ = 0;
   TimeStepLimit last_dt_;
-  Real max_mach_ = 0;
+  Real max_mach_ = 0, last_mach_ = 0;
+  Real max_compression_ = 0, last_compression_ = 0;
   Index wall_crossings_ = 0;
   Index last_step_crossings_ = 0;
   StepTimers timers_;
