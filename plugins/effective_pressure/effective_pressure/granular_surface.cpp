@@ -40,31 +40,64 @@ GranularSurface<D>::GranularSurface(const Vec<D>& gravity, Real spacing, const s
   if (!std::isfinite(spacing) || !(spacing > 0))
     throw std::invalid_argument(
         fmt::format("granular surface: the particle spacing must be finite and > 0, got {}", spacing));
-  int nonzero = 0;
+  int nonzero = 0, last_nonzero = -1;
   for (int a = 0; a < D; ++a) {
     if (!std::isfinite(gravity[a]))
       throw std::invalid_argument(
-          fmt::format("gravity {} is not finite; the granular surface needs a vertical axis", show<D>(gravity)));
+          fmt::format("gravity {} is not finite; the granular surface needs a vertical direction", show<D>(gravity)));
     if (gravity[a] != 0) {
       ++nonzero;
-      vertical_ = a;
+      last_nonzero = a;
     }
   }
-  if (nonzero != 1)
-    throw std::invalid_argument(fmt::format(
-        "gravity {} must lie along one coordinate axis (exactly one non-zero component) for the depth below "
-        "the granular surface (Eq. h_i); found {} non-zero components",
-        show<D>(gravity), nonzero));
-  up_ = gravity[vertical_] < 0 ? Real(1) : Real(-1);
+  if (nonzero == 0)
+    throw std::invalid_argument(
+        fmt::format("gravity {} is zero: the depth below the granular surface (Eq. h_i) needs a vertical direction",
+                    show<D>(gravity)));
   dl_ = spacing;
   reach_ = spacing * (1 - reach_tolerance);
+  up_vector_ = -gravity / gravity.norm();
+  // The horizontal coordinates: the axes normal to gravity first (they wrap where periodic); off
+  // the axes, the rest are unit vectors normal to up and to those.
+  vertical_ = nonzero == 1 ? last_nonzero : -1;
+  if (vertical_ >= 0) {
+    up_ = gravity[vertical_] < 0 ? Real(1) : Real(-1);
+    up_vector_ = Vec<D>::Zero();
+    up_vector_[vertical_] = up_;
+  }
   int k = 0;
   for (int a = 0; a < D; ++a) {
-    if (a == vertical_) continue;
-    axis_[static_cast<std::size_t>(k)] = a;
+    if (gravity[a] != 0) continue;
     const auto kk = static_cast<std::size_t>(k);
-    periodic_[kk] = periodic[static_cast<std::size_t>(a)];
+    tangent_axis_[kk] = a;
+    tangent_[kk] = Vec<D>::Unit(a);
+    ++k;
+  }
+  if (vertical_ < 0) {
+    // D = 2: the one horizontal direction; D = 3: one or two directions normal to up (and to the
+    // axis already taken).
+    if constexpr (D == 2) {
+      tangent_[0] = Vec<D>(up_vector_[1], -up_vector_[0]);
+      tangent_axis_[0] = -1;
+    } else {
+      const auto cross = [](const Vec<D>& a, const Vec<D>& b) {
+        return Vec<D>(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
+      };
+      while (k < H) {
+        const auto kk = static_cast<std::size_t>(k);
+        // Normal to up and to the tangent before it (or to the first axis up is not nearly along).
+        const Vec<D> other = k > 0 ? tangent_[0] : Vec<D>(Vec<D>::Unit(std::abs(up_vector_[0]) < 0.9 ? 0 : 1));
+        tangent_[kk] = cross(up_vector_, other).normalized();
+        tangent_axis_[kk] = -1;
+        ++k;
+      }
+    }
+  }
+  for (int h = 0; h < H; ++h) {
+    const auto kk = static_cast<std::size_t>(h);
     width_[kk] = dl_;
+    const int a = tangent_axis_[kk];
+    periodic_[kk] = a >= 0 && periodic[static_cast<std::size_t>(a)];
     if (periodic_[kk]) {
       const Real period = upper[a] - lower[a];
       if (!std::isfinite(period) || !(period > 0))
@@ -78,8 +111,59 @@ GranularSurface<D>::GranularSurface(const Vec<D>& gravity, Real spacing, const s
       width_[kk] = period / static_cast<Real>(ncol_[kk]);  // >= dl (or the whole period if shorter)
       origin_[kk] = lower[a];
     }
-    ++k;
   }
+  if (vertical_ >= 0) return;
+
+  // Off the axes: the domain's horizontal extent (+- dl) and the periodic images along the
+  // periodic axes that gravity is not normal to. An image shifted by n L e_a moves
+  // horizontally by n L sqrt(1 - up_a^2); those within the extent can stand above a particle.
+  for (std::size_t kk = 0; kk < static_cast<std::size_t>(H); ++kk) {
+    Real lo = 0, hi = 0;
+    for (int a = 0; a < D; ++a) {
+      const Real t = tangent_[kk][a];
+      lo += t * (t > 0 ? lower[a] : upper[a]);
+      hi += t * (t > 0 ? upper[a] : lower[a]);
+    }
+    extent_lo_[kk] = lo - dl_;
+    extent_hi_[kk] = hi + dl_;
+  }
+  image_shift_.assign(1, Vec<D>::Zero());
+  for (int a = 0; a < D; ++a) {
+    if (!periodic[static_cast<std::size_t>(a)] || gravity[a] == 0) continue;
+    const Real period = upper[a] - lower[a];
+    const Real step = period * std::sqrt(std::max<Real>(0, 1 - up_vector_[a] * up_vector_[a]));
+    if (!std::isfinite(period) || !(period > 0))
+      throw std::invalid_argument(
+          fmt::format("granular surface: periodic axis {} needs a domain with upper > lower, got {} and {}", a,
+                      lower[a], upper[a]));
+    if (!(step > 0)) continue;  // periodic along gravity itself: ignored
+    Real span = 0;
+    for (std::size_t kk = 0; kk < static_cast<std::size_t>(H); ++kk)
+      span += (extent_hi_[kk] - extent_lo_[kk]) * (extent_hi_[kk] - extent_lo_[kk]);
+    const Real needed = std::ceil(std::sqrt(span) / step);
+    if (!(needed <= max_images))
+      throw std::invalid_argument(
+          fmt::format("granular surface: gravity {} is so nearly along periodic axis {} (period {}) that the material "
+                      "above a particle spans more than {} periods; tilt the domain with the bed instead",
+                      show<D>(gravity), a, period, max_images));
+    const int n = static_cast<int>(needed);
+    const std::vector<Vec<D>> before = image_shift_;
+    image_shift_.clear();
+    for (const Vec<D>& b : before)
+      for (int m = -n; m <= n; ++m) image_shift_.push_back(b + static_cast<Real>(m) * period * Vec<D>::Unit(a));
+  }
+}
+
+template <int D>
+Real GranularSurface<D>::height(const Vec<D>& x) const noexcept {
+  return vertical_ >= 0 ? up_ * x[vertical_] : up_vector_.dot(x);
+}
+
+template <int D>
+Real GranularSurface<D>::horizontal(int k, const Vec<D>& x) const noexcept {
+  const auto kk = static_cast<std::size_t>(k);
+  const int a = tangent_axis_[kk];
+  return a >= 0 ? wrap(k, x[a]) : tangent_[kk].dot(x);
 }
 
 template <int D>
@@ -120,8 +204,8 @@ std::int64_t GranularSurface<D>::find_column(const Coords& c) const noexcept {
 
 template <int D>
 void GranularSurface<D>::find(std::span<const Vec<D>> x, std::span<const std::uint8_t> target,
-                              std::span<const std::uint8_t> candidate, std::span<Real> depth,
-                              std::span<Index> surface) {
+                              std::span<const std::uint8_t> candidate, std::span<Real> depth, std::span<Index> surface,
+                              Real top_offset) {
   const std::size_t n = x.size();
   const auto check = [&](const char* what, std::size_t size) {
     if (size != n)
@@ -138,17 +222,24 @@ void GranularSurface<D>::find(std::span<const Vec<D>> x, std::span<const std::ui
   coords_.clear();
   std::array<Real, H> lowest;
   lowest.fill(std::numeric_limits<Real>::infinity());
+  const auto add_entry = [&](const Vec<D>& xj, std::size_t j) {
+    Entry e{};
+    e.s = height(xj);
+    e.j = static_cast<Index>(j);
+    for (int k = 0; k < H; ++k) e.u[static_cast<std::size_t>(k)] = horizontal(k, xj);
+    if (vertical_ < 0)  // an image is kept only within the domain's horizontal extent
+      for (std::size_t kk = 0; kk < static_cast<std::size_t>(H); ++kk)
+        if (tangent_axis_[kk] < 0 && !(e.u[kk] >= extent_lo_[kk] && e.u[kk] <= extent_hi_[kk])) return;
+    for (std::size_t kk = 0; kk < static_cast<std::size_t>(H); ++kk) lowest[kk] = std::min(lowest[kk], e.u[kk]);
+    entries_.push_back(e);
+  };
   for (std::size_t j = 0; j < n; ++j) {
     if (candidate[j] == 0 || !finite<D>(x[j])) continue;
-    Entry e{};
-    e.s = up_ * x[j][vertical_];
-    e.j = static_cast<Index>(j);
-    for (int k = 0; k < H; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      e.u[kk] = wrap(k, x[j][axis_[kk]]);
-      lowest[kk] = std::min(lowest[kk], e.u[kk]);
+    if (vertical_ >= 0) {
+      add_entry(x[j], j);
+    } else {
+      for (const Vec<D>& shift : image_shift_) add_entry(x[j] + shift, j);
     }
-    entries_.push_back(e);
   }
   std::array<std::int64_t, H> cmax{};
   for (int k = 0; k < H; ++k) {
@@ -234,12 +325,12 @@ void GranularSurface<D>::find(std::span<const Vec<D>> x, std::span<const std::ui
     depth[i] = 0;
     surface[i] = -1;
     if (!finite<D>(x[i]) || column_id_.empty()) continue;
-    const Real si = up_ * x[i][vertical_];
+    const Real si = height(x[i]);
     std::array<Real, H> ui{};
     Coords home{};
     for (int k = 0; k < H; ++k) {
       const auto kk = static_cast<std::size_t>(k);
-      ui[kk] = wrap(k, x[i][axis_[kk]]);
+      ui[kk] = horizontal(k, x[i]);
       home[kk] = column(k, ui[kk]);
     }
     Real best_s = -std::numeric_limits<Real>::infinity();
@@ -293,7 +384,7 @@ void GranularSurface<D>::find(std::span<const Vec<D>> x, std::span<const std::ui
     }
     if (best_j >= 0) {
       // Eq. (h_i), Sec. 3.2.1: h_i = max(y_j) - y_i, j granular, |x_ij| < dl, phi_j > 0.5
-      depth[i] = std::max(Real(0), best_s - si);
+      depth[i] = std::max(Real(0), top_offset == 0 ? best_s - si : best_s - si + top_offset);
       surface[i] = best_j;
     }
   }

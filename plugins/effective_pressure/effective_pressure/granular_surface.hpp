@@ -5,9 +5,15 @@
 // and the surface particle j that attains the maximum (the submerged dynamic effective pressure
 // takes its pressure p_j as the grain-fluid interface pressure).
 //
-// "Vertical" is -gravity, which must lie along one coordinate axis; the horizontal distance is
-// taken in the other D - 1 axes (by the minimum image along periodic ones). The reach is dl less a
-// relative 1e-9 (reach()), so that lattice neighbours exactly dl apart are never within it.
+// "Up" is -gravity, in any direction; heights are measured along it and the horizontal distance
+// in the plane normal to it (docs/validation.md, "Beyond the paper's parameters"). When gravity
+// lies along a coordinate axis the horizontal coordinates are the other D - 1 axes, taken by the
+// minimum image along periodic ones. Otherwise (an inclined bed: gravity tilted, the domain
+// aligned with the bed) each horizontal coordinate is a unit vector normal to up; one that is a
+// coordinate axis (normal to gravity) wraps like the axis, and along a periodic axis that gravity
+// is not normal to, the candidates' periodic images within the domain's horizontal extent take
+// part (the material continued by its period above i). The reach is dl less a relative 1e-9
+// (reach()), so that lattice neighbours exactly dl apart are never within it.
 //
 // Algorithm (O(N log N)): the candidates j are binned into columns of width >= dl along the
 // horizontal axes and sorted by (column, height descending, index ascending). A target i looks at
@@ -35,16 +41,23 @@ class GranularSurface {
   static_assert(D == 2 || D == 3, "wcmps supports D = 2 and D = 3");
 
  public:
-  /// gravity: must have exactly one non-zero component, finite (up = -gravity). spacing: dl, the
-  /// horizontal reach (finite, > 0). periodic / lower / upper: the periodic axes and the domain
-  /// box (the period along a periodic axis is upper - lower, finite and > 0; a periodic vertical
-  /// axis is ignored). Throws std::invalid_argument naming the offending value otherwise.
+  /// gravity: finite and non-zero (up = -gravity / |gravity|). spacing: dl, the horizontal reach
+  /// (finite, > 0). periodic / lower / upper: the periodic axes and the domain box (the period
+  /// along a periodic axis is upper - lower, finite and > 0; a periodic axis along gravity is
+  /// ignored). Throws std::invalid_argument naming the offending value otherwise, and when an
+  /// inclined gravity would need more than max_images periodic images along one axis.
   GranularSurface(const Vec<D>& gravity, Real spacing, const std::array<bool, D>& periodic = {},
                   const Vec<D>& lower = Vec<D>::Zero(), const Vec<D>& upper = Vec<D>::Zero());
 
-  /// The vertical axis (the one gravity lies along) and the sign of "up" along it (+1 or -1).
+  /// Whether gravity lies along a coordinate axis; then that axis and the sign of "up" along it
+  /// (+1 or -1); otherwise vertical_axis() is -1.
+  bool axis_aligned() const noexcept { return vertical_ >= 0; }
   int vertical_axis() const noexcept { return vertical_; }
   Real up_sign() const noexcept { return up_; }
+  /// The unit vector up = -gravity / |gravity|.
+  const Vec<D>& up() const noexcept { return up_vector_; }
+  /// Images of the candidates per periodic axis on each side, at the most.
+  static constexpr int max_images = 64;
   Real spacing() const noexcept { return dl_; }
   /// The horizontal reach actually used: dl (1 - reach_tolerance). Lattice neighbours exactly dl
   /// apart come out of the subtraction of their coordinates as dl plus or minus a few ulps; with
@@ -63,24 +76,33 @@ class GranularSurface {
   /// candidate (phi_i <= 0.5). Other entries of depth and surface are left untouched.
   /// Throws std::invalid_argument (before any parallel work) when a span's size differs from
   /// x.size(). Not const: it reuses scratch buffers (one call at a time per object).
+  /// With top_offset != 0 the surface is that far above the highest candidate's centre:
+  /// depth[i] = max(0, s_j + top_offset - s_i) (dl / 2: the top of the material).
   void find(std::span<const Vec<D>> x, std::span<const std::uint8_t> target, std::span<const std::uint8_t> candidate,
-            std::span<Real> depth, std::span<Index> surface);
+            std::span<Real> depth, std::span<Index> surface, Real top_offset = 0);
 
  private:
   static constexpr int H = D - 1;              // number of horizontal axes
   using Coords = std::array<std::int64_t, H>;  // column coordinates along the horizontal axes
 
+  /// The height along up, and horizontal coordinate k (wrapped where it is a periodic axis).
+  Real height(const Vec<D>& x) const noexcept;
+  Real horizontal(int k, const Vec<D>& x) const noexcept;
   /// Wrapped horizontal coordinate along horizontal axis k, and its column.
   Real wrap(int k, Real v) const noexcept;
   std::int64_t column(int k, Real u) const noexcept;
   /// The index of the column at coords c into column_start_ etc., or -1 if it holds no candidate.
   std::int64_t find_column(const Coords& c) const noexcept;
 
-  int vertical_ = 0;
+  int vertical_ = 0;  // -1: gravity off the axes
   Real up_ = 1;
+  Vec<D> up_vector_ = Vec<D>::Zero();
+  std::array<Vec<D>, H> tangent_{};                // off the axes: the unit horizontal directions
+  std::array<int, H> tangent_axis_{};              // off the axes: the coordinate axis tangent k is, or -1
+  std::vector<Vec<D>> image_shift_;                // off the axes: the periodic shifts of the candidates' images
+  std::array<Real, H> extent_lo_{}, extent_hi_{};  // off the axes: the domain's horizontal extent, +- dl
   Real dl_ = 0;
   Real reach_ = 0;
-  std::array<int, H> axis_{};           // the horizontal axes
   std::array<bool, H> periodic_{};      // periodic horizontal axes
   std::array<Real, H> lower_{};         // periodic: lower end of the domain
   std::array<Real, H> period_{};        // periodic: upper - lower

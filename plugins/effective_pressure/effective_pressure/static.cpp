@@ -1,5 +1,6 @@
-// Static effective pressure of a dry granular material (Sec. 3.2.1): p'_i = rho_b g h_i, with h_i
-// the depth of i below the granular surface (Eq. h_i, docs/paper_notes.md, "Static effective pressure").
+// Static effective pressure of a dry granular material (Sec. 3.2.1): p'_i = rho_b g d_i, with d_i
+// the depth of i along -g below the granular surface (Eq. h_i, docs/paper_notes.md, "Static
+// effective pressure"; the half-spacing offset of depth_pressure.hpp).
 #include "depth_pressure.hpp"
 
 namespace wcmps::effective_pressure {
@@ -23,8 +24,9 @@ class Static final : public DepthPressure<D> {
 }  // namespace
 
 void register_static(Registry& registry) {
-  registry.add<Static>("static", "dry static p' = rho_b g h, h the depth below the granular surface (phi > 0.5)",
-                       ParameterTable{});
+  registry.add<Static>("static",
+                       "dry static p' = rho_b g d, d the depth along -g below the granular surface (phi > 0.5)",
+                       DepthPressure<2>::table());
 }
 
 }  // namespace wcmps::effective_pressure

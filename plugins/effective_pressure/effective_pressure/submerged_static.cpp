@@ -1,6 +1,7 @@
 // Static effective pressure of a submerged granular material (Sec. 3.2.1): the buoyant weight of
-// the grains above, p'_i = g h_i Delta rho_i, Delta rho_i = phi_g,i (rho_g - rho_f),
-// phi_g,i = phi0 phi_p,i (Eq. vf), h_i the depth below the granular surface (Eq. h_i).
+// the grains above, p'_i = g d_i Delta rho_i, Delta rho_i = phi_g,i (rho_g - rho_f),
+// phi_g,i = phi0 phi_p,i (Eq. vf), d_i the depth along -g below the granular surface (Eq. h_i and
+// the half-spacing offset of depth_pressure.hpp).
 #include "depth_pressure.hpp"
 
 namespace wcmps::effective_pressure {
@@ -31,7 +32,7 @@ void register_submerged_static(Registry& registry) {
       "submerged_static",
       "submerged static p' = g h phi_g (rho_g - rho_f): buoyant weight of the grains above (needs grain_density, "
       "phi0, pore_fluid)",
-      ParameterTable{});
+      DepthPressure<2>::table());
 }
 
 }  // namespace wcmps::effective_pressure

@@ -81,7 +81,8 @@ void fail(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular, s
     if (granular_phase_of(ps, granular, i) >= 0) out[i] = std::numeric_limits<Real>::quiet_NaN();
 }
 
-/// The surface finder for this scene; a gravity not along an axis is an InputError naming it.
+/// The surface finder for this scene; a gravity it cannot use (zero, or too nearly along a short
+/// periodic axis) is an InputError naming it.
 template <int D>
 GranularSurface<D> make_surface_finder(const ParameterValues& p, const SceneContext<D>& scene,
                                        const std::string& model) {
@@ -134,14 +135,15 @@ bool smoothed_pressure(const StepContext<D>& ctx, std::span<const std::uint8_t> 
   }
 }
 
-/// h_i and the surface particle j of every granular particle (Eq. h_i), with the scratch of one
+/// h_i (or h_i + top_offset) and the surface particle j of every granular particle (Eq. h_i), with the scratch of one
 /// evaluation; the static and submerged models hold one each (mutable: evaluate is const). It
 /// reads the volume fraction phi_p (Eq. vf), which the core computes for it.
 template <int D>
 class SurfaceDepth {
  public:
-  SurfaceDepth(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model)
-      : finder_(make_surface_finder<D>(p, scene, model)) {}
+  /// top_offset: how far above the top candidate's centre the surface lies (0: Eq. h_i as written).
+  SurfaceDepth(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model, Real top_offset = 0)
+      : finder_(make_surface_finder<D>(p, scene, model)), top_offset_(top_offset) {}
 
   /// The fields it reads.
   static FieldUse fields() { return {{std::string(wcmps::fields::volume_fraction.name)}, {}}; }
@@ -157,7 +159,7 @@ class SurfaceDepth {
     depth_.resize(ps.size());
     surface_.resize(ps.size());
     try {
-      finder_.find(ps.position(), target_, candidate_, depth_, surface_);
+      finder_.find(ps.position(), target_, candidate_, depth_, surface_, top_offset_);
     } catch (const std::exception&) {
       return false;
     }
@@ -170,11 +172,14 @@ class SurfaceDepth {
   std::span<const Real> depth() const noexcept { return depth_; }
   std::span<const Index> surface() const noexcept { return surface_; }
   const GranularSurface<D>& finder() const noexcept { return finder_; }
-  /// g = |gravity| (gravity lies along the finder's vertical axis).
-  Real g(const SceneContext<D>& scene) const noexcept { return std::abs(scene.gravity[finder_.vertical_axis()]); }
+  /// g = |gravity| (along the finder's up direction).
+  Real g(const SceneContext<D>& scene) const noexcept {
+    return finder_.axis_aligned() ? std::abs(scene.gravity[finder_.vertical_axis()]) : scene.gravity.norm();
+  }
 
  private:
   GranularSurface<D> finder_;
+  Real top_offset_ = 0;
   FieldHandle<const Real> phi_field_;
   std::span<const Real> phi_;
   std::vector<std::uint8_t> target_, candidate_;

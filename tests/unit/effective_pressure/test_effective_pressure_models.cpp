@@ -70,13 +70,16 @@ void check_static_on_lattice() {
   bed->set_volume_fraction();
   set_dry_hydrostatic(*bed);  // not used by static: p' must not depend on it
   const std::vector<Real> out = evaluate<D>("static", *bed);
+  const std::vector<Real> paper = evaluate<D>("static", *bed, Json{{"depth_from", "particle_centre"}});
   const Real rho_b = bulk_density(false);
   int checked = 0;
   for (std::size_t i = 0; i < bed->size(); ++i) {
     if (!bed->granular(i)) continue;
     ++checked;
-    // Eq. (h_i) on the lattice: the surface above i is the top of its own column.
-    CHECK(out[i] == rho_b * g * (bed->y_top - bed->y(i)));
+    // Eq. (h_i) on the lattice: the surface above i is the top of its own column; the material
+    // ends dl/2 above that particle's centre.
+    CHECK(out[i] == rho_b * g * ((bed->y_top - bed->y(i)) + dl / 2));
+    CHECK(paper[i] == rho_b * g * (bed->y_top - bed->y(i)));
   }
   CHECK(checked == (D == 2 ? 120 : 1440));
   check_untouched(*bed, out);
@@ -101,8 +104,11 @@ TEST_CASE("effective pressure: the plugin registers the four models and their re
   const auto& sub = registry().find(ModelKind::effective_pressure, "submerged_dynamic");
   REQUIRE(sub.parameters.find("normalisation") != nullptr);
   CHECK(*sub.parameters.find("normalisation")->default_value == "kernel_sum");
-  CHECK(registry().find(ModelKind::effective_pressure, "static").parameters.specs().empty());
-  CHECK(registry().find(ModelKind::effective_pressure, "submerged_static").parameters.specs().empty());
+  for (const char* name : {"static", "submerged_static"}) {
+    const auto& depth_from = *registry().find(ModelKind::effective_pressure, name).parameters.find("depth_from");
+    CHECK(depth_from.choices == std::vector<std::string>{"material_top", "particle_centre"});
+    CHECK(*depth_from.default_value == "material_top");
+  }
 }
 
 TEST_CASE("effective pressure: static is rho_b g (y_top - y) on a dry lattice bed") {
@@ -112,14 +118,14 @@ TEST_CASE("effective pressure: static is rho_b g (y_top - y) on a dry lattice be
 
 TEST_CASE("effective pressure: static takes the surface where phi_p > 0.5") {
   // The top row made loose (phi_p = 0.5, not above 0.5): the surface drops one row; the loose row
-  // sits above it (depth clamped at 0).
+  // sits above it, its centre dl/2 above the material's top (depth clamped at 0).
   auto bed = lattice_bed<2>(12, 10, 0, false);
   bed->set_volume_fraction();
   for (std::size_t i = 0; i < bed->size(); ++i)
     if (bed->granular(i) && bed->y(i) == bed->y_top) bed->phi()[i] = 0.5;
   const std::vector<Real> out = evaluate<2>("static", *bed);
   const Real rho_b = bulk_density(false);
-  const Real surface = bed->y_top - dl;
+  const Real surface = bed->y_top - dl / 2;  // the top of the highest dense row
   for (std::size_t i = 0; i < bed->size(); ++i) {
     if (!bed->granular(i)) continue;
     CAPTURE(bed->y(i));
@@ -211,7 +217,7 @@ TEST_CASE("effective pressure: smoothed_dynamic leaves out p_i itself and clamps
   }
 }
 
-TEST_CASE("effective pressure: submerged_static is phi_g (rho_g - rho_f) g h") {
+TEST_CASE("effective pressure: submerged_static is phi_g (rho_g - rho_f) g (h + dl/2)") {
   for (const int fluid_rows : {0, 6}) {
     CAPTURE(fluid_rows);
     auto bed = lattice_bed<2>(12, 10, fluid_rows, true);
@@ -224,7 +230,7 @@ TEST_CASE("effective pressure: submerged_static is phi_g (rho_g - rho_f) g h") {
       CAPTURE(bed->y(i));
       const Real phi_g = phi0 * bed->phi()[i];
       if (bed->phi()[i] < 0.99) ++below_one;
-      CHECK(out[i] == doctest::Approx(phi_g * (rho_g - rho_f) * g * (bed->y_top - bed->y(i))).epsilon(1e-13));
+      CHECK(out[i] == doctest::Approx(phi_g * (rho_g - rho_f) * g * (bed->h_bed - bed->y(i))).epsilon(1e-13));
     }
     // phi_p < 1 near the top (free surface, or water neighbours): Delta rho follows phi_p,i.
     CHECK(below_one >= 12);
@@ -465,21 +471,48 @@ TEST_CASE("effective pressure: the submerged models refuse a phase without grain
   CHECK_NOTHROW(make_model<2>("smoothed_dynamic", dry));
 }
 
-TEST_CASE("effective pressure: the surface models refuse a gravity off the coordinate axes") {
+TEST_CASE("effective pressure: the surface models take any gravity and refuse a zero one") {
   auto bed = lattice_bed<2>(12, 4, 2, true);
   for (const char* name : {"static", "submerged_static", "submerged_dynamic"}) {
     CAPTURE(name);
     auto scene = bed->scene;
     scene.gravity = Vec<2>(2.0, -9.6);
+    CHECK_NOTHROW(make_model<2>(name, scene));
+    scene.gravity = Vec<2>::Zero();
     const std::string msg = input_error_of([&] { make_model<2>(name, scene); });
     WCMPS_CHECK_CONTAINS(msg, "gravity");
     WCMPS_CHECK_CONTAINS(msg, name);
-    scene.gravity = Vec<2>::Zero();
-    WCMPS_CHECK_CONTAINS(input_error_of([&] { make_model<2>(name, scene); }), "gravity");
   }
-  auto scene = bed->scene;
-  scene.gravity = Vec<2>(2.0, -9.6);
-  CHECK_NOTHROW(make_model<2>("smoothed_dynamic", scene));  // no surface, no vertical needed
+}
+
+TEST_CASE("effective pressure: static on a layer periodic along an incline is rho_b g times the depth along -g") {
+  // The lattice bed of 20 rows seen as a layer on a bed inclined at 25 deg: gravity tilted, the
+  // domain along the slope. Along -g the material above a particle at y is (y_top + dl/2 - y) /
+  // cos(theta) deep. The finder takes the highest top particle whose centre is within dl of the
+  // line up from i; along the top row those lie over 2 dl / cos(theta) of slope, so the top it
+  // finds is up to dl tan(theta) above the line's own crossing, never below it.
+  const Real theta = 25.0 * M_PI / 180.0;
+  auto bed = lattice_bed<2>(16, 20, 0, false);
+  bed->scene.gravity = Vec<2>(g * std::sin(theta), -g * std::cos(theta));
+  bed->set_volume_fraction();
+  const std::vector<Real> out = evaluate<2>("static", *bed);
+  const Real rho_b = bulk_density(false);
+  int checked = 0;
+  Real mean_excess = 0;
+  for (std::size_t i = 0; i < bed->size(); ++i) {
+    if (!bed->granular(i)) continue;
+    CAPTURE(bed->y(i));
+    const Real along_g = (bed->h_bed - bed->y(i)) / std::cos(theta);
+    const Real excess = out[i] / (rho_b * g) - along_g;
+    CHECK(excess > -1e-12);
+    CHECK(excess < dl * std::tan(theta) + 1e-12);
+    mean_excess += excess;
+    ++checked;
+  }
+  CHECK(checked == 16 * 20);
+  // The vertical depth instead (no tilt), or the bed-normal one, would be off by far more: at the
+  // foot (h_bed - y) (1/cos - 1) = 2.0 dl, (1/cos - cos) = 3.8 dl.
+  MESSAGE("mean excess of the depth along -g over the exact one: " << mean_excess / checked / dl << " dl");
 }
 
 TEST_CASE("effective pressure: a model that reads volume_fraction cannot be set up without it") {

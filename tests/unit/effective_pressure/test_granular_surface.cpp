@@ -1,9 +1,11 @@
 // The granular surface finder (Eq. h_i, Sec. 3.2.1): depth h_i and surface particle j against a
 // brute-force O(N^2) search, on random, tilted-surface, periodic and 3-D beds, with the vertical
-// along any axis and either sign; refusal of a gravity off the coordinate axes.
+// along any axis and either sign, and with gravity off the axes (an inclined bed, periodic along
+// the slope); refusal of a zero gravity.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -215,6 +217,108 @@ TEST_CASE("effective pressure: the surface finder matches a brute-force search i
   CHECK(off_column == 0);
 }
 
+// Off the axes: the brute force over every candidate and its periodic images (n = -4..4 along
+// each periodic axis that gravity is not normal to; the minimum image along one it is normal to),
+// with the height s = up . (x_j + shift) and the horizontal distance |d - (up . d) up|.
+template <int D>
+int compare_inclined(const Cloud<D>& c, const Vec<D>& gravity, const std::array<bool, D>& periodic, const Vec<D>& lower,
+                     const Vec<D>& upper) {
+  GranularSurface<D> finder(gravity, dl, periodic, lower, upper);
+  REQUIRE_FALSE(finder.axis_aligned());
+  const Vec<D> up = finder.up();
+  CHECK(std::abs(up.norm() - 1) < 1e-15);
+  CHECK(std::abs(up.dot(gravity) + gravity.norm()) < 1e-12 * gravity.norm());
+  const std::size_t n = c.x.size();
+  std::vector<Real> depth(n, wcmps::ep_test::sentinel);
+  std::vector<Index> surface(n, -2);
+  finder.find(c.x, c.target, c.candidate, depth, surface);
+  std::vector<Vec<D>> shifts{Vec<D>::Zero()};
+  for (int a = 0; a < D; ++a) {
+    if (!periodic[static_cast<std::size_t>(a)] || gravity[a] == 0) continue;
+    std::vector<Vec<D>> more;
+    for (const Vec<D>& b : shifts)
+      for (int m = -4; m <= 4; ++m) more.push_back(b + static_cast<Real>(m) * (upper[a] - lower[a]) * Vec<D>::Unit(a));
+    shifts = more;
+  }
+  const Real reach2 = finder.reach() * finder.reach();
+  int mismatches = 0, others = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!c.target[i]) {
+      CHECK(depth[i] == wcmps::ep_test::sentinel);
+      continue;
+    }
+    Real best = -std::numeric_limits<Real>::infinity();
+    Index best_j = -1;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!c.candidate[j]) continue;
+      for (const Vec<D>& shift : shifts) {
+        const Vec<D> xj = c.x[j] + shift;
+        Vec<D> d = xj - c.x[i];
+        for (int a = 0; a < D; ++a)
+          if (periodic[static_cast<std::size_t>(a)] && gravity[a] == 0)
+            d[a] -= (upper[a] - lower[a]) * std::round(d[a] / (upper[a] - lower[a]));
+        const Real along = up.dot(d);
+        if (!((d - along * up).squaredNorm() < reach2)) continue;
+        const Real sj = up.dot(xj);
+        if (sj > best || (sj == best && static_cast<Index>(j) < best_j)) {
+          best = sj;
+          best_j = static_cast<Index>(j);
+        }
+      }
+    }
+    const Real expected = best_j >= 0 ? std::max(Real(0), best - up.dot(c.x[i])) : 0.0;
+    if (surface[i] != best_j || std::abs(depth[i] - expected) > 1e-12) {
+      if (++mismatches <= 5)
+        FAIL_CHECK("particle " << i << ": depth " << depth[i] << " (brute force " << expected << "), surface "
+                               << surface[i] << " (brute force " << best_j << ")");
+    }
+    if (surface[i] >= 0 && surface[i] != static_cast<Index>(i)) ++others;
+  }
+  CHECK(mismatches == 0);
+  return others;
+}
+
+TEST_CASE("effective pressure: the surface finder matches a brute-force search with an inclined gravity") {
+  std::mt19937_64 rng(25);
+  std::uniform_real_distribution<Real> u01(0, 1);
+  const Real theta = 25.0 * M_PI / 180.0, g = wcmps::ep_test::g;
+  const Vec<2> inclined(g * std::sin(theta), -g * std::cos(theta));  // down the slope along +x
+  SUBCASE("2-D, a layer periodic along the slope (the material above wraps across the seam)") {
+    const Real length = 10.5 * dl, height = 20 * dl;
+    Cloud<2> c;
+    for (int k = 0; k < 1500; ++k) {
+      const Real x = length * u01(rng), y = height * u01(rng);
+      const bool granular = y < 12 * dl + 3 * dl * std::sin(6.28 * x / length);
+      c.add(Vec<2>(x, y), granular || u01(rng) < 0.1, granular && u01(rng) < 0.8);
+    }
+    const std::array<bool, 2> periodic{true, false};
+    CHECK(compare_inclined<2>(c, inclined, periodic, Vec<2>(0, 0), Vec<2>(length, height)) > 500);
+    // A period shorter than the horizontal reach of a column: many images.
+    Cloud<2> s;
+    for (int k = 0; k < 400; ++k) s.add(Vec<2>(2.5 * dl * u01(rng), height * u01(rng)), true, u01(rng) < 0.7);
+    compare_inclined<2>(s, inclined, periodic, Vec<2>(0, 0), Vec<2>(2.5 * dl, height));
+  }
+  SUBCASE("2-D, no periodic axis, gravity up the other way") {
+    Cloud<2> c;
+    for (int k = 0; k < 1200; ++k) c.add(Vec<2>(15 * dl * u01(rng), 15 * dl * u01(rng)), true, u01(rng) < 0.6);
+    CHECK(compare_inclined<2>(c, Vec<2>(-3.0, 9.0), {false, false}, Vec<2>(0, 0), Vec<2>(15 * dl, 15 * dl)) > 300);
+  }
+  SUBCASE("3-D, gravity in the x-z plane, periodic along x (inclined) and y (normal to gravity)") {
+    Cloud<3> c;
+    for (int k = 0; k < 2500; ++k)
+      c.add(Vec<3>(8.5 * dl * u01(rng), 6.5 * dl * u01(rng), 12 * dl * u01(rng)), u01(rng) < 0.9, u01(rng) < 0.6);
+    const Vec<3> g3(g * std::sin(theta), 0.0, -g * std::cos(theta));
+    CHECK(compare_inclined<3>(c, g3, {true, true, false}, Vec<3>(0, 0, 0), Vec<3>(8.5 * dl, 6.5 * dl, 12 * dl)) > 800);
+  }
+  SUBCASE("3-D, gravity off every axis, periodic along x") {
+    Cloud<3> c;
+    for (int k = 0; k < 2000; ++k)
+      c.add(Vec<3>(9 * dl * u01(rng), 9 * dl * u01(rng), 12 * dl * u01(rng)), true, u01(rng) < 0.6);
+    CHECK(compare_inclined<3>(c, Vec<3>(2.0, -1.5, -9.0), {true, false, false}, Vec<3>(0, 0, 0),
+                              Vec<3>(9 * dl, 9 * dl, 12 * dl)) > 600);
+  }
+}
+
 TEST_CASE("effective pressure: the surface finder gives depth = top minus height on a lattice column") {
   Cloud<2> c;
   for (int k = 0; k < 10; ++k) c.add(Vec<2>(0.5 * dl, (k + 0.5) * dl), true, k < 8);  // two top ones loose
@@ -230,19 +334,28 @@ TEST_CASE("effective pressure: the surface finder gives depth = top minus height
   CHECK(depth[9] == 0);  // above its surface: clamped
 }
 
-TEST_CASE("effective pressure: the surface finder refuses a gravity off the coordinate axes and bad sizes") {
-  CHECK_THROWS_AS(GranularSurface<2>(Vec<2>(1.0, -9.81), dl), std::invalid_argument);
+TEST_CASE("effective pressure: the surface finder refuses a zero or non-finite gravity and bad sizes") {
   CHECK_THROWS_AS(GranularSurface<2>(Vec<2>(0.0, 0.0), dl), std::invalid_argument);
-  CHECK_THROWS_AS(GranularSurface<3>(Vec<3>(0.0, 1e-3, -9.81), dl), std::invalid_argument);
   CHECK_THROWS_AS(GranularSurface<2>(Vec<2>(0.0, std::nan("")), dl), std::invalid_argument);
   CHECK_THROWS_AS(GranularSurface<2>(Vec<2>(0.0, -9.81), 0.0), std::invalid_argument);
+  CHECK_NOTHROW(GranularSurface<2>(Vec<2>(1.0, -9.81), dl));
+  CHECK_NOTHROW(GranularSurface<3>(Vec<3>(0.0, 1e-3, -9.81), dl));
   std::string message;
   try {
-    const GranularSurface<2> bad(Vec<2>(1.0, -9.81), dl);
+    const GranularSurface<2> bad(Vec<2>(0.0, 0.0), dl);
   } catch (const std::invalid_argument& e) {
     message = e.what();
   }
-  WCMPS_CHECK_CONTAINS(message, "gravity [1, -9.81] must lie along one coordinate axis");
+  WCMPS_CHECK_CONTAINS(message, "gravity [0, 0] is zero");
+  // Gravity a hair off a short periodic axis: the material above a particle would wrap around the
+  // period hundreds of times.
+  message.clear();
+  try {
+    const GranularSurface<2> bad(Vec<2>(1.0, -1e-4), dl, {true, false}, Vec<2>(0, 0), Vec<2>(2 * dl, 100 * dl));
+  } catch (const std::invalid_argument& e) {
+    message = e.what();
+  }
+  WCMPS_CHECK_CONTAINS(message, "spans more than 64 periods");
   GranularSurface<2> f(down<2>(1), dl);
   std::vector<Vec<2>> x(3, Vec<2>::Zero());
   std::vector<std::uint8_t> m3(3, 1), m2(2, 1);
