@@ -9,7 +9,7 @@
 // particle-to-particle scatter at rest and deficit at the floor are larger than 5 % on so shallow
 // a bed (docs/validation.md, "Beyond the paper's parameters", gives the figures): it is checked to
 // settle and its error is reported, not held to 5 %.
-#include "support/physics_support.hpp"
+#include "validation/physics/submerged_bed_support.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;
@@ -24,26 +24,13 @@ struct ShallowBed {
 };
 
 ShallowBed settle(const std::vector<std::string>& model) {
-  const ThreadCount one_thread(1);  // see physics_support.hpp
-  Builtins b;
-  std::vector<std::string> sets{"particle_spacing=0.0025",
-                                "domain.max=[0.05,0.1]",
-                                "bodies[0].max=[0.05,0.03]",
-                                "bodies[1].min=[0.0,0.03]",
-                                "bodies[1].max=[0.05,0.06]",
-                                "boundaries[0].max=[0.05,0.1]",
+  std::vector<std::string> sets{"particle_spacing=0.0025",  "domain.max=[0.05,0.1]",     "bodies[0].max=[0.05,0.03]",
+                                "bodies[1].min=[0.0,0.03]", "bodies[1].max=[0.05,0.06]", "boundaries[0].max=[0.05,0.1]",
                                 "output.formats=[]"};
   sets.insert(sets.end(), model.begin(), model.end());
-  auto sim = make_simulation<2>(with_overrides(config("submerged_bed.json"), sets), b, "submerged_bed.json");
-  run_to_end(*sim, [](const Simulation<2>&) {});
-  const ParticleSet<2>& ps = sim->particles();
-  const PhaseInfo& beads = sim->context().phases.at(1);
-  REQUIRE(beads.granular());
-  const Real g = 9.81, drho = beads.phi0 * (beads.grain_density - beads.pore_fluid_density);
-  Real top = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (!ps.is_wall(i) && ps.phase()[i] == 1) top = std::max(top, ps.position()[i][1]);
-  const Real h_bed = top + 0.5 * sim->scene().spacing;
+  const SettledBed bed = settle_bed(sets);
+  const ParticleSet<2>& ps = bed.sim->particles();
+  const Real g = 9.81, drho = bed.drho, h_bed = bed.h_bed;
   const auto& p_eff = ps.field<Real>("effective_pressure");
   ShallowBed r;
   Real sq = 0;
@@ -73,8 +60,8 @@ TEST_CASE("physics: a shallow submerged bed at rest, p' pointwise over its lower
 
   for (const char* form : {"bulk_ratio", "hydrostatic"}) {
     CAPTURE(form);
-    const ShallowBed d = settle(
-        {"effective_pressure.model=submerged_dynamic", std::string("effective_pressure.pore_pressure=") + form});
+    const ShallowBed d =
+        settle({"effective_pressure.model=submerged_dynamic", std::string("effective_pressure.pore_pressure=") + form});
     MESSAGE("submerged_dynamic (" << form << "): max |error| " << 100 * d.max_error << " %, RMS " << 100 * d.rms_error
                                   << " %; beads' max speed " << d.max_speed << " m/s");
     CHECK(d.max_speed < 0.01);

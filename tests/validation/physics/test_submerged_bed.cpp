@@ -2,7 +2,7 @@
 // settled, the effective pressure of both submerged models is p' = phi_g (rho_g - rho_f) g (h_bed - y)
 // within 5 % RMS (the tolerance), normalised by its value at the bed's foot; and how the
 // hydrostatic pore pressure of submerged_dynamic departs from it.
-#include "support/physics_support.hpp"
+#include "validation/physics/submerged_bed_support.hpp"
 
 using namespace wcmps;
 using namespace wcmps::physics_test;
@@ -16,19 +16,10 @@ struct BedError {
 };
 
 BedError settle(const std::vector<std::string>& overrides) {
-  const ThreadCount one_thread(1);  // see physics_support.hpp
-  Builtins b;
-  auto sim = make_simulation<2>(with_overrides(config("submerged_bed.json"), overrides), b, "submerged_bed.json");
-  run_to_end(*sim, [](const Simulation<2>&) {});
-  const ParticleSet<2>& ps = sim->particles();
-  const PhaseInfo& beads = sim->context().phases.at(1);
-  REQUIRE(beads.granular());
-  const Real g = 9.81, drho = beads.phi0 * (beads.grain_density - beads.pore_fluid_density);
-  // The bed's surface: its top row of particles plus half a spacing (the interface).
-  Real top = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (!ps.is_wall(i) && ps.phase()[i] == 1) top = std::max(top, ps.position()[i][1]);
-  const Real h_bed = top + 0.5 * sim->scene().spacing;
+  const SettledBed bed = settle_bed(overrides);
+  const ParticleSet<2>& ps = bed.sim->particles();
+  const PhaseInfo& beads = bed.sim->context().phases.at(1);
+  const Real g = 9.81, drho = bed.drho, h_bed = bed.h_bed;
   const auto& p_eff = ps.field<Real>("effective_pressure");
   Real sq = 0, max_speed = 0;
   std::size_t n = 0;
