@@ -16,6 +16,7 @@ std::string_view hook_point_name(HookPoint point) noexcept {
     case HookPoint::on_forces: return "on_forces";
     case HookPoint::after_pressure: return "after_pressure";
     case HookPoint::after_correction: return "after_correction";
+    case HookPoint::after_motion: return "after_motion";
   }
   return "?";
 }

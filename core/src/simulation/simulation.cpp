@@ -32,7 +32,8 @@ void Simulation<D>::step(Real dt_cap) {
   update_ghosts(time_ + dt);  // ghosts from the new pressure
   correct(dt);                // u^{t+dt} = u* - alpha dt/rho grad p^{t+dt} (Eq. u')
   run_hooks(HookPoint::after_correction, time_ + dt, dt);
-  move_particles(dt);  // r^{t+dt} = r^t + dt u^{t+dt}, walls, periodic wrap
+  move_particles(dt);                // r^{t+dt} = r^t + dt u^{t+dt}, walls, periodic wrap
+  run_motion_hooks(time_ + dt, dt);  // e.g. a particle shift; walls and wrap again
   time_ += dt;
   ++steps_;
 }
@@ -254,6 +255,28 @@ void Simulation<D>::correct(Real dt) {
 template <int D>
 void Simulation<D>::move_particles(Real dt) {
   ScopedStageTimer timer(timers_, Stage::constraints);
+  last_step_crossings_ = 0;
+  constrain_particles(dt);
+}
+
+// The hooks of after_motion, on the grid at r^{t+dt}; the particles they moved are kept out of the
+// walls and wrapped again.
+template <int D>
+void Simulation<D>::run_motion_hooks(Real time, Real dt) {
+  if (hooks_at_[static_cast<std::size_t>(HookPoint::after_motion)].empty()) return;
+  {
+    ScopedStageTimer timer(timers_, Stage::neighbours);
+    grid_.build(particles_.position());
+  }
+  run_hooks(HookPoint::after_motion, time, dt);
+  ScopedStageTimer timer(timers_, Stage::constraints);
+  constrain_particles(std::nullopt);
+}
+
+// Per block: with dt, r^{t+dt} = r^t + dt u^{t+dt} (erratum 2); then the boundaries keep the
+// particles out of the walls, periodic axes wrap; wall crossings and the Mach number counted.
+template <int D>
+void Simulation<D>::constrain_particles(std::optional<Real> dt) {
   auto& x = particles_.position();
   auto& u = particles_.velocity();
   const std::size_t n = particles_.size();
@@ -263,8 +286,9 @@ void Simulation<D>::move_particles(Real dt) {
 #pragma omp parallel for schedule(static) reduction(+ : crossings) reduction(max : vmax2)
   for (Index b = 0; b < blocks; ++b) {
     const std::size_t lo = static_cast<std::size_t>(b) * constrain_block, hi = std::min(n, lo + constrain_block);
-    for (std::size_t i = lo; i < hi; ++i)
-      if (phase_mask_[i]) x[i] = old_position_[i] + dt * u[i];  // erratum 2: r^{t+dt} = r^t + dt u^{t+dt}
+    if (dt)
+      for (std::size_t i = lo; i < hi; ++i)
+        if (phase_mask_[i]) x[i] = old_position_[i] + *dt * u[i];  // erratum 2: r^{t+dt} = r^t + dt u^{t+dt}
     const ConstrainBlock<D> block{lo, hi, phase_mask_, x, u};
     for (const std::size_t k : constraining_) crossings += boundaries_[k]->constrain(context_, block);
     for (std::size_t i = lo; i < hi; ++i) {
@@ -274,7 +298,7 @@ void Simulation<D>::move_particles(Real dt) {
     }
   }
   wall_crossings_ += crossings;
-  last_step_crossings_ = crossings;
+  last_step_crossings_ += crossings;
   last_mach_ = std::sqrt(vmax2) / eos_.sound_speed;
   max_mach_ = std::max(max_mach_, last_mach_);
 }
@@ -284,7 +308,7 @@ void Simulation<D>::run_hooks(HookPoint point, Real time, Real dt) {
   const auto& at = hooks_at_[static_cast<std::size_t>(point)];
   if (at.empty()) return;
   const StepContext<D> ctx = step_context(time, dt);
-  const HookState<D> state{particles_.velocity(), viscous_force_, particles_.pressure()};
+  const HookState<D> state{particles_.velocity(), viscous_force_, particles_.pressure(), particles_.position()};
   for (const std::size_t k : at) {
     const auto start = StepTimers::Clock::now();
     hooks_[k]->run(point, ctx, state);

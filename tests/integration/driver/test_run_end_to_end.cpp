@@ -382,7 +382,8 @@ TEST_CASE("driver: plugins with an unknown name exits 2 with the known models an
   WCMPS_CHECK_CONTAINS(r.err, "no model named 'nosuch'");
   WCMPS_CHECK_CONTAINS(r.err,
                        "known models: artificial_viscosity, bingham, coulomb_wall_friction, gate, herschel_bulkley, "
-                       "mu_i, newtonian, particle_collision, periodic, smoothed_dynamic, static, submerged_dynamic, "
+                       "mu_i, newtonian, particle_collision, particle_shifting, periodic, smoothed_dynamic, static, "
+                       "submerged_dynamic, "
                        "submerged_static, wall");
   const DriverResult near = run_driver({"plugins", "wal"});
   CHECK(near.exit_code == 2);

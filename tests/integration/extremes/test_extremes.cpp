@@ -178,3 +178,16 @@ TEST_CASE("extremes: the viscous operators I, II and III at a large explicit vis
                                 std::string("numerics.viscous_operator=") + op}));
   }
 }
+
+TEST_CASE("extremes: particle shifting on the collapse and the tank: stable, every shift within its limit") {
+  for (const std::string& scene : {collapse, tank}) {
+    CAPTURE(scene);
+    const Outcome o(scene, {R"(hooks=[{"model":"particle_shifting","max_shift":0.05}])"});
+    check_stable(o);
+    const auto diag = read_csv(o.out / "diagnostics.csv");
+    double largest = 0;
+    for (const auto& row : diag.rows) largest = std::max(largest, number(row[diag.column("shift_max_over_spacing")]));
+    CHECK(largest > 0);      // it shifted
+    CHECK(largest <= 0.05);  // never more than max_shift spacings in a step
+  }
+}

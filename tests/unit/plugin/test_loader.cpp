@@ -70,8 +70,8 @@ void write_json(const fs::path& path, const Json& j) { wcmps::testing::write_tex
 
 // The built-in plugins, in the order of their files' names (the loader's order within a folder).
 const std::vector<std::string> builtin_plugin_names{
-    "artificial_viscosity", "effective_pressure", "gate",         "mu_i", "newtonian",
-    "particle_collision",   "periodic",           "viscoplastic", "wall"};
+    "artificial_viscosity", "effective_pressure", "gate",     "mu_i",         "newtonian",
+    "particle_collision",   "particle_shifting",  "periodic", "viscoplastic", "wall"};
 
 // A plugin found in an earlier search folder, then the built-in ones.
 std::vector<std::string> with_first(const std::string& name) {
@@ -101,8 +101,9 @@ TEST_CASE("plugin loader: the built-in plugins load from WCMPS_PLUGIN_DIR and re
   CHECK(registry.names(ModelKind::boundary) == std::vector<std::string>{"gate", "periodic", "wall"});
   CHECK(registry.names(ModelKind::effective_pressure) ==
         std::vector<std::string>{"smoothed_dynamic", "static", "submerged_dynamic", "submerged_static"});
-  CHECK(registry.names(ModelKind::step_hook) ==
-        std::vector<std::string>{"artificial_viscosity", "coulomb_wall_friction", "particle_collision"});
+  CHECK(registry.names(ModelKind::step_hook) == std::vector<std::string>{"artificial_viscosity",
+                                                                         "coulomb_wall_friction", "particle_collision",
+                                                                         "particle_shifting"});
 
   const ModelEntry& newtonian = registry.find(ModelKind::rheology, "newtonian");
   CHECK(newtonian.kind == ModelKind::rheology);

@@ -2,8 +2,8 @@
 // Step hooks: optional physics that runs at named points of the step (LAMMPS calls these "fixes").
 // A hook says at which points it runs and which fields it reads and writes; the core calls it only
 // there, knows no hook by name, and runs a scene's hooks in the order the scene lists them (the
-// hooks a boundary asks for first). Artificial viscosity, the DPC collision term and the wall
-// plugin's Coulomb friction are hooks; so is any user plugin of this kind.
+// hooks a boundary asks for first). Artificial viscosity, the DPC collision term, particle
+// shifting and the wall plugin's Coulomb friction are hooks; so is any user plugin of this kind.
 #include "wcmps/models/field_use.hpp"
 #include "wcmps/models/model_context.hpp"
 #include "wcmps/models/model_setup.hpp"
@@ -23,9 +23,11 @@ enum class HookPoint : std::uint8_t {
   on_forces,         // the force of the predictor (div tau per unit volume) is known; before the predictor
   after_pressure,    // p^{t+dt} from the number density at r*; before the ghosts take it and the correction
   after_correction,  // u^{t+dt} = u* - alpha dt grad p^{t+dt} / rho; before r^{t+dt} = r^t + dt u^{t+dt}
+  after_motion,      // r^{t+dt} moved, kept out of the walls and wrapped, the grid rebuilt at it; the
+                     // walls and the wrap apply again after the hooks
 };
-inline constexpr std::size_t hook_point_count = 4;
-/// "after_viscosity", "on_forces", "after_pressure", "after_correction".
+inline constexpr std::size_t hook_point_count = 5;
+/// "after_viscosity", "on_forces", "after_pressure", "after_correction", "after_motion".
 std::string_view hook_point_name(HookPoint point) noexcept;
 
 /// What a hook may change at its point (spans over every particle; a hook writes the entries of
@@ -33,13 +35,15 @@ std::string_view hook_point_name(HookPoint point) noexcept;
 /// - on_forces: `force`, the force per unit volume of the predictor (zero before the viscous
 ///   term where the viscosity is implicit);
 /// - after_pressure: `pressure`;
-/// - after_correction: `velocity`, u^{t+dt}.
+/// - after_correction: `velocity`, u^{t+dt};
+/// - after_motion: `position`, r^{t+dt} (e.g. a particle shift), and `velocity`.
 /// The other spans may be read at any point.
 template <int D>
 struct HookState {
   std::span<Vec<D>> velocity;
   std::span<Vec<D>> force;
   std::span<Real> pressure;
+  std::span<Vec<D>> position;
 };
 
 /// A named figure a hook reports in each row of diagnostics.csv.

@@ -155,6 +155,8 @@ class Simulation {
   void correct(Real dt);
   void move_particles(Real dt);
   void run_hooks(HookPoint point, Real time, Real dt);
+  void run_motion_hooks(Real time, Real dt);
+  void constrain_particles(std::optional<Real> dt);  // with dt: advance r first
 
   void reorder();
   void rebuild_index_lists();
