@@ -76,8 +76,8 @@ std::optional<std::string> compressibility_fault(const Simulation<D>& sim, Growi
   // compression of Eq. (EOS) ~ 1 / c0^2 (p ~ rho c0^2 (n/n0 - 1)).
   const auto mach_remedy = [&]() {
     return fmt::format(
-        "raise numerics.eos.sound_speed (now c0 = {:.4g} m/s) to at least {:.4g} m/s ({} times the speed reached so "
-        "far; unset, it is 10 sqrt(2 g H) with H the bodies' height), or lower time.cfl (now {}) if the speed is "
+        "raise numerics.eos.sound_speed (now c0 = {:.4g} m/s) to at least {:.4g} m/s ({} times the speed of this "
+        "step; unset, it is 10 sqrt(2 g H) with H the bodies' height), or lower time.cfl (now {}) if the speed is "
         "spurious",
         c0, mach * c0 / g.warn_mach, 1 / g.warn_mach, sim.scene().time.cfl);
   };
