@@ -11,6 +11,10 @@
 #   scripts/scene_fingerprints.sh /path/to/old/build/bin/wcmps > before.txt
 #   diff before.txt after.txt
 #
+# Compare fingerprints taken with the same THREADS (default 2): the particle state is the same on
+# any number of threads, but the energy sums of diagnostics.csv are OpenMP reductions whose last
+# bits follow the thread count.
+#
 # Usage: scene_fingerprints.sh WCMPS_EXE [STEPS (default 400)] [SCENE.json ...]
 # Extra --set arguments for every scene can be given in FINGERPRINT_SET (space-separated).
 set -euo pipefail
