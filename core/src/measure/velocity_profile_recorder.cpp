@@ -57,7 +57,9 @@ std::vector<output::CsvValue> VelocityProfileRecorder<D>::row(const ProfileBin& 
 // error into profile_error.csv, so that a late drift shows.
 template <int D>
 void VelocityProfileRecorder<D>::record(const RecordInput<D>& in, output::RunOutput& out) {
-  const Measured m = measure(in);
+  last_ = measure(in);
+  last_time_ = in.time;
+  const Measured& m = *last_;
   std::vector<std::string> c = columns(m.have_yielded);
   c.insert(c.begin(), "t");
   output::CsvTable& history = out.table("profile_history.csv", c);
@@ -82,7 +84,9 @@ void VelocityProfileRecorder<D>::record(const RecordInput<D>& in, output::RunOut
 // the RMSE at the end and its largest value over the last half of the run.
 template <int D>
 void VelocityProfileRecorder<D>::finish(const RecordInput<D>& in, output::RunOutput& out) {
-  const Measured m = measure(in);
+  // The run loop records the final state before it finishes: that measurement, not a second one.
+  if (!last_ || last_time_ != in.time) last_ = measure(in);
+  const Measured& m = *last_;
   output::CsvTable& table = out.table("profile.csv", columns(m.have_yielded));
   for (const ProfileBin& b : m.profile)
     if (b.count != 0) table.add_row(row(b, m.have_yielded));

@@ -28,6 +28,16 @@ bool finite(const Vec<D>& v) noexcept {
   return true;
 }
 
+// The period upper - lower along periodic axis a; std::invalid_argument unless finite and > 0.
+template <int D>
+Real period_along(int a, const Vec<D>& lower, const Vec<D>& upper) {
+  const Real period = upper[a] - lower[a];
+  if (!std::isfinite(period) || !(period > 0))
+    throw std::invalid_argument(fmt::format(
+        "granular surface: periodic axis {} needs a domain with upper > lower, got {} and {}", a, lower[a], upper[a]));
+  return period;
+}
+
 // Column coordinates are clamped to this magnitude before the integer conversion (a far-off but
 // finite coordinate must not overflow; such a particle has no neighbour column anyway).
 constexpr Real max_column = 1e15;
@@ -99,11 +109,7 @@ GranularSurface<D>::GranularSurface(const Vec<D>& gravity, Real spacing, const s
     const int a = tangent_axis_[kk];
     periodic_[kk] = a >= 0 && periodic[static_cast<std::size_t>(a)];
     if (periodic_[kk]) {
-      const Real period = upper[a] - lower[a];
-      if (!std::isfinite(period) || !(period > 0))
-        throw std::invalid_argument(
-            fmt::format("granular surface: periodic axis {} needs a domain with upper > lower, got {} and {}", a,
-                        lower[a], upper[a]));
+      const Real period = period_along<D>(a, lower, upper);
       lower_[kk] = lower[a];
       period_[kk] = period;
       const Real n = std::floor(period / dl_);
@@ -130,12 +136,8 @@ GranularSurface<D>::GranularSurface(const Vec<D>& gravity, Real spacing, const s
   image_shift_.assign(1, Vec<D>::Zero());
   for (int a = 0; a < D; ++a) {
     if (!periodic[static_cast<std::size_t>(a)] || gravity[a] == 0) continue;
-    const Real period = upper[a] - lower[a];
+    const Real period = period_along<D>(a, lower, upper);
     const Real step = period * std::sqrt(std::max<Real>(0, 1 - up_vector_[a] * up_vector_[a]));
-    if (!std::isfinite(period) || !(period > 0))
-      throw std::invalid_argument(
-          fmt::format("granular surface: periodic axis {} needs a domain with upper > lower, got {} and {}", a,
-                      lower[a], upper[a]));
     if (!(step > 0)) continue;  // periodic along gravity itself: ignored
     Real span = 0;
     for (std::size_t kk = 0; kk < static_cast<std::size_t>(H); ++kk)

@@ -6,6 +6,7 @@
 // stays so, the property the unshifted run loses (measured at this resolution: without shifting
 // the profile's asymmetry reaches 0.11 u0 and the RMSE grows from 0.097 at t = 5 to 0.20; with
 // it 0.0044 u0, and the RMSE falls to 0.048 at t = 10).
+#include "support/csv_reader.hpp"
 #include "support/thread_count.hpp"
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/scene/scene_loader.hpp"
@@ -19,7 +20,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,19 +57,10 @@ TEST_CASE("poiseuille herschel-bulkley beta 0.5 with particle shifting stays sym
   CHECK(u0 == doctest::Approx(5.0823).epsilon(1e-4));
 
   // Symmetric at every output: |u(y) - u(-y)| <= 0.02 u0 (twice the family's RMSE tolerance).
-  std::ifstream history(out_dir / "profile_history.csv");
-  std::string line;
-  std::getline(history, line);
-  REQUIRE(line.rfind("t,y,u,", 0) == 0);
+  const wcmps::testing::Csv history = wcmps::testing::read_csv(out_dir / "profile_history.csv");
   std::map<double, std::vector<double>> profiles;  // t -> u per bin, in y order
-  while (std::getline(history, line)) {
-    std::istringstream row(line);
-    std::string t, y, u;
-    std::getline(row, t, ',');
-    std::getline(row, y, ',');
-    std::getline(row, u, ',');
-    profiles[std::stod(t)].push_back(std::stod(u));
-  }
+  for (const auto& row : history.rows)
+    profiles[std::stod(row[history.column("t")])].push_back(std::stod(row[history.column("u")]));
   REQUIRE(profiles.size() >= 40);
   double asymmetry = 0;
   for (const auto& [t, u] : profiles) {
@@ -82,13 +73,11 @@ TEST_CASE("poiseuille herschel-bulkley beta 0.5 with particle shifting stays sym
 
   // No drift: over the last half the error never exceeds its value at mid-run (a flow that
   // approaches its steady state only gets closer).
-  std::ifstream errors(out_dir / "profile_error.csv");
-  std::getline(errors, line);
+  const wcmps::testing::Csv errors = wcmps::testing::read_csv(out_dir / "profile_error.csv");
   double at_half = -1;
-  while (std::getline(errors, line)) {
-    const double t = std::stod(line.substr(0, line.find(','))), e = std::stod(line.substr(line.find(',') + 1));
-    if (at_half < 0 && t >= 5.0 - 1e-9) at_half = e;
-  }
+  for (const auto& row : errors.rows)
+    if (at_half < 0 && std::stod(row[errors.column("t")]) >= 5.0 - 1e-9)
+      at_half = std::stod(row[errors.column("rmse_u_over_u0")]);
   REQUIRE(at_half > 0);
   CHECK(summary["max_rmse_last_half"].get<Real>() <= at_half * (1 + 1e-12));
   fs::remove_all(out_dir);

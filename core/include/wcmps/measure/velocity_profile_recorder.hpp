@@ -36,6 +36,8 @@ class VelocityProfileRecorder final : public Recorder<D> {
   Real width_ = 0;                             // bin width [m]
   HerschelBulkleyPoiseuille exact_;            // the analytic profile, when the scene gives one
   std::vector<std::pair<Real, Real>> errors_;  // (t, RMSE of u/u0) at every output
+  std::optional<Measured> last_;               // the last output's measurement, at last_time_
+  Real last_time_ = 0;
 };
 
 extern template class VelocityProfileRecorder<2>;
