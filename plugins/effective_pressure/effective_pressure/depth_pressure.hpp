@@ -32,6 +32,7 @@ class DepthPressure : public EffectivePressureModel<D> {
     t.choice("depth_from", {"material_top", "particle_centre"}, "material_top",
              "the depth d below the granular surface along -g: from the top of the material, half a spacing above "
              "the top particle's centre (material_top), or from that centre as Eq. (h_i) (particle_centre)");
+    add_depth_direction_parameter(t);
     return t;
   }
 

@@ -86,6 +86,7 @@ class SubmergedDynamic final : public EffectivePressureModel<D> {
 void register_submerged_dynamic(Registry& registry) {
   ParameterTable t;
   add_normalisation_parameter(t);
+  add_depth_direction_parameter(t);
   t.choice("pore_pressure", {"bulk_ratio", "hydrostatic"}, "bulk_ratio",
            "how the pore pressure is removed: bulk_ratio, the paper's Eq. (ep), p' = (<p> - p_s) Delta rho / rho_b; "
            "hydrostatic, p' = phi_p (<p> - p_s - rho_f g (h + dl/2))");

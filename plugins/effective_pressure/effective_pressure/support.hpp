@@ -7,6 +7,8 @@
 
 #include "wcmps/sdk.hpp"
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -81,13 +83,48 @@ void fail(const ParticleSet<D>& ps, const std::vector<std::uint8_t>& granular, s
     if (granular_phase_of(ps, granular, i) >= 0) out[i] = std::numeric_limits<Real>::quiet_NaN();
 }
 
-/// The surface finder for this scene; a gravity it cannot use (zero, or too nearly along a short
-/// periodic axis) is an InputError naming it.
+/// The parameter of every model that measures a depth below the granular surface.
+inline void add_depth_direction_parameter(ParameterTable& t) {
+  t.optional_vector("depth_along", "-", -1, Range::any(),
+                    "the direction, out of the material, along which depths below the granular surface are measured; "
+                    "unset: up, -gravity (Sec. 3.2.1). For a layer parallel to an inclined bed give the bed's normal: "
+                    "the depth is then the normal depth and g its component -g . n, so p' = rho_b g cos(theta) d_n, "
+                    "the normal stress of a uniform layer on a slope (docs/validation.md, \"Beyond the paper's "
+                    "parameters\")");
+}
+
+/// The unit direction "up" of the depths: depth_along normalised, or -gravity / |gravity| (zero
+/// when gravity is zero; the finder refuses it). An InputError when depth_along is zero, not
+/// finite, or not against gravity (-g . n <= 0: no weight along it).
 template <int D>
-GranularSurface<D> make_surface_finder(const ParameterValues& p, const SceneContext<D>& scene,
-                                       const std::string& model) {
+Vec<D> depth_direction(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model) {
+  if (!p.has("depth_along") || p.json("depth_along").is_null()) {
+    const Real g = scene.gravity.norm();
+    return g > 0 ? Vec<D>(-scene.gravity / g) : Vec<D>::Zero();
+  }
+  const std::vector<Real> v = p.vector("depth_along");
+  Vec<D> n;
+  for (int k = 0; k < D; ++k) n[k] = v[static_cast<std::size_t>(k)];
+  if (!std::isfinite(n.norm()) || !(n.norm() > 0))
+    throw InputError(fmt::format("{}.depth_along: model \"{}\" expected a finite non-zero direction, found [{}]",
+                                 p.path(), model, fmt::join(v, ", ")));
+  n /= n.norm();
+  if (!(-scene.gravity.dot(n) > 0))
+    throw InputError(
+        fmt::format("{}.depth_along: model \"{}\" expected a direction against gravity (-g . n > 0, "
+                    "so that the material above weighs along it), found [{}] with gravity [{}]",
+                    p.path(), model, fmt::join(v, ", "),
+                    fmt::join(std::vector<Real>(scene.gravity.data(), scene.gravity.data() + D), ", ")));
+  return n;
+}
+
+/// The surface finder for this scene, "up" along up; a direction it cannot use (zero gravity, or
+/// too nearly along a short periodic axis) is an InputError naming it.
+template <int D>
+GranularSurface<D> make_surface_finder(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model,
+                                       const Vec<D>& up) {
   try {
-    return GranularSurface<D>(scene.gravity, scene.spacing, scene.periodic, scene.domain_min, scene.domain_max);
+    return GranularSurface<D>(-up, scene.spacing, scene.periodic, scene.domain_min, scene.domain_max);
   } catch (const std::invalid_argument& e) {
     throw InputError(
         fmt::format("{}: model \"{}\" needs the depth below the granular surface: {}", p.path(), model, e.what()));
@@ -143,7 +180,9 @@ class SurfaceDepth {
  public:
   /// top_offset: how far above the top candidate's centre the surface lies (0: Eq. h_i as written).
   SurfaceDepth(const ParameterValues& p, const SceneContext<D>& scene, const std::string& model, Real top_offset = 0)
-      : finder_(make_surface_finder<D>(p, scene, model)), top_offset_(top_offset) {}
+      : up_(depth_direction<D>(p, scene, model)),
+        finder_(make_surface_finder<D>(p, scene, model, up_)),
+        top_offset_(top_offset) {}
 
   /// The fields it reads.
   static FieldUse fields() { return {{std::string(wcmps::fields::volume_fraction.name)}, {}}; }
@@ -172,12 +211,11 @@ class SurfaceDepth {
   std::span<const Real> depth() const noexcept { return depth_; }
   std::span<const Index> surface() const noexcept { return surface_; }
   const GranularSurface<D>& finder() const noexcept { return finder_; }
-  /// g = |gravity| (along the finder's up direction).
-  Real g(const SceneContext<D>& scene) const noexcept {
-    return finder_.axis_aligned() ? std::abs(scene.gravity[finder_.vertical_axis()]) : scene.gravity.norm();
-  }
+  /// g along the depths: -gravity . up (|gravity| unless depth_along is given).
+  Real g(const SceneContext<D>& scene) const noexcept { return -scene.gravity.dot(up_); }
 
  private:
+  Vec<D> up_;
   GranularSurface<D> finder_;
   Real top_offset_ = 0;
   FieldHandle<const Real> phi_field_;

@@ -515,6 +515,45 @@ TEST_CASE("effective pressure: static on a layer periodic along an incline is rh
   MESSAGE("mean excess of the depth along -g over the exact one: " << mean_excess / checked / dl << " dl");
 }
 
+TEST_CASE("effective pressure: static with depth_along the bed normal is rho_b g cos(theta) times the normal depth") {
+  // The same inclined layer with the depth measured along the bed's normal (depth_along = [0, 1]):
+  // the normal stress of a uniform layer on a slope, rho_b g cos(theta) (y_top + dl/2 - y), exactly
+  // (the lattice's columns are normal to the bed). Along -g the model gives 1 / cos^2(theta) = 1.22
+  // times as much at 25 deg, which holds a mu(I) layer near mu_s (docs/validation.md section 8).
+  const Real theta = 25.0 * M_PI / 180.0;
+  auto bed = lattice_bed<2>(16, 20, 0, false);
+  bed->scene.gravity = Vec<2>(g * std::sin(theta), -g * std::cos(theta));
+  bed->set_volume_fraction();
+  const std::vector<Real> out = evaluate<2>("static", *bed, Json{{"depth_along", {0.0, 1.0}}});
+  const std::vector<Real> scaled = evaluate<2>("static", *bed, Json{{"depth_along", {0.0, 3.0}}});
+  const Real rho_b = bulk_density(false);
+  int checked = 0;
+  for (std::size_t i = 0; i < bed->size(); ++i) {
+    if (!bed->granular(i)) continue;
+    CAPTURE(bed->y(i));
+    const Real exact = rho_b * g * std::cos(theta) * (bed->y_top + dl / 2 - bed->y(i));
+    CHECK(out[i] == doctest::Approx(exact).epsilon(1e-12));
+    CHECK(scaled[i] == out[i]);  // a direction, whatever its length
+    ++checked;
+  }
+  CHECK(checked == 16 * 20);
+  check_untouched(*bed, out);
+}
+
+TEST_CASE("effective pressure: depth_along must be a finite direction against gravity") {
+  auto bed = lattice_bed<2>(12, 4, 2, true);
+  for (const char* name : {"static", "submerged_static", "submerged_dynamic"}) {
+    CAPTURE(name);
+    for (const Json& along : {Json{0.0, 0.0}, Json{1.0, 0.0}, Json{0.0, -1.0}}) {
+      CAPTURE(along.dump());
+      const std::string msg = input_error_of([&] { make_model<2>(name, bed->scene, Json{{"depth_along", along}}); });
+      WCMPS_CHECK_CONTAINS(msg, "depth_along");
+      WCMPS_CHECK_CONTAINS(msg, name);
+    }
+    CHECK_NOTHROW(make_model<2>(name, bed->scene, Json{{"depth_along", {0.2, 1.0}}}));
+  }
+}
+
 TEST_CASE("effective pressure: a model that reads volume_fraction cannot be set up without it") {
   // The contract: the core allocates and computes every field a model declares it reads before the
   // model's set-up; a field that is not there is a broken contract, found at set-up, not a NaN later.
