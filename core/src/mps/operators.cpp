@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -268,6 +270,35 @@ void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kerne
       sum.noalias() += (kernel(r) / (r * r)) * uij * d.transpose();
     });
     out[i] = factor * (sum + sum.transpose());
+  });
+}
+
+template <int D>
+void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> u,
+                           FieldOut<Mat<D>> out, ActiveMask active) {
+  const Index n = check_common("corrected_strain_rate", grid, x, kernel, active);
+  check_positive("corrected_strain_rate", "n0", n0);
+  check_size("corrected_strain_rate", "the velocity", u.size(), n);
+  check_size("corrected_strain_rate", "the output", out.size(), n);
+  const Real factor = Real(D) / n0;
+  // docs/validation.md section 8: G_i = (sum W/r^2 u_ij (x) r_ij) C_i^-1, E_i = (G_i + G_i^T) / 2
+  for_each_target(grid, active, [&](std::size_t i) {
+    const Vec<D> ui = u[i];
+    Mat<D> sum = Mat<D>::Zero();     // sum W/r^2 u_ij (x) r_ij
+    Mat<D> moment = Mat<D>::Zero();  // C_i = sum W/r^2 r_ij (x) r_ij
+    Real number_density = 0;         // n_i = sum W
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      if (r == 0) return;  // coincident: no direction
+      const Real w = kernel(r) / (r * r);
+      sum.noalias() += w * (u[static_cast<std::size_t>(j)] - ui) * d.transpose();
+      moment.noalias() += w * d * d.transpose();
+      number_density += kernel(r);
+    });
+    const bool interior = number_density >= corrected_strain_rate_min_density * n0;
+    const Mat<D> gradient = interior && (factor * moment).determinant() >= corrected_strain_rate_min_det
+                                ? Mat<D>(sum * moment.inverse())
+                                : Mat<D>(factor * sum);  // a free surface, too few directions: Eq. (srt)
+    out[i] = Real(0.5) * (gradient + gradient.transpose());
   });
 }
 

@@ -58,6 +58,11 @@ std::map<std::string, ParameterTable> make_tables() {
       .choice("viscous_operator", {"target_viscosity", "harmonic_mean", "stress_divergence"}, "harmonic_mean",
               "divergence of the shear stress: I target_viscosity (Eq. SS1), II harmonic_mean (Eq. SS2), "
               "III stress_divergence (Eq. SS3)")
+      .choice("strain_rate", {"paper", "corrected"}, "paper",
+              "strain-rate operator: paper, Eq. (srt) normalised by n0 (on a sheared lattice, rows sliding past each "
+              "other, it reads up to 7 % low at r_e = 2.1 dl); corrected, normalised by the particle's own moment "
+              "matrix, exact for a linear velocity field on any neighbourhood (falls back to paper where that matrix "
+              "is near singular)")
       .choice("viscous_integration", {"auto", "explicit", "implicit"}, "auto",
               "viscous part of the predictor: explicit (the paper), implicit (backward Euler, operator II), or auto: "
               "implicit where the viscous time-step limit would bind")
@@ -414,6 +419,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   s.numerics.viscous_operator = option_of(
       num.string("viscous_operator"),
       {ViscousOperator::target_viscosity, ViscousOperator::harmonic_mean, ViscousOperator::stress_divergence});
+  s.numerics.strain_rate =
+      option_of(num.string("strain_rate"), {StrainRateOperator::paper, StrainRateOperator::corrected});
   s.numerics.sort_interval = num.integer("sort_interval");
   s.numerics.eos = {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")};
   s.numerics.viscous_integration =

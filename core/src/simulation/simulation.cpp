@@ -69,7 +69,11 @@ void Simulation<D>::compute_viscosity() {
   if constexpr (granular_passes) {
     if (strain_rate_) {  // Eq. (srt, erratum 6): E_i, then ||E'_i||
       ScopedPassTimer pass(timers_, Pass::strain_rate);
-      mps::strain_rate<D>(grid_, x, kernel_, context_.n0, particles_.velocity(), strain_tensor_, phase_mask_);
+      if (scene_.numerics.strain_rate == StrainRateOperator::corrected)
+        mps::corrected_strain_rate<D>(grid_, x, kernel_, context_.n0, particles_.velocity(), strain_tensor_,
+                                      phase_mask_);
+      else
+        mps::strain_rate<D>(grid_, x, kernel_, context_.n0, particles_.velocity(), strain_tensor_, phase_mask_);
       mps::strain_rate_norm<D>(strain_tensor_, strain_rate_.span(), phase_mask_);
     }
     if (volume_fraction_) {  // Eq. (vf), before the effective pressure that may read it

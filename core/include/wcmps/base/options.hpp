@@ -10,6 +10,11 @@ namespace wcmps {
 /// (Eq. SS2), III stress_divergence (Eq. SS3).
 enum class ViscousOperator { target_viscosity, harmonic_mean, stress_divergence };
 
+/// The strain-rate operator: the paper's Eq. (srt), normalised by n0, or the corrected one that
+/// normalises by the particle's own moment matrix and is exact for any linear velocity field on
+/// any neighbourhood (docs/validation.md, "Beyond the paper's parameters").
+enum class StrainRateOperator { paper, corrected };
+
 /// The viscous part of the predictor: explicit (the paper's forward step), implicit (backward
 /// Euler with operator II), or automatic: implicit where the explicit viscous limit would bind.
 enum class ViscousIntegration { automatic, explicit_step, implicit_step };
@@ -23,6 +28,7 @@ enum class BodyShape { box, polygon };
 /// The scene's name of each option (what the validation reads back).
 std::string_view option_name(ViscousOperator v) noexcept;
 std::string_view option_name(ViscousIntegration v) noexcept;
+std::string_view option_name(StrainRateOperator v) noexcept;
 std::string_view option_name(PhaseKind v) noexcept;
 std::string_view option_name(BodyShape v) noexcept;
 

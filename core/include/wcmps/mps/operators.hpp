@@ -94,6 +94,21 @@ template <int D>
 void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> u,
                  FieldOut<Mat<D>> out, ActiveMask active = {});
 
+/// The corrected strain rate: E_i = (G_i + G_i^T) / 2 with the velocity gradient
+/// G_i = (sum W_ij / r_ij^2 u_ij (x) r_ij) C_i^-1, C_i = sum W_ij / r_ij^2 r_ij (x) r_ij, the
+/// particle's own moment matrix in place of Eq. (srt)'s n0 / D I: exact for any linear velocity
+/// field on any complete neighbourhood (a sheared or disordered lattice). Where the neighbourhood
+/// is not complete, n_i < corrected_strain_rate_min_density n0 (a free-surface particle, which the
+/// viscous operators' harmonic mean couples to the next row through its own, smaller, viscosity:
+/// with the one-sided gradient there, a mu(I) layer's top row slides off it), or where
+/// det(C_i D / n0) < corrected_strain_rate_min_det (fewer than D independent directions among the
+/// neighbours), it is Eq. (srt).
+inline constexpr Real corrected_strain_rate_min_density = 0.9;
+inline constexpr Real corrected_strain_rate_min_det = 0.05;
+template <int D>
+void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> u,
+                           FieldOut<Mat<D>> out, ActiveMask active = {});
+
 /// Erratum 6: ||E'|| = sqrt(0.5 E':E') with the deviator E' = E - tr(E)/D I.
 /// (Simple shear u = (gdot y, 0): ||E'|| = |gdot|/2.)
 template <int D>
@@ -142,6 +157,8 @@ void volume_fraction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& k
                            FieldOut<Vec<D>>, ActiveMask);                                                              \
   PREFIX void strain_rate<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Vec<D>>,                \
                              FieldOut<Mat<D>>, ActiveMask);                                                            \
+  PREFIX void corrected_strain_rate<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Vec<D>>,      \
+                                       FieldOut<Mat<D>>, ActiveMask);                                                  \
   PREFIX Real strain_rate_norm<D>(const Mat<D>&) noexcept;                                                             \
   PREFIX void strain_rate_norm<D>(FieldIn<Mat<D>>, FieldOut<Real>, ActiveMask);                                        \
   PREFIX void smoothed<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldIn<Real>, FieldOut<Real>,           \

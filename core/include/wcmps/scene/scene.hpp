@@ -73,6 +73,7 @@ struct NumericsSpec {
   Real re_over_spacing = 0;  // r_e / dl
   Real alpha = 0;            // relaxation factor of Algorithm 1
   ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;
+  StrainRateOperator strain_rate = StrainRateOperator::paper;
   Index sort_interval = 0;  // steps between reorderings of particles by cell
   EosSpec eos;
   ViscousIntegration viscous_integration = ViscousIntegration::automatic;
