@@ -312,6 +312,7 @@ class Run:
 
     def _read_profiles(self):
         self.profiles = []   # (T, t, path, rows)
+        self.raw_surface_noted = False
         index = os.path.join(self.profiles_dir, "index.csv")
         if not os.path.isfile(index):
             if os.path.isdir(self.profiles_dir):
@@ -327,7 +328,18 @@ class Run:
             if path is None:
                 self.notes.append(f"`{candidates[0]}`, listed in profiles/index.csv, is missing; skipped.")
                 continue
-            rows = read_csv(path, PROFILE_COLUMNS, min_rows=0)
+            # h_smooth (wcmps since the smoothed surface): the column tops without one-column teeth,
+            # median over 5 columns (core/include/wcmps/measure/surface_profile.hpp); drawn and
+            # measured in place of h when there. Older runs: the column tops, with a note.
+            smooth = "h_smooth" in read_csv(path, PROFILE_COLUMNS, header_only=True)
+            rows = read_csv(path, PROFILE_COLUMNS + (["h_smooth"] if smooth else []), min_rows=0)
+            for r in rows:
+                if smooth:
+                    r["h_top"], r["h"] = r["h"], r.pop("h_smooth")
+            if not smooth and not self.raw_surface_noted:
+                self.notes.append("The surface profiles have no h_smooth column (a run of an older wcmps): "
+                                  "drawn and measured from the column tops, with their one-column teeth.")
+                self.raw_surface_noted = True
             rows.sort(key=lambda r: r["x"])
             T = entry["T"] if not math.isnan(entry["T"]) else entry["t"] / self.tau_c
             self.profiles.append((T, entry["t"], path, rows))

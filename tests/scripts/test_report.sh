@@ -127,6 +127,16 @@ d=$(variant shape); printf 'x,h\n0.0051,0.058\n0.0255,0.061\n0.051,0.059\n0.0765
 expect_ok shape "$d"
 has shape "| final deposit shape | truncated, flat top at h0 | docs/reference_data.md §3, §4 | top within 5% of its highest (1 h0, at x = 0.25 l0) out to x = 0.5 l0; h at the back wall 0.951 of the highest (last profile, T = 6) |"
 expect_ok shapes2 "$d" --setup S2; has shapes2 "| final deposit shape | triangular, concave top, as dry |"
+# With h_smooth (wcmps's smoothed surface) the shape is measured from it: the tooth of h at
+# x = 0.75 l0 (0.060 m, a grain on the slope) would carry the flat top out to 0.75 l0.
+d=$(variant smooth)
+for f in "$d"/profiles/surface_*.csv; do awk -F, 'NR == 1 {print $0 ",h_smooth"; next} {print $0 "," $2}' "$f" >"$f.tmp"; mv "$f.tmp" "$f"; done
+printf 'x,h,h_smooth\n0.0051,0.058,0.058\n0.0255,0.061,0.061\n0.051,0.059,0.059\n0.0765,0.060,0.04\n0.102,0.02,0.02\n' \
+  >"$d/profiles/surface_000012.csv"
+expect_ok smooth "$d"
+has smooth "top within 5% of its highest (1 h0, at x = 0.25 l0) out to x = 0.5 l0"
+if grep -qF "no h_smooth column" "$tmp/smooth.report/report.md"; then fail "smooth: notes a missing h_smooth"; else ok "smooth: reads h_smooth"; fi
+has shape "no h_smooth column"
 
 # The peak-grain-speed row: n/a without the phase's density; with it (rho_b = 1575), the fixture's
 # largest kinetic energy from T = 1 on (1.20012 J/m at T = 1.4) over A0 = 0.006222 m^2 gives

@@ -94,8 +94,11 @@ void CollapseRecorder<D>::record(const RecordInput<D>& in, output::RunOutput& ou
       .add_row({t, T, L, (L - *spec_.l0) / *spec_.l0, H, static_cast<Index>(m.bulk_size), ke});
   last_profile_ = surface_profile<D>(in.particles, m.members, spec_.axis, *spec_.origin, *spec_.base, dl);
   const std::string file = fmt::format("surface_{:06d}.csv", profiles_written_++);
-  output::CsvTable profile({"x", "h"}, "profiles/" + file);
-  for (const SurfacePoint& p : last_profile_) profile.add_row({p.x, p.h});
+  // h: the column tops; h_smooth: without one-column teeth (surface_profile.hpp), for the shape measures
+  const std::vector<SurfacePoint> smooth = smoothed_surface(last_profile_, surface_smoothing_half_window, dl);
+  output::CsvTable profile({"x", "h", "h_smooth"}, "profiles/" + file);
+  for (std::size_t k = 0; k < last_profile_.size(); ++k)
+    profile.add_row({last_profile_[k].x, last_profile_[k].h, smooth[k].h});
   std::error_code ec;
   std::filesystem::create_directories(out.dir() / "profiles", ec);
   if (ec) throw IoError(fmt::format("{}: cannot be created: {}", (out.dir() / "profiles").string(), ec.message()));

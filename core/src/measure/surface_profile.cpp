@@ -1,6 +1,7 @@
 // The free-surface profile of a granular body (surface_profile.hpp).
 #include "wcmps/measure/surface_profile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -21,6 +22,28 @@ std::vector<SurfacePoint> surface_profile(const ParticleSet<D>& particles, std::
   out.reserve(top.size());
   for (const auto& [column, y] : top)
     out.push_back({(static_cast<Real>(column) + 0.5) * spacing, y + 0.5 * spacing - base});
+  return out;
+}
+
+std::vector<SurfacePoint> smoothed_surface(const std::vector<SurfacePoint>& profile, int half_window, Real spacing) {
+  std::vector<SurfacePoint> out;
+  out.reserve(profile.size());
+  std::vector<Real> window;
+  const Real reach = (half_window + 0.5) * spacing;  // columns are spacing apart: |x_k - x| <= half_window dl
+  const std::size_t n = profile.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // The columns within reach on each side (the profile is in x order); the window is symmetric:
+    // as many on each side as the shorter side has, so an end column is its own.
+    std::size_t left = 0, right = 0;
+    while (left < i && profile[i - left - 1].x >= profile[i].x - reach) ++left;
+    while (i + right + 1 < n && profile[i + right + 1].x <= profile[i].x + reach) ++right;
+    const std::size_t m = std::min(left, right);
+    window.clear();
+    for (std::size_t k = i - m; k <= i + m; ++k) window.push_back(profile[k].h);
+    const auto middle = window.begin() + static_cast<std::ptrdiff_t>(m);
+    std::nth_element(window.begin(), middle, window.end());
+    out.push_back({profile[i].x, *middle});
+  }
   return out;
 }
 

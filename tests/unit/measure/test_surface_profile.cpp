@@ -35,3 +35,38 @@ TEST_CASE("measure: the surface profile of a lattice trapezoid is its column top
   CHECK(shifted.front().x == doctest::Approx(0.055));
   CHECK(shifted.front().h == doctest::Approx(0.18));
 }
+
+TEST_CASE("measure: the smoothed surface removes one-column teeth and keeps steps and slopes where they are") {
+  const Real dl = 0.01;
+  // A flat top 20 dl high over columns 0-11, a slope 2 dl a column down from there to column 19; a
+  // grain 4 dl above the top at column 3, a gap 3 dl deep at column 8. The median of 5 columns gives
+  // back the top and the slope exactly (both are monotone); the windows of the end columns shrink to
+  // the column itself.
+  auto height = [](int k) { return (k <= 11 ? 20 : 20 - 2 * (k - 11)) * 1.0; };
+  std::vector<SurfacePoint> teeth;
+  for (int k = 0; k < 20; ++k) teeth.push_back({(k + 0.5) * dl, height(k) * dl});
+  teeth[3].h += 4 * dl;
+  teeth[8].h -= 3 * dl;
+  const auto smooth = smoothed_surface(teeth, 2, dl);
+  REQUIRE(smooth.size() == teeth.size());
+  for (int k = 0; k < 20; ++k) {
+    CAPTURE(k);
+    const auto uk = static_cast<std::size_t>(k);
+    CHECK(smooth[uk].x == teeth[uk].x);
+    CHECK(smooth[uk].h == doctest::Approx(height(k) * dl));
+  }
+  // A step of 5 dl between columns 9 and 10 (a flat top ending at a wall of grains) stays there.
+  std::vector<SurfacePoint> step;
+  for (int k = 0; k < 20; ++k) step.push_back({(k + 0.5) * dl, (k < 10 ? 20 : 15) * dl});
+  const auto kept = smoothed_surface(step, 2, dl);
+  for (int k = 0; k < 20; ++k) CHECK(kept[static_cast<std::size_t>(k)].h == step[static_cast<std::size_t>(k)].h);
+  // A column that holds no particle is no part of a window: column 10, far from the others, is its
+  // own, and so are the ends 0 and 1 (one neighbour on one side only).
+  const std::vector<SurfacePoint> apart{
+      {0.5 * dl, 3 * dl}, {1.5 * dl, 9 * dl}, {2.5 * dl, 4 * dl}, {10.5 * dl, 1 * dl}};
+  const auto alone = smoothed_surface(apart, 2, dl);
+  CHECK(alone[0].h == doctest::Approx(3 * dl));
+  CHECK(alone[1].h == doctest::Approx(4 * dl));  // {3, 9, 4}
+  CHECK(alone[2].h == doctest::Approx(4 * dl));  // its own: one neighbour to the left, none within reach to the right
+  CHECK(alone[3].h == doctest::Approx(1 * dl));
+}

@@ -20,6 +20,18 @@ template <int D>
 std::vector<SurfacePoint> surface_profile(const ParticleSet<D>& particles, std::span<const std::size_t> members,
                                           int axis, Real origin, Real base, Real spacing);
 
+/// The profile without the one-column teeth of a disordered surface (a grain standing on the
+/// others, a gap between two): each column's h is the median of the column tops within
+/// half_window columns on either side (|x_k - x| <= half_window dl; only columns that hold a
+/// particle), the window cut to the same number of columns on both sides, so that an end column
+/// (the front's tip, the back wall) keeps its own height. A single column that stands out, up or
+/// down, takes its neighbours' height whatever its size; a monotone stretch (a step, a slope) is
+/// kept as it is. Its resolution along the flow is (2 half_window + 1) dl.
+std::vector<SurfacePoint> smoothed_surface(const std::vector<SurfacePoint>& profile, int half_window, Real spacing);
+
+/// The width of the collapse recorder's smoothed surface (profiles/, h_smooth): 2 columns either side.
+inline constexpr int surface_smoothing_half_window = 2;
+
 /// The area under the profile, sum h dl (2-D: the body's area in the plane) [m^2].
 Real profile_area(const std::vector<SurfacePoint>& profile, Real spacing) noexcept;
 
