@@ -60,9 +60,9 @@ std::map<std::string, ParameterTable> make_tables() {
               "III stress_divergence (Eq. SS3)")
       .choice("strain_rate", {"paper", "corrected"}, "paper",
               "strain-rate operator: paper, Eq. (srt) normalised by n0 (on a sheared lattice, rows sliding past each "
-              "other, it reads up to 7 % low at r_e = 2.1 dl); corrected, normalised by the particle's own moment "
-              "matrix, exact for a linear velocity field on any neighbourhood (falls back to paper where that matrix "
-              "is near singular)")
+              "other, it reads up to 12 % low at r_e = 2.1 dl); corrected, normalised by the particle's own moment "
+              "matrix, exact for a linear velocity field on any complete neighbourhood (free-surface particles, "
+              "n_i < 0.9 n0, and a near-singular matrix keep paper)")
       .choice("viscous_integration", {"auto", "explicit", "implicit"}, "auto",
               "viscous part of the predictor: explicit (the paper), implicit (backward Euler, operator II), or auto: "
               "implicit where the viscous time-step limit would bind")

@@ -40,19 +40,28 @@ Mat<2> velocity_gradient() {
   return a;
 }
 
-// E of both operators at the particles within 5 spacings of the centre (complete neighbourhoods).
+// E of Eq. (srt) and of the corrected operator for u = A x at every particle of x.
+struct BothOperators {
+  std::vector<Mat<2>> paper, corrected;
+};
+BothOperators both_operators(const std::vector<Vec<2>>& x, const Kernel& kernel, Real n0) {
+  std::vector<Vec<2>> u(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) u[k] = velocity_gradient() * x[k];
+  const auto grid = wcmps::mps::test::grid_around(x, kernel.re);
+  BothOperators e{std::vector<Mat<2>>(x.size()), std::vector<Mat<2>>(x.size())};
+  strain_rate<2>(grid, x, kernel, n0, u, e.paper);
+  corrected_strain_rate<2>(grid, x, kernel, n0, u, e.corrected);
+  return e;
+}
+
+// The errors of both at the particles within 5 spacings of the centre (complete neighbourhoods).
 struct Result {
   Real paper_error = 0, corrected_error = 0;  // largest ||E - E_exact|| / ||E_exact||
 };
 Result compare(const std::vector<Vec<2>>& x, const Kernel& kernel, Real n0) {
   const Mat<2> a = velocity_gradient();
   const Mat<2> exact = 0.5 * (a + a.transpose());
-  std::vector<Vec<2>> u(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) u[k] = a * x[k];
-  const auto grid = wcmps::mps::test::grid_around(x, kernel.re);
-  std::vector<Mat<2>> paper(x.size()), corrected(x.size());
-  strain_rate<2>(grid, x, kernel, n0, u, paper);
-  corrected_strain_rate<2>(grid, x, kernel, n0, u, corrected);
+  const auto [paper, corrected] = both_operators(x, kernel, n0);
   Result r;
   int checked = 0;
   for (std::size_t k = 0; k < x.size(); ++k) {
@@ -106,12 +115,7 @@ TEST_CASE("corrected strain rate: Eq. (srt) on a free surface's top row, exact o
     if (p[1] <= 5 * l0 + 1e-12) x.push_back(p);  // the top row at y = 5 l0 is a free surface
   const Mat<2> a = velocity_gradient();
   const Mat<2> exact = 0.5 * (a + a.transpose());
-  std::vector<Vec<2>> u(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) u[k] = a * x[k];
-  const auto grid = wcmps::mps::test::grid_around(x, kernel.re);
-  std::vector<Mat<2>> paper(x.size()), corrected(x.size());
-  strain_rate<2>(grid, x, kernel, n0, u, paper);
-  corrected_strain_rate<2>(grid, x, kernel, n0, u, corrected);
+  const auto [paper, corrected] = both_operators(x, kernel, n0);
   int top = 0, below = 0;
   for (std::size_t k = 0; k < x.size(); ++k) {
     if (std::abs(x[k][0]) > 5 * l0) continue;
@@ -133,12 +137,7 @@ TEST_CASE("corrected strain rate: falls back to Eq. (srt) where the neighbours l
   const Real n0 = lattice_constants<2>(kernel, l0).n0;
   std::vector<Vec<2>> x;
   for (int m = -5; m <= 5; ++m) x.emplace_back(m * l0, 0.0);  // a single row: C is singular
-  std::vector<Vec<2>> u(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) u[k] = velocity_gradient() * x[k];
-  const auto grid = wcmps::mps::test::grid_around(x, kernel.re);
-  std::vector<Mat<2>> paper(x.size()), corrected(x.size());
-  strain_rate<2>(grid, x, kernel, n0, u, paper);
-  corrected_strain_rate<2>(grid, x, kernel, n0, u, corrected);
+  const auto [paper, corrected] = both_operators(x, kernel, n0);
   for (std::size_t k = 0; k < x.size(); ++k) {
     CAPTURE(k);
     CHECK(corrected[k].allFinite());

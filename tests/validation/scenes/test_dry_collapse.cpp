@@ -6,6 +6,7 @@
 // acceptance (the same as at d_p = d_g; docs/validation.md section 5 gives both resolutions).
 #include "support/csv_reader.hpp"
 #include "support/thread_count.hpp"
+#include "wcmps/measure/surface_profile.hpp"
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/scene/scene_loader.hpp"
 #include "wcmps/simulation/run.hpp"
@@ -14,9 +15,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace wcmps;
@@ -75,5 +78,28 @@ TEST_CASE(
   CHECK(d("area_ratio") <= 1.1);
   // front.csv: one row per output, every 0.01 s from 0 to 0.4 s.
   CHECK(wcmps::testing::read_csv(out_dir / "front.csv").rows.size() == 41);
+  // The last surface profile: h_smooth is the 5-column median of h (surface_profile.hpp), and its
+  // teeth (a column above or below both neighbours) are no deeper than h's.
+  const wcmps::testing::Csv last = wcmps::testing::read_csv(out_dir / "profiles" / "surface_000040.csv");
+  std::vector<SurfacePoint> raw;
+  for (std::size_t k = 0; k < last.rows.size(); ++k) raw.push_back({cell(last, k, "x"), cell(last, k, "h")});
+  const std::vector<SurfacePoint> smooth = smoothed_surface(raw, surface_smoothing_half_window, 0.001725);
+  REQUIRE(smooth.size() == raw.size());
+  auto deepest_tooth = [](const auto& h) {
+    Real worst = 0;
+    for (std::size_t k = 1; k + 1 < h.size(); ++k)
+      worst = std::max(worst, std::min(std::abs(h[k] - h[k - 1]), std::abs(h[k] - h[k + 1])) *
+                                  ((h[k] - h[k - 1]) * (h[k] - h[k + 1]) > 0 ? 1 : 0));
+    return worst;
+  };
+  std::vector<Real> h_raw, h_smooth;
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    CHECK(cell(last, k, "h_smooth") == doctest::Approx(smooth[k].h).epsilon(1e-12));
+    h_raw.push_back(raw[k].h);
+    h_smooth.push_back(cell(last, k, "h_smooth"));
+  }
+  MESSAGE("deepest one-column tooth of the last profile: h " << deepest_tooth(h_raw) / 0.001725 << " dl, h_smooth "
+                                                             << deepest_tooth(h_smooth) / 0.001725 << " dl");
+  CHECK(deepest_tooth(h_smooth) <= deepest_tooth(h_raw));
   fs::remove_all(out_dir);
 }
