@@ -289,10 +289,11 @@ void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Ker
     Real number_density = 0;         // n_i = sum W
     grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
       if (r == 0) return;  // coincident: no direction
-      const Real w = kernel(r) / (r * r);
+      const Real wij = kernel(r);
+      const Real w = wij / (r * r);
       sum.noalias() += w * (u[static_cast<std::size_t>(j)] - ui) * d.transpose();
       moment.noalias() += w * d * d.transpose();
-      number_density += kernel(r);
+      number_density += wij;
     });
     const bool interior = number_density >= corrected_strain_rate_min_density * n0;
     const Mat<D> gradient = interior && (factor * moment).determinant() >= corrected_strain_rate_min_det

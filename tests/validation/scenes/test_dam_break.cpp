@@ -1,10 +1,10 @@
 // The dam-break scene (configs/dam_break.json) at a coarser spacing: it runs to
 // T = t sqrt(2 g / L) = 3 without a fault and writes front.csv, whose front starts at the column's
 // edge and advances along the floor.
+#include "support/output_test_folder.hpp"
+#include "support/scene_run.hpp"
 #include "support/thread_count.hpp"
-#include "wcmps/output/run_output.hpp"
 #include "wcmps/scene/scene_loader.hpp"
-#include "wcmps/simulation/run.hpp"
 
 #include <doctest/doctest.h>
 
@@ -23,18 +23,11 @@ TEST_CASE("dam break scene runs to T = 3 and writes front.csv") {
   // dl = L/20 instead of L/40: four times fewer particles, same geometry and physics.
   const Scene scene =
       load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json", {"particle_spacing=0.005"}, registry, loader);
-  const fs::path out_dir = fs::temp_directory_path() / fs::path("wcmps_dam_break_" + std::to_string(::getpid()));
-  fs::remove_all(out_dir);
-  {
-    Simulation<2> sim(scene, registry);
-    output::RunOutput out(out_dir, false, scene.output.formats);
-    RunOptions options;
-    options.progress = false;
-    const RunSummary s = run_simulation<2>(sim, out, options);
-    const Real L = 0.1, g = 9.81;
-    CHECK(s.time * std::sqrt(2 * g / L) == doctest::Approx(3.0).epsilon(1e-3));
-    CHECK(s.stopped_by == "t_end");
-  }
+  const wcmps::testing::OutputTestFolder out_dir("dam_break");
+  const RunSummary s = wcmps::testing::run_scene(scene, registry, out_dir.path());
+  const Real L = 0.1, g = 9.81;
+  CHECK(s.time * std::sqrt(2 * g / L) == doctest::Approx(3.0).epsilon(1e-3));
+  CHECK(s.stopped_by == "t_end");
   std::ifstream in(out_dir / "front.csv");
   REQUIRE(in);
   std::string header;
@@ -61,5 +54,4 @@ TEST_CASE("dam break scene runs to T = 3 and writes front.csv") {
   CHECK(fs::is_regular_file(out_dir / "profiles" / "index.csv"));
   CHECK(fs::is_regular_file(out_dir / "profiles" / "surface_000000.csv"));
   CHECK(fs::is_regular_file(out_dir / "deposit.csv"));
-  fs::remove_all(out_dir);
 }

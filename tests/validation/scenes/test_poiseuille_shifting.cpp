@@ -7,14 +7,12 @@
 // the profile's asymmetry reaches 0.11 u0 and the RMSE grows from 0.097 at t = 5 to 0.20; with
 // it 0.0044 u0, and the RMSE falls to 0.048 at t = 10).
 #include "support/csv_reader.hpp"
+#include "support/output_test_folder.hpp"
+#include "support/scene_run.hpp"
 #include "support/thread_count.hpp"
-#include "wcmps/output/run_output.hpp"
 #include "wcmps/scene/scene_loader.hpp"
-#include "wcmps/simulation/run.hpp"
 
 #include <doctest/doctest.h>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -39,17 +37,8 @@ TEST_CASE("poiseuille herschel-bulkley beta 0.5 with particle shifting stays sym
        "output.profile.reference.beta=0.5", R"(hooks=[{"model":"particle_shifting"}])", "output.formats=[]",
        "output.interval=0.25"},
       registry, loader);
-  const fs::path out_dir =
-      fs::temp_directory_path() / fs::path("wcmps_poiseuille_shifting_" + std::to_string(::getpid()));
-  fs::remove_all(out_dir);
-  {
-    Simulation<2> sim(scene, registry);
-    output::RunOutput out(out_dir, false, scene.output.formats);
-    RunOptions options;
-    options.progress = false;
-    const RunSummary s = run_simulation<2>(sim, out, options);
-    REQUIRE(s.time == doctest::Approx(10.0));
-  }
+  const wcmps::testing::OutputTestFolder out_dir("poiseuille_shifting");
+  REQUIRE(wcmps::testing::run_scene(scene, registry, out_dir.path()).time == doctest::Approx(10.0));
   std::ifstream in(out_dir / "profile_summary.json");
   REQUIRE(in);
   const Json summary = Json::parse(in);
@@ -80,5 +69,4 @@ TEST_CASE("poiseuille herschel-bulkley beta 0.5 with particle shifting stays sym
       at_half = std::stod(row[errors.column("rmse_u_over_u0")]);
   REQUIRE(at_half > 0);
   CHECK(summary["max_rmse_last_half"].get<Real>() <= at_half * (1 + 1e-12));
-  fs::remove_all(out_dir);
 }

@@ -5,14 +5,12 @@
 // turns that into a slow flow (measured: centre line 1.858, 7.1 % low); the corrected operator is
 // within 1.1 % (2.021). Checked: corrected within 3 % of u0, the paper's more than 4 % below it.
 #include "support/csv_reader.hpp"
+#include "support/output_test_folder.hpp"
+#include "support/scene_run.hpp"
 #include "support/thread_count.hpp"
-#include "wcmps/output/run_output.hpp"
 #include "wcmps/scene/scene_loader.hpp"
-#include "wcmps/simulation/run.hpp"
 
 #include <doctest/doctest.h>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -37,16 +35,8 @@ double centre_velocity(const std::string& strain_rate) {
        "output.profile.reference.force=1.91142", "output.profile.reference.yield_stress=0",
        "output.profile.reference.beta=0.3", "output.formats=[]", "output.interval=0.5"},
       registry, loader);
-  const fs::path out_dir =
-      fs::temp_directory_path() / fs::path("wcmps_poiseuille_" + strain_rate + "_" + std::to_string(::getpid()));
-  fs::remove_all(out_dir);
-  {
-    Simulation<2> sim(scene, registry);
-    output::RunOutput out(out_dir, false, scene.output.formats);
-    RunOptions options;
-    options.progress = false;
-    REQUIRE(run_simulation<2>(sim, out, options).time == doctest::Approx(10.0));
-  }
+  const wcmps::testing::OutputTestFolder out_dir("poiseuille_" + strain_rate);
+  REQUIRE(wcmps::testing::run_scene(scene, registry, out_dir.path()).time == doctest::Approx(10.0));
   const wcmps::testing::Csv profile = wcmps::testing::read_csv(out_dir / "profile.csv");
   double centre = 0, nearest = 1e9;
   for (const auto& row : profile.rows) {
@@ -57,7 +47,6 @@ double centre_velocity(const std::string& strain_rate) {
     }
   }
   REQUIRE(nearest < 0.05);
-  fs::remove_all(out_dir);
   return centre;
 }
 

@@ -1,0 +1,19 @@
+#pragma once
+// Runs a 2-D scene to its end into a test's output folder (OutputTestFolder), without progress
+// lines: the shared set-up of the validation checks that run a shipped config and read what it wrote.
+#include "wcmps/output/run_output.hpp"
+#include "wcmps/simulation/run.hpp"
+
+#include <filesystem>
+
+namespace wcmps::testing {
+
+inline RunSummary run_scene(const Scene& scene, const Registry& registry, const std::filesystem::path& folder) {
+  Simulation<2> sim(scene, registry);
+  output::RunOutput out(folder, false, scene.output.formats);
+  RunOptions options;
+  options.progress = false;
+  return run_simulation<2>(sim, out, options);
+}
+
+}  // namespace wcmps::testing
