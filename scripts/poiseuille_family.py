@@ -14,7 +14,8 @@ profile_error.csv and diagnostics.csv.
 
 Any python3. Usage:
   scripts/poiseuille_family.py [-b BUILD] [-o OUT] [-s SPACING] [-t THREADS] [-T T_END]
-                               [--shifting on|off|both] [--cases 1,3,...] [--set KEY=VALUE ...]
+                               [--shifting on|off|both] [--start parabolic|steady] [--cases 1,3,...]
+                               [--set KEY=VALUE ...]
 Example, the corrected strain-rate operator (docs/validation.md section 8):
   scripts/poiseuille_family.py -s 0.05 --set numerics.strain_rate=corrected
 """
@@ -83,6 +84,8 @@ def run_case(args, index, shifting):
         "output.formats=[]", "output.interval=0.25",
         "hooks=" + ('[{"model":"particle_shifting"}]' if shifting else "[]"),
     ]
+    if args.start == "steady":
+        sets.append('bodies[0].velocity_profile={"shape":"reference"}')
     cmd = [os.path.join(args.build, "bin", "wcmps"), "run", "configs/poiseuille_bingham.json", "-o", out,
            "--overwrite", "--quiet", "--threads", str(args.threads)]
     for s in sets + args.set:
@@ -136,13 +139,17 @@ def main():
     p.add_argument("-t", "--threads", type=int, default=1)
     p.add_argument("-T", "--t-end", type=float, default=10.0)
     p.add_argument("--shifting", choices=["on", "off", "both"], default="both")
+    p.add_argument("--start", choices=["parabolic", "steady"], default="parabolic",
+                   help="the initial profile: the Newtonian parabola with u0 (the flow then takes its own time to "
+                        "reach steady state: scripts/poiseuille_transient.py) or the analytic steady profile")
     p.add_argument("--cases", default=",".join(str(i + 1) for i in range(len(CASES))))
     p.add_argument("--set", action="append", default=[], help="a further scene override KEY=VALUE (repeatable)")
     args = p.parse_args()
     os.chdir(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
     modes = {"on": [True], "off": [False], "both": [False, True]}[args.shifting]
     os.makedirs(args.out, exist_ok=True)
-    print(f"d_p = {args.spacing}, t_end = {args.t_end}, u0 = {U0}, c0 = {10 * U0}, m = 200, eta_max = 1000"
+    print(f"d_p = {args.spacing}, t_end = {args.t_end}, u0 = {U0}, c0 = {10 * U0}, m = 200, eta_max = 1000, "
+          f"start {args.start}"
           + "".join(f", {s}" for s in args.set))
     print("| case | tau_y | eta_0 | beta | f | y0/h | shifting | RMSE end | max RMSE last half | "
           "asymmetry / u0 | max density error | exit | wall [s] |")

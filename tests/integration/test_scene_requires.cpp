@@ -66,6 +66,12 @@ TEST_CASE(
   CHECK(named->arrays.count("viscosity") == 1);  // the time step needs it, written or not
 }
 
+TEST_CASE("only what a scene requires: the corrected viscous Laplacian's tensors only where a scene asks for them") {
+  CHECK(load("poiseuille_bingham.json")->arrays.count("scratch: laplacian correction") == 0);
+  CHECK(load("poiseuille_bingham.json", {"numerics.viscous_laplacian=corrected"})
+            ->arrays.count("scratch: laplacian correction") == 1);
+}
+
 TEST_CASE("only what a scene requires: the dry collapse opens its four plugins and computes no volume fraction") {
   const auto l = load("dry_collapse_d1.json");
   // Its rheology, its boundaries (the wall with its Coulomb hook, the gate), its effective pressure.

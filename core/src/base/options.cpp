@@ -25,6 +25,10 @@ std::string_view option_name(StrainRateOperator v) noexcept {
   return v == StrainRateOperator::corrected ? "corrected" : "paper";
 }
 
+std::string_view option_name(ViscousLaplacian v) noexcept {
+  return v == ViscousLaplacian::corrected ? "corrected" : "paper";
+}
+
 std::string_view option_name(PhaseKind v) noexcept { return v == PhaseKind::granular ? "granular" : "fluid"; }
 
 std::string_view option_name(BodyShape v) noexcept { return v == BodyShape::polygon ? "polygon" : "box"; }

@@ -4,9 +4,11 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -300,6 +302,60 @@ void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Ker
                                 ? Mat<D>(sum * moment.inverse())
                                 : Mat<D>(factor * sum);  // a free surface, too few directions: Eq. (srt)
     out[i] = Real(0.5) * (gradient + gradient.transpose());
+  });
+}
+
+template <int D>
+void laplacian_correction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, Real lambda,
+                          FieldOut<Mat<D>> out, ActiveMask active) {
+  const Index n = check_common("laplacian_correction", grid, x, kernel, active);
+  check_positive("laplacian_correction", "n0", n0);
+  check_positive("laplacian_correction", "lambda", lambda);
+  check_size("laplacian_correction", "the output", out.size(), n);
+  // The D (D + 1) / 2 independent components of a symmetric A, (a, b) with a <= b.
+  constexpr int P = D * (D + 1) / 2;
+  std::array<std::array<int, 2>, P> pairs{};
+  for (int a = 0, k = 0; a < D; ++a)
+    for (int b = a; b < D; ++b) pairs[static_cast<std::size_t>(k++)] = {a, b};
+  const Real target = lambda * n0 / D;
+  // docs/validation.md section 8: sum_j W r^2 (e . A e) e (x) e = (lambda n0 / D) I for A_i
+  for_each_target(grid, active, [&](std::size_t i) {
+    Eigen::Matrix<Real, P, P> q = Eigen::Matrix<Real, P, P>::Zero();
+    Real number_density = 0;
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index, const Vec<D>& d, Real r) {
+      if (r == 0) return;  // coincident: no direction
+      const Real w = kernel(r);
+      number_density += w;
+      const Vec<D> e = d / r;
+      // Row (a, b): the moment e_a e_b; column (c, d): A_cd's factor e_c e_d (twice off the diagonal).
+      Eigen::Matrix<Real, P, 1> m;
+      for (int k = 0; k < P; ++k)
+        m[k] = e[pairs[static_cast<std::size_t>(k)][0]] * e[pairs[static_cast<std::size_t>(k)][1]];
+      Eigen::Matrix<Real, P, 1> c = m;
+      for (int k = 0; k < P; ++k)
+        if (pairs[static_cast<std::size_t>(k)][0] != pairs[static_cast<std::size_t>(k)][1]) c[k] *= 2;
+      q.noalias() += (w * r * r) * m * c.transpose();
+    });
+    Mat<D> a = Mat<D>::Identity();
+    if (number_density >= laplacian_correction_min_density * n0) {
+      Eigen::Matrix<Real, P, 1> rhs = Eigen::Matrix<Real, P, 1>::Zero();
+      for (int k = 0; k < P; ++k)
+        if (pairs[static_cast<std::size_t>(k)][0] == pairs[static_cast<std::size_t>(k)][1]) rhs[k] = target;
+      const auto lu = q.fullPivLu();
+      if (lu.isInvertible()) {
+        const Eigen::Matrix<Real, P, 1> v = lu.solve(rhs);
+        Mat<D> candidate;
+        for (int k = 0; k < P; ++k) {
+          const auto [ra, rb] = pairs[static_cast<std::size_t>(k)];
+          candidate(ra, rb) = candidate(rb, ra) = v[k];
+        }
+        const Eigen::SelfAdjointEigenSolver<Mat<D>> eig(candidate, Eigen::EigenvaluesOnly);
+        if (eig.eigenvalues().allFinite() && eig.eigenvalues().minCoeff() >= laplacian_correction_min_eigenvalue &&
+            eig.eigenvalues().maxCoeff() <= laplacian_correction_max_eigenvalue)
+          a = candidate;
+      }
+    }
+    out[i] = a;
   });
 }
 

@@ -157,6 +157,11 @@ ParameterTable& ParameterTable::choice(std::string name, std::vector<std::string
   return add(std::move(s));
 }
 
+ParameterTable& ParameterTable::optional_choice(std::string name, std::vector<std::string> choices, std::string doc) {
+  ParameterSpec s{std::move(name), ParameterType::choice, "", Json(), {}, std::move(choices), 0, std::move(doc)};
+  return add(std::move(s));
+}
+
 ParameterTable& ParameterTable::vector(std::string name, std::string unit, int length,
                                        std::optional<std::vector<Real>> def, Range range, std::string doc) {
   ParameterSpec s{std::move(name), ParameterType::vector, std::move(unit), std::nullopt, range, {},

@@ -63,6 +63,11 @@ std::map<std::string, ParameterTable> make_tables() {
               "other, it reads up to 12 % low at r_e = 2.1 dl); corrected, normalised by the particle's own moment "
               "matrix, exact for a linear velocity field on any complete neighbourhood (free-surface particles, "
               "n_i < 0.9 n0, and a near-singular matrix keep paper)")
+      .choice("viscous_laplacian", {"paper", "corrected"}, "paper",
+              "pair weighting of operator II: paper, W_ij normalised by lambda n0 (on a sheared lattice it reads "
+              "1.3 % low on average at r_e = 2.1 dl); corrected, W_ij (e_ij . A_i e_ij) with each particle's "
+              "tensor A_i, exact for a quadratic velocity field on a sheared lattice (free-surface particles, "
+              "n_i < 0.9 n0, keep paper); needs viscous_operator harmonic_mean")
       .choice("viscous_integration", {"auto", "explicit", "implicit"}, "auto",
               "viscous part of the predictor: explicit (the paper), implicit (backward Euler, operator II), or auto: "
               "implicit where the viscous time-step limit would bind")
@@ -154,13 +159,24 @@ std::map<std::string, ParameterTable> make_tables() {
       .array("vertices", false, "polygon: vertices [[x, y], ...] in order")
       .optional_vector("velocity", "m/s", -1, Range::any(), "initial velocity (unset: at rest)")
       .object("velocity_profile", false,
-              "shape the initial velocity across the body: {shape: parabolic, axis, centre, half_width}; the "
-              "velocity at distance d from the centre is velocity (1 - (d / half_width)^2)");
+              "shape the initial velocity across the body: {shape: parabolic, axis, centre, half_width}, the "
+              "velocity at distance d from the centre velocity (1 - (d / half_width)^2); or {shape: reference}, "
+              "the steady profile of output.profile.reference with its peak at velocity");
   t["velocity_profile"]
-      .choice("shape", {"parabolic"}, "parabolic", "the profile's shape (parabolic: the Newtonian Poiseuille profile)")
-      .choice("axis", {"x", "y", "z"}, std::nullopt, "the axis across which the velocity varies")
-      .real("centre", "m", std::nullopt, Range::any(), "where the profile peaks, along axis")
-      .real("half_width", "m", std::nullopt, Range::positive(), "distance from the centre where the velocity is 0");
+      .choice("shape", {"parabolic", "reference"}, "parabolic",
+              "the profile's shape: parabolic (the Newtonian Poiseuille profile) or reference (the steady "
+              "Herschel-Bulkley profile of output.profile.reference, across output.profile.across, its centre "
+              "and half-width)")
+      .optional_choice("axis", {"x", "y", "z"}, "parabolic: the axis across which the velocity varies")
+      .optional_real("centre", "m", Range::any(), "parabolic: where the profile peaks, along axis")
+      .optional_real("half_width", "m", Range::positive(),
+                     "parabolic: distance from the centre where the velocity is 0")
+      .required_if("axis", "shape", {"parabolic"})
+      .required_if("centre", "shape", {"parabolic"})
+      .required_if("half_width", "shape", {"parabolic"})
+      .only_if("axis", "shape", {"parabolic"}, "the reference shape lies across output.profile.across")
+      .only_if("centre", "shape", {"parabolic"}, "the reference shape has output.profile.reference's centre")
+      .only_if("half_width", "shape", {"parabolic"}, "the reference shape has output.profile.reference's half-width");
   return t;
 }
 
@@ -421,6 +437,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       {ViscousOperator::target_viscosity, ViscousOperator::harmonic_mean, ViscousOperator::stress_divergence});
   s.numerics.strain_rate =
       option_of(num.string("strain_rate"), {StrainRateOperator::paper, StrainRateOperator::corrected});
+  s.numerics.viscous_laplacian =
+      option_of(num.string("viscous_laplacian"), {ViscousLaplacian::paper, ViscousLaplacian::corrected});
   s.numerics.sort_interval = num.integer("sort_interval");
   s.numerics.eos = {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")};
   s.numerics.viscous_integration =
@@ -435,6 +453,12 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     throw InputError(
         fmt::format("{}: numerics.viscous_integration: implicit needs viscous_operator \"harmonic_mean\" "
                     "(operator II); operators I and III are explicit only, found \"{}\"",
+                    src, option_name(s.numerics.viscous_operator)));
+  if (s.numerics.viscous_laplacian == ViscousLaplacian::corrected &&
+      s.numerics.viscous_operator != ViscousOperator::harmonic_mean)
+    throw InputError(
+        fmt::format("{}: numerics.viscous_laplacian: corrected weighs the pairs of operator II; it needs "
+                    "viscous_operator \"harmonic_mean\", found \"{}\"",
                     src, option_name(s.numerics.viscous_operator)));
   // The cell grid needs at least 3 cells of r_e along every axis.
   const Real re = s.numerics.re_over_spacing * s.spacing;
@@ -648,10 +672,26 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     if (!b.json("velocity_profile").empty()) {
       ParameterValues vp =
           scene_table("velocity_profile").validate(b.json("velocity_profile"), child(p, "velocity_profile"), src, D);
-      const std::string axis = vp.string("axis");
-      VelocityProfile prof{axis == "x" ? 0 : axis == "y" ? 1 : 2, vp.real("centre"), vp.real("half_width")};
-      if (prof.axis >= D)
-        throw InputError(fmt::format("{}: {}.velocity_profile.axis: '{}' does not exist in {}-D", src, p, axis, D));
+      VelocityProfile prof;
+      if (vp.string("shape") == "reference") {
+        if (!s.output.profile || !s.output.profile->reference)
+          throw InputError(
+              fmt::format("{}: {}.velocity_profile.shape: \"reference\" needs output.profile.reference "
+                          "(the flow whose steady profile the body starts with); found none",
+                          src, p));
+        prof.shape = VelocityProfileShape::reference;
+        prof.axis = s.output.profile->across;
+        prof.reference = *s.output.profile->reference;
+        prof.centre = prof.reference.centre;
+        prof.half_width = prof.reference.half_width;
+      } else {
+        const std::string axis = vp.json("axis").get<std::string>();
+        prof.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+        prof.centre = *vp.optional_real("centre");
+        prof.half_width = *vp.optional_real("half_width");
+        if (prof.axis >= D)
+          throw InputError(fmt::format("{}: {}.velocity_profile.axis: '{}' does not exist in {}-D", src, p, axis, D));
+      }
       body.velocity_profile = prof;
       profile_resolved = vp.resolved();
     }

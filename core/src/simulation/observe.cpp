@@ -128,6 +128,7 @@ std::vector<ArrayUse> Simulation<D>::memory_use() const {
   };
   scratch("strain tensor", strain_tensor_);
   scratch("stress tensor", stress_);
+  scratch("laplacian correction", laplacian_correction_);
   scratch("viscous force", viscous_force_);
   scratch("pressure gradient", pressure_gradient_);
   scratch("old position", old_position_);

@@ -1,6 +1,7 @@
 // Initial particles on the lattice (see particle_generator.hpp).
 #include "wcmps/simulation/particle_generator.hpp"
 
+#include "wcmps/measure/herschel_bulkley_poiseuille.hpp"
 #include "wcmps/mps/lattice.hpp"
 #include "wcmps/particles/field_names.hpp"
 
@@ -14,6 +15,17 @@ namespace wcmps {
 namespace {
 // Lattice index of a coordinate: x = (k + 1/2) dl.
 inline Index lattice_index(Real x, Real dl) { return static_cast<Index>(std::llround(x / dl - 0.5)); }
+
+// The body's velocity_profile at the coordinate a across it, 1 at its peak: (1 - d^2) for the parabolic
+// shape, u_ref(a) / u0 for the reference shape (the steady Herschel-Bulkley Poiseuille flow).
+Real profile_factor(const VelocityProfile& vp, Real a) {
+  if (vp.shape == VelocityProfileShape::reference) {
+    const HerschelBulkleyPoiseuille flow{vp.reference};
+    return flow.velocity(a) / flow.plug_velocity();
+  }
+  const Real d = (a - vp.centre) / vp.half_width;
+  return 1 - d * d;
+}
 
 template <int D>
 std::uint64_t lattice_key(const Vec<D>& x, Real dl) {
@@ -85,8 +97,7 @@ GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& c
       }
       phase_x.push_back(x);
       if (const auto& vp = body.velocity_profile) {
-        const Real d = (x[vp->axis] - vp->centre) / vp->half_width;
-        phase_u.push_back(u * (1 - d * d));  // parabolic profile across vp->axis
+        phase_u.push_back(u * profile_factor(*vp, x[vp->axis]));
       } else {
         phase_u.push_back(u);
       }

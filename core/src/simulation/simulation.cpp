@@ -139,6 +139,11 @@ void Simulation<D>::evaluate_rheology() {
 template <int D>
 void Simulation<D>::compute_forces() {
   ScopedStageTimer timer(timers_, Stage::forces);
+  // The corrected Laplacian's A_i at r^t (numerics.viscous_laplacian: corrected), for the explicit
+  // term here and the implicit predictor.
+  if (!laplacian_correction_.empty())
+    mps::laplacian_correction<D>(grid_, particles_.position(), kernel_, context_.n0, context_.lambda,
+                                 laplacian_correction_, phase_mask_);
   // div tau by operator I, II or III (Eq. SS1-3); zero where the viscosity is integrated implicitly.
   if (implicit_)
     std::fill(viscous_force_.begin(), viscous_force_.end(), Vec<D>::Zero());
@@ -379,6 +384,8 @@ void Simulation<D>::rebuild_index_lists() {
     }
   }
   if (strain_rate_) strain_tensor_.resize(n);
+  if (scene_.numerics.viscous_laplacian == ViscousLaplacian::corrected)
+    laplacian_correction_.assign(n, Mat<D>::Identity());
   if (scene_.numerics.viscous_operator == ViscousOperator::stress_divergence && !implicit_) stress_.resize(n);
   viscous_force_.resize(n);
   pressure_gradient_.resize(n);
@@ -407,7 +414,8 @@ ViscousInput<D> Simulation<D>::viscous_input() {
                          kernel_,
                          context_.n0,
                          context_.lambda,
-                         wall_scale_ ? &wall_coupling_ : nullptr};
+                         wall_scale_ ? &wall_coupling_ : nullptr,
+                         laplacian_correction_};
 }
 
 template class Simulation<2>;

@@ -70,10 +70,10 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
     Vec<D> wall = Vec<D>::Zero();
     ScaledCoupling<D> scaled;
     in.grid.for_each_neighbour(in.position, static_cast<Index>(i), in.kernel.re,
-                               [&](Index j, const Vec<D>&, Real dist) {
+                               [&](Index j, const Vec<D>& d, Real dist) {
                                  const auto uj = static_cast<std::size_t>(j);
                                  const bool wall_j = in.is_wall[uj];
-                                 const Real w = in.kernel(dist);
+                                 const Real w = in.kernel(dist) * in.pair_factor(i, uj, d, dist);
                                  const Real c = k * pair_viscosity(eta_i, wall_j ? eta_i : in.viscosity[uj]) * w;
                                  if (wall_j && in.wall_scale && in.wall_scale->applies(i, uj)) {
                                    scaled.coupling += c;

@@ -7,7 +7,8 @@ namespace wcmps {
 
 namespace {
 
-// Eq. (SS2): 4D/(lambda n0) sum_j eta_i eta_j / (eta_i + eta_j) (u_j - u_i) W_ij.
+// Eq. (SS2): 4D/(lambda n0) sum_j eta_i eta_j / (eta_i + eta_j) (u_j - u_i) W_ij (times the corrected
+// Laplacian's pair factor where the scene asks for it).
 template <int D>
 void harmonic_mean_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
   const Real c = 4.0 * D / (in.lambda * in.n0);
@@ -19,10 +20,10 @@ void harmonic_mean_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
     ScaledCoupling<D> scaled;
     if (!in.is_wall[ui]) {
       const Real eta_i = in.viscosity[ui];
-      in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>&, Real r) {
+      in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
         const auto uj = static_cast<std::size_t>(j);
         const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
-        const Real w = in.kernel(r);
+        const Real w = in.kernel(r) * in.pair_factor(ui, uj, d, r);
         if (in.is_wall[uj] && in.wall_scale && in.wall_scale->applies(ui, uj)) {
           const Real c_ig = c * pair_viscosity(eta_i, eta_j) * w;
           scaled.coupling += c_ig;
@@ -113,6 +114,8 @@ template <int D>
 void viscous_term(ViscousOperator op, const ViscousInput<D>& in, std::span<Vec<D>> out, std::span<Mat<D>> stress) {
   if (in.wall_scale && op != ViscousOperator::harmonic_mean)
     throw std::invalid_argument("a scaled wall coupling needs the harmonic_mean viscous operator");
+  if (!in.laplacian_correction.empty() && op != ViscousOperator::harmonic_mean)
+    throw std::invalid_argument("the corrected viscous Laplacian needs the harmonic_mean viscous operator");
   switch (op) {
     case ViscousOperator::harmonic_mean: harmonic_mean_term(in, out); return;
     case ViscousOperator::target_viscosity: target_viscosity_term(in, out); return;

@@ -179,6 +179,20 @@ TEST_CASE("extremes: the viscous operators I, II and III at a large explicit vis
   }
 }
 
+TEST_CASE("extremes: the corrected strain rate and viscous Laplacian, explicit at a large viscosity and implicit") {
+  // Free surfaces, corners and a splashing tank: the corrections' fall-backs at work.
+  const std::vector<std::string> corrected{"numerics.strain_rate=corrected", "numerics.viscous_laplacian=corrected"};
+  check_stable(Outcome(collapse, corrected));
+  std::vector<std::string> explicit_tank = corrected;
+  explicit_tank.insert(explicit_tank.end(),
+                       {"phases[0].rheology.viscosity=50", "numerics.viscous_integration=explicit"});
+  check_stable(Outcome(tank, explicit_tank));
+  std::vector<std::string> implicit_tank = corrected;
+  implicit_tank.insert(implicit_tank.end(),
+                       {"phases[0].rheology.viscosity=50", "numerics.viscous_integration=implicit"});
+  check_stable(Outcome(tank, implicit_tank));
+}
+
 TEST_CASE("extremes: particle shifting on the collapse and the tank: stable, every shift within its limit") {
   for (const std::string& scene : {collapse, tank}) {
     CAPTURE(scene);

@@ -312,6 +312,11 @@ TEST_CASE("scene: inconsistent sections are refused with the key path") {
                        "'artificial_viscosity'?)");
   WCMPS_CHECK_CONTAINS(error("hooks=[{\"model\":\"artificial_viscosity\"}]"),
                        "tiny.json: hooks[0].alpha: missing required key");
+  WCMPS_CHECK_CONTAINS(error("numerics.viscous_laplacian=corrected", "numerics.viscous_operator=stress_divergence"),
+                       "tiny.json: numerics.viscous_laplacian: corrected weighs the pairs of operator II; it needs "
+                       "viscous_operator \"harmonic_mean\", found \"stress_divergence\"");
+  WCMPS_CHECK_CONTAINS(error("numerics.viscous_laplacian=exact"),
+                       "tiny.json: numerics.viscous_laplacian: expected one of: paper, corrected");
   WCMPS_CHECK_CONTAINS(error("phases[0].rheology.viscosty=1"),
                        "tiny.json: phases[0].rheology.viscosty: unknown key (did you mean 'viscosity'?)");
   {

@@ -15,6 +15,11 @@ enum class ViscousOperator { target_viscosity, harmonic_mean, stress_divergence 
 /// any neighbourhood (docs/validation.md, "Beyond the paper's parameters").
 enum class StrainRateOperator { paper, corrected };
 
+/// The pair weighting of operator II (Eq. SS2): the paper's W_ij normalised by lambda n0, or the
+/// corrected one, W_ij (e_ij . A e_ij) with each particle's tensor A (mps::laplacian_correction),
+/// exact for quadratic fields on a sheared lattice (docs/validation.md, "Beyond the paper's parameters").
+enum class ViscousLaplacian { paper, corrected };
+
 /// The viscous part of the predictor: explicit (the paper's forward step), implicit (backward
 /// Euler with operator II), or automatic: implicit where the explicit viscous limit would bind.
 enum class ViscousIntegration { automatic, explicit_step, implicit_step };
@@ -29,6 +34,7 @@ enum class BodyShape { box, polygon };
 std::string_view option_name(ViscousOperator v) noexcept;
 std::string_view option_name(ViscousIntegration v) noexcept;
 std::string_view option_name(StrainRateOperator v) noexcept;
+std::string_view option_name(ViscousLaplacian v) noexcept;
 std::string_view option_name(PhaseKind v) noexcept;
 std::string_view option_name(BodyShape v) noexcept;
 

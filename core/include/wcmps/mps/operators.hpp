@@ -109,6 +109,23 @@ template <int D>
 void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> u,
                            FieldOut<Mat<D>> out, ActiveMask active = {});
 
+/// The corrected Laplacian's tensor A_i (docs/validation.md section 8, "The viscous Laplacian on a
+/// sheared lattice"): Eq. (Laplacian) weighs a pair by W_ij and normalises by lambda n0, the second
+/// moment of the perfect lattice; weighing it by W_ij (e_ij . A_i e_ij) instead, e_ij = r_ij / r_ij,
+/// with A_i solving sum_j W_ij r_ij^2 (e_ij . A_i e_ij) e_ij (x) e_ij = (lambda n0 / D) I, makes it
+/// exact for any quadratic field on any centrally symmetric neighbourhood (a sheared lattice reads
+/// 1.3 % low on average with A = I). A_i = I on the perfect lattice, and where the neighbourhood is
+/// incomplete (n_i < laplacian_correction_min_density n0: a free surface) or where A_i's eigenvalues
+/// leave [laplacian_correction_min_eigenvalue, laplacian_correction_max_eigenvalue]: every pair keeps
+/// a positive weight (the implicit matrix stays an M-matrix) and no pair more than 1.5 times its
+/// paper weight (the explicit viscous time-step limit, Eq. CFL, stays within its margin).
+inline constexpr Real laplacian_correction_min_density = 0.9;
+inline constexpr Real laplacian_correction_min_eigenvalue = 0.5;
+inline constexpr Real laplacian_correction_max_eigenvalue = 1.5;
+template <int D>
+void laplacian_correction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, Real lambda,
+                          FieldOut<Mat<D>> out, ActiveMask active = {});
+
 /// Erratum 6: ||E'|| = sqrt(0.5 E':E') with the deviator E' = E - tr(E)/D I.
 /// (Simple shear u = (gdot y, 0): ||E'|| = |gdot|/2.)
 template <int D>
@@ -159,6 +176,8 @@ void volume_fraction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& k
                              FieldOut<Mat<D>>, ActiveMask);                                                            \
   PREFIX void corrected_strain_rate<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Vec<D>>,      \
                                        FieldOut<Mat<D>>, ActiveMask);                                                  \
+  PREFIX void laplacian_correction<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, Real,                  \
+                                      FieldOut<Mat<D>>, ActiveMask);                                                   \
   PREFIX Real strain_rate_norm<D>(const Mat<D>&) noexcept;                                                             \
   PREFIX void strain_rate_norm<D>(FieldIn<Mat<D>>, FieldOut<Real>, ActiveMask);                                        \
   PREFIX void smoothed<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, FieldIn<Real>, FieldOut<Real>,           \

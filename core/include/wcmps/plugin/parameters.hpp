@@ -110,6 +110,8 @@ class ParameterTable {
   ParameterTable& string(std::string name, std::optional<std::string> def, std::string doc);
   ParameterTable& choice(std::string name, std::vector<std::string> choices, std::optional<std::string> def,
                          std::string doc);
+  /// A choice that may be left unset (null): its meaning depends on other keys.
+  ParameterTable& optional_choice(std::string name, std::vector<std::string> choices, std::string doc);
   ParameterTable& vector(std::string name, std::string unit, int length, std::optional<std::vector<Real>> def,
                          Range range, std::string doc);
   /// A vector that may be left unset (null): its meaning depends on other keys or is derived.

@@ -33,11 +33,16 @@ struct PhaseSpec {
   ModelChoice rheology;
 };
 
-/// A body's initial velocity shaped across one axis: u = velocity (1 - ((x_axis - centre) / half_width)^2).
+/// A body's initial velocity shaped across one axis. parabolic: u = velocity (1 - ((x_axis - centre) /
+/// half_width)^2); reference: u = velocity u_ref(x_axis) / u_ref(centre), the steady closed form of
+/// output.profile.reference (measure/herschel_bulkley_poiseuille.hpp), so a run can start at its steady state.
+enum class VelocityProfileShape { parabolic, reference };
 struct VelocityProfile {
+  VelocityProfileShape shape = VelocityProfileShape::parabolic;
   int axis = 1;
-  Real centre = 0;      // [m]
-  Real half_width = 1;  // [m]
+  Real centre = 0;                  // [m]
+  Real half_width = 1;              // [m]
+  PoiseuilleReference reference{};  // shape reference: the flow (its centre and half-width)
 };
 
 struct BodySpec {
@@ -74,6 +79,7 @@ struct NumericsSpec {
   Real alpha = 0;            // relaxation factor of Algorithm 1
   ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;
   StrainRateOperator strain_rate = StrainRateOperator::paper;
+  ViscousLaplacian viscous_laplacian = ViscousLaplacian::paper;
   Index sort_interval = 0;  // steps between reorderings of particles by cell
   EosSpec eos;
   ViscousIntegration viscous_integration = ViscousIntegration::automatic;

@@ -198,6 +198,7 @@ class Simulation {
 
   // Scratch of one step (recomputed every step, never permuted; sized only where used).
   std::vector<Mat<D>> strain_tensor_, stress_;
+  std::vector<Mat<D>> laplacian_correction_;  // A_i of mps::laplacian_correction (empty: the paper's Eq. SS2)
   std::vector<Vec<D>> viscous_force_, pressure_gradient_, old_position_;
   std::vector<Real> block_in_, block_p_, block_eta_, block_tau_;
   std::vector<std::uint8_t> block_yielded_;

@@ -5,6 +5,7 @@
 //   III stress_divergence (Eq. SS3): tau_i = D/n0 sum eta_ij W/r^2 (u_ij x r_ij + r_ij x u_ij),
 //                                     then (D/n0) sum (tau_j - tau_i) r_ij / r^2 W_ij
 // Wall (ghost) particles carry no viscosity of their own: a pair (i, ghost j) uses eta_j = eta_i.
+// Operator II may weigh each pair by the corrected Laplacian's factor (ViscousInput::pair_factor).
 // Operator II also takes a scaled wall coupling (WallCouplingScale): the hook of a wall law (the
 // wall plugin's Coulomb friction) may scale particle i's couplings with some ghosts; the other
 // operators refuse it.
@@ -55,6 +56,18 @@ struct ViscousInput {
   Real n0 = 0;
   Real lambda = 0;
   const WallCouplingScale* wall_scale = nullptr;  // a wall law's scaled couplings (operator II only); null: none
+  // numerics.viscous_laplacian: corrected: each particle's A_i (mps::laplacian_correction; operator II
+  // only); empty: Eq. (SS2) as the paper has it.
+  std::span<const Mat<D>> laplacian_correction{};
+
+  /// The factor of pair (i, j) at offset d, distance r: 1 for Eq. (SS2); with the corrected Laplacian
+  /// e . (A_i + A_j) e / 2, e = d / r (symmetric in i and j; a ghost j takes A_i, as it takes eta_i).
+  Real pair_factor(std::size_t i, std::size_t j, const Vec<D>& d, Real r) const noexcept {
+    if (laplacian_correction.empty()) return 1;
+    const Vec<D> e = d / r;
+    const Real fi = e.dot(laplacian_correction[i] * e);
+    return is_wall[j] ? fi : Real(0.5) * (fi + e.dot(laplacian_correction[j] * e));
+  }
 };
 
 /// (div tau)_i for every phase particle i (walls: zero). `stress` is scratch space of size N
