@@ -14,8 +14,12 @@ template <int D>
 class ParticleShifting final : public StepHook<D> {
  public:
   ParticleShifting(const ParameterValues& p, const SceneContext<D>& scene)
-      : input_{p.real("coefficient"), p.real("max_shift"), p.real("surface_fraction"),
-               p.string("velocity") == "corrected"},
+      : input_{p.real("coefficient"),
+               p.real("max_shift"),
+               p.real("surface_fraction"),
+               p.string("velocity") == "corrected",
+               p.string("velocity_gradient") == "corrected",
+               p.string("speed") == "shear"},
         spacing_(scene.spacing) {}
 
   std::vector<HookPoint> points() const override { return {HookPoint::after_motion}; }
@@ -54,6 +58,14 @@ void register_models(Registry& registry) {
          "a particle with n < surface_fraction n0 is at a free surface and shifts only along it");
   t.choice("velocity", {"corrected", "kept"}, "corrected",
            "carry the velocity to the shifted position to first order (corrected) or keep it");
+  t.choice("speed", {"velocity", "shear"}, "velocity",
+           "the speed in dr = -A dl speed dt grad C: velocity, |u| (Skillen et al. 2013); shear, dl |E|, the speed "
+           "of the neighbours relative to the particle (the same in any frame moving with the flow)");
+  t.choice(
+      "velocity_gradient", {"paper", "corrected"}, "paper",
+      "the velocity gradient that carries the velocity: paper, normalised by n0 (Eq. srt's; on a sliding "
+      "lattice it reads a few per cent off and the shift then mixes the layers of a shear flow); corrected, by the "
+      "particle's own moment matrix, exact for a linear velocity field (free-surface particles keep paper)");
   registry.add<ParticleShifting>(
       "particle_shifting",
       "particle shifting down the concentration gradient (Lind et al. 2012), free-surface aware (not in the paper)",

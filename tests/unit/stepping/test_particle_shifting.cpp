@@ -124,3 +124,50 @@ TEST_CASE("particle shifting: the velocity is carried to first order in a linear
   c.shift(kept, 1e-3);
   CHECK(c.du[i] == Vec<2>::Zero());
 }
+
+TEST_CASE("particle shifting: with the corrected gradient the velocity is carried exactly in a linear shear") {
+  // The displaced particle of the test above (its neighbourhood irregular by a quarter spacing), and a
+  // lattice whose rows slide (row k shifted by 0.3 k dl, as in a sheared flow): the corrected gradient
+  // is exact for the linear field there; the paper's reads off on the sliding rows.
+  for (const bool sliding : {false, true}) {
+    CAPTURE(sliding);
+    Cloud c(15, 15);
+    const Real shear = 40.0;
+    const std::size_t i = c.at(7, 7, 15);
+    if (sliding)
+      for (auto& p : c.x) p.x() += 0.3 * (p.y() / dl - 0.5) * dl;
+    c.x[i] += Vec<2>(0.15 * dl, 0.25 * dl);
+    for (std::size_t k = 0; k < c.x.size(); ++k) c.u[k] = Vec<2>(2.0 + shear * c.x[k].y(), -0.5);
+    ShiftingInput corrected;
+    corrected.corrected_gradient = true;
+    c.shift(corrected, 1e-3);
+    REQUIRE(std::abs(c.dr[i].y()) > 0);
+    CHECK(c.du[i].x() == doctest::Approx(shear * c.dr[i].y()).epsilon(1e-10));
+    CHECK(std::abs(c.du[i].y()) < 1e-12);
+    const Vec<2> corrected_du = c.du[i];
+    c.shift(ShiftingInput{}, 1e-3);
+    MESSAGE("paper's du / exact: " << c.du[i].x() / (shear * c.dr[i].y()));
+    if (sliding) CHECK(std::abs(c.du[i].x() - corrected_du.x()) > 0.01 * std::abs(corrected_du.x()));
+  }
+}
+
+TEST_CASE("particle shifting: with speed shear a translating lattice is not shifted, a sheared one is") {
+  // The displaced particle: with |u| as the speed (Skillen et al.) a uniform translation shifts it;
+  // with the shear's speed dl |E| only the motion relative to its neighbours does, as in any frame.
+  Cloud c(15, 15);
+  const std::size_t i = c.at(7, 7, 15);
+  c.x[i] += Vec<2>(0.15 * dl, 0.25 * dl);
+  ShiftingInput shear;
+  shear.shear_speed = true;
+  c.shift(ShiftingInput{}, 1e-3);
+  CHECK(c.dr[i].norm() > 0);
+  c.shift(shear, 1e-3);
+  CHECK(c.dr[i] == Vec<2>::Zero());
+  // u = (2 + 40 y, 0): the paper's E_i of the particle is the shear's to within its neighbourhood's
+  // irregularity, so the shift is -A dl (dl |E_i|) dt grad C with |E| = 40 / sqrt(2).
+  for (std::size_t k = 0; k < c.x.size(); ++k) c.u[k] = Vec<2>(2.0 + 40.0 * c.x[k].y(), 0.0);
+  c.shift(shear, 1e-3);
+  const Vec<2> expected = -2.0 * dl * (dl * 40.0 / std::sqrt(2.0)) * 1e-3 * c.grad_c(i);
+  CHECK(c.dr[i].norm() == doctest::Approx(expected.norm()).epsilon(0.1));
+  CHECK(c.dr[i].dot(expected) > 0.99 * c.dr[i].norm() * expected.norm());
+}

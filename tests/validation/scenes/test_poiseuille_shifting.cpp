@@ -5,7 +5,7 @@
 // The exact flow is symmetric about the centre line and steady: what is checked is that the run
 // stays so, the property the unshifted run loses (measured at this resolution: without shifting
 // the profile's asymmetry reaches 0.11 u0 and the RMSE grows from 0.097 at t = 5 to 0.20; with
-// it 0.0044 u0, and the RMSE falls to 0.048 at t = 10).
+// it 0.0041 u0, and the RMSE falls to 0.048 at t = 10).
 #include "support/csv_reader.hpp"
 #include "support/output_test_folder.hpp"
 #include "support/scene_run.hpp"
