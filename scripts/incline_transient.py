@@ -13,6 +13,7 @@ Needs numpy: Debian's /usr/bin/python3 with python3-numpy (which python3-matplot
 Usage: scripts/incline_transient.py [--scene FILE] [-n CELLS] [--dt DT] [-T T_END] [--every S]
 """
 import argparse
+import importlib.util
 import json
 import math
 import os
@@ -21,20 +22,10 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def tridiagonal(lower, diag, upper, rhs):
-    """Thomas algorithm: lower[k] multiplies x[k-1], upper[k] x[k+1]."""
-    n = len(diag)
-    c, d = np.empty(n), np.empty(n)
-    c[0], d[0] = upper[0] / diag[0], rhs[0] / diag[0]
-    for k in range(1, n):
-        m = diag[k] - lower[k] * c[k - 1]
-        c[k] = upper[k] / m
-        d[k] = (rhs[k] - lower[k] * d[k - 1]) / m
-    for k in range(n - 2, -1, -1):
-        d[k] -= c[k] * d[k + 1]
-    return d
+_spec = importlib.util.spec_from_file_location("poiseuille_transient", os.path.join(HERE, "poiseuille_transient.py"))
+_poiseuille = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_poiseuille)
+tridiagonal = _poiseuille.tridiagonal  # the Thomas algorithm of the channel's solve
 
 
 def main():

@@ -448,18 +448,18 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   resolved["numerics"] = num.resolved();
   resolved["numerics"]["eos"] = eos.resolved();
   resolved["numerics"]["implicit"] = imp.resolved();
-  if (s.numerics.viscous_integration == ViscousIntegration::implicit_step &&
-      s.numerics.viscous_operator != ViscousOperator::harmonic_mean)
-    throw InputError(
-        fmt::format("{}: numerics.viscous_integration: implicit needs viscous_operator \"harmonic_mean\" "
-                    "(operator II); operators I and III are explicit only, found \"{}\"",
-                    src, option_name(s.numerics.viscous_operator)));
-  if (s.numerics.viscous_laplacian == ViscousLaplacian::corrected &&
-      s.numerics.viscous_operator != ViscousOperator::harmonic_mean)
-    throw InputError(
-        fmt::format("{}: numerics.viscous_laplacian: corrected weighs the pairs of operator II; it needs "
-                    "viscous_operator \"harmonic_mean\", found \"{}\"",
-                    src, option_name(s.numerics.viscous_operator)));
+  // What only operator II (harmonic_mean) has: the implicit solve and the corrected pair weights.
+  const auto needs_operator_ii = [&](bool asked, const char* key_and_why) {
+    if (asked && s.numerics.viscous_operator != ViscousOperator::harmonic_mean)
+      throw InputError(
+          fmt::format("{}: numerics.{}, found \"{}\"", src, key_and_why, option_name(s.numerics.viscous_operator)));
+  };
+  needs_operator_ii(s.numerics.viscous_integration == ViscousIntegration::implicit_step,
+                    "viscous_integration: implicit needs viscous_operator \"harmonic_mean\" (operator II); "
+                    "operators I and III are explicit only");
+  needs_operator_ii(s.numerics.viscous_laplacian == ViscousLaplacian::corrected,
+                    "viscous_laplacian: corrected weighs the pairs of operator II; it needs viscous_operator "
+                    "\"harmonic_mean\"");
   // The cell grid needs at least 3 cells of r_e along every axis.
   const Real re = s.numerics.re_over_spacing * s.spacing;
   for (int k = 0; k < D; ++k)
