@@ -282,7 +282,6 @@ void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Ker
   check_positive("corrected_strain_rate", "n0", n0);
   check_size("corrected_strain_rate", "the velocity", u.size(), n);
   check_size("corrected_strain_rate", "the output", out.size(), n);
-  const Real factor = Real(D) / n0;
   // docs/validation.md section 8: G_i = (sum W/r^2 u_ij (x) r_ij) C_i^-1, E_i = (G_i + G_i^T) / 2
   for_each_target(grid, active, [&](std::size_t i) {
     const Vec<D> ui = u[i];
@@ -297,10 +296,7 @@ void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Ker
       moment.noalias() += w * d * d.transpose();
       number_density += wij;
     });
-    const bool interior = number_density >= corrected_strain_rate_min_density * n0;
-    const Mat<D> gradient = interior && (factor * moment).determinant() >= corrected_strain_rate_min_det
-                                ? Mat<D>(sum * moment.inverse())
-                                : Mat<D>(factor * sum);  // a free surface, too few directions: Eq. (srt)
+    const Mat<D> gradient = corrected_gradient<D>(sum, moment, number_density, n0);
     out[i] = Real(0.5) * (gradient + gradient.transpose());
   });
 }

@@ -27,8 +27,6 @@
 #include "wcmps/mps/kernel.hpp"
 #include "wcmps/mps/operators.hpp"
 
-#include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -88,10 +86,8 @@ Real particle_shift(const mps::CellGrid<D>& grid, std::span<const Vec<D>> x, std
     largest = std::max(largest, std::min(length, s.max_shift * dl) / dl);
     if (!s.correct_velocity || shift.isZero(0)) continue;
     // u_i += G_i dr_i: the corrected gradient where the neighbourhood is complete, else the paper's
-    const bool interior = n[ui] >= mps::corrected_strain_rate_min_density * n0 &&
-                          (Real(D) / n0 * second).determinant() >= mps::corrected_strain_rate_min_det;
-    du[ui] = s.corrected_gradient && interior ? Vec<D>(gradient * (second.inverse() * shift))
-                                              : Vec<D>((Real(D) / n0) * (gradient * shift));
+    du[ui] = s.corrected_gradient ? Vec<D>(mps::corrected_gradient<D>(gradient, second, n[ui], n0) * shift)
+                                  : Vec<D>((Real(D) / n0) * (gradient * shift));
   }
   return largest;
 }

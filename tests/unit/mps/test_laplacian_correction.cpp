@@ -200,3 +200,42 @@ TEST_CASE("corrected Laplacian: the implicit matrix is the explicit operator, sy
     CHECK(op.entry(r, r) >= off);
   }
 }
+
+TEST_CASE("corrected Laplacian: the paper's weighting reads u = y^2 1.3 % low on average over the rows' offsets") {
+  // The figures docs/validation.md section 8 and the scene key quote: at r_e = 2.1 l0 (Koshizuka),
+  // operator II at the centre of a lattice whose row k is offset by k * offset * l0, for
+  // u = (y^2, 0) and a uniform viscosity, against the exact 2 eta; 100 offsets in [0, 1).
+  const Kernel kernel{KernelType::koshizuka, 2.1 * l0};
+  const LatticeConstants lc = lattice_constants<2>(kernel, l0);
+  Real mean_paper = 0, quarter = 0, half_offset = 0, worst_corrected = 0;
+  const int offsets = 100;
+  for (int k = 0; k < offsets; ++k) {
+    const Real offset = Real(k) / offsets;
+    const auto x = sheared_lattice<2>(offset);
+    const auto grid = test::grid_around<2>(x, kernel.re);
+    std::vector<Vec<2>> u(x.size(), Vec<2>::Zero());
+    for (std::size_t p = 0; p < x.size(); ++p) u[p][0] = x[p][1] * x[p][1];
+    const std::vector<Real> eta(x.size(), 1.0);
+    const std::vector<std::uint8_t> no_walls(x.size(), 0);
+    std::vector<Mat<2>> a(x.size()), stress;
+    laplacian_correction<2>(grid, x, kernel, lc.n0, lc.lambda, a);
+    std::vector<Vec<2>> out(x.size());
+    const std::size_t centre = x.size() / 2;  // the particle at the origin
+    REQUIRE(x[centre].norm() < 1e-12);
+    ViscousInput<2> in{grid, x, u, eta, no_walls, kernel, lc.n0, lc.lambda};
+    viscous_term<2>(ViscousOperator::harmonic_mean, in, out, stress);
+    const Real paper = out[centre][0] / 2.0;
+    in.laplacian_correction = a;
+    viscous_term<2>(ViscousOperator::harmonic_mean, in, out, stress);
+    worst_corrected = std::max(worst_corrected, std::abs(out[centre][0] / 2.0 - 1));
+    mean_paper += paper / offsets;
+    if (k == 25) quarter = paper;
+    if (k == 50) half_offset = paper;
+  }
+  MESSAGE("paper / exact: mean " << mean_paper << ", offset 0.25 l0 " << quarter << ", 0.5 l0 " << half_offset
+                                 << "; corrected: largest error " << worst_corrected);
+  CHECK(mean_paper == doctest::Approx(0.987).epsilon(0.002));
+  CHECK(quarter == doctest::Approx(0.978).epsilon(0.002));
+  CHECK(half_offset == doctest::Approx(1.007).epsilon(0.002));
+  CHECK(worst_corrected < 1e-10);
+}

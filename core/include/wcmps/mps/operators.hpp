@@ -23,6 +23,8 @@
 // Positions and the fields of vectors / tensors are passed as spans; the D of the call is taken
 // from the grid (the span parameters do not take part in template argument deduction, so a
 // std::vector converts).
+#include <Eigen/LU>
+
 #include <cstdint>
 #include <span>
 #include <type_traits>
@@ -105,6 +107,18 @@ void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kerne
 /// neighbours), it is Eq. (srt).
 inline constexpr Real corrected_strain_rate_min_density = 0.9;
 inline constexpr Real corrected_strain_rate_min_det = 0.05;
+/// The velocity gradient of the corrected strain rate from its neighbour sums at particle i:
+/// sum = sum W_ij / r_ij^2 u_ij (x) r_ij, moment = C_i, number_density = n_i. sum C_i^-1 where the
+/// neighbourhood is complete (the limits above), else Eq. (srt)'s (D / n0) sum. Shared with the
+/// particle_shifting hook, which carries the velocity with it.
+template <int D>
+inline Mat<D> corrected_gradient(const Mat<D>& sum, const Mat<D>& moment, Real number_density, Real n0) noexcept {
+  const Real factor = Real(D) / n0;
+  if (number_density >= corrected_strain_rate_min_density * n0 &&
+      (factor * moment).determinant() >= corrected_strain_rate_min_det)
+    return sum * moment.inverse();
+  return factor * sum;  // a free surface, too few directions: Eq. (srt)
+}
 template <int D>
 void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> u,
                            FieldOut<Mat<D>> out, ActiveMask active = {});
