@@ -29,6 +29,10 @@ std::string_view option_name(ViscousLaplacian v) noexcept {
   return v == ViscousLaplacian::corrected ? "corrected" : "paper";
 }
 
+std::string_view option_name(PressureGradient v) noexcept {
+  return v == PressureGradient::corrected ? "corrected" : "paper";
+}
+
 std::string_view option_name(PhaseKind v) noexcept { return v == PhaseKind::granular ? "granular" : "fluid"; }
 
 std::string_view option_name(BodyShape v) noexcept { return v == BodyShape::polygon ? "polygon" : "box"; }

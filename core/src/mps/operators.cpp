@@ -221,6 +221,41 @@ void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel&
 }
 
 template <int D>
+void corrected_pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                                 FieldIn<Real> p, FieldIn<Real> rho, FieldOut<Vec<D>> out, ActiveMask active) {
+  const Index n = check_common("corrected_pressure_gradient", grid, x, kernel, active);
+  check_positive("corrected_pressure_gradient", "n0", n0);
+  check_size("corrected_pressure_gradient", "the pressure", p.size(), n);
+  check_size("corrected_pressure_gradient", "the density", rho.size(), n);
+  check_size("corrected_pressure_gradient", "the output", out.size(), n);
+  // docs/validation.md section 8: <grad p>_i / rho_i = C_i^-1 sum W/r^2 (p_j - p_i) r_ij / rho_i,
+  // else Eq. (p_grad, erratum 3): sum W/r^2 (p_j - p_hat_i) r_ij = sum + (p_i - p_hat_i) sum W/r^2 r_ij
+  for_each_target(grid, active, [&](std::size_t i) {
+    const Real pi = p[i];
+    Real p_hat = pi;
+    Vec<D> sum = Vec<D>::Zero();     // sum W/r^2 (p_j - p_i) r_ij
+    Vec<D> offset = Vec<D>::Zero();  // sum W/r^2 r_ij
+    Mat<D> moment = Mat<D>::Zero();  // C_i = sum W/r^2 r_ij (x) r_ij
+    Real number_density = 0;         // n_i = sum W
+    grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      const Real pj = p[static_cast<std::size_t>(j)];
+      if (pj < p_hat) p_hat = pj;
+      if (r == 0) return;  // coincident: no direction
+      const Real wij = kernel(r);
+      const Real w = wij / (r * r);
+      sum += (w * (pj - pi)) * d;
+      offset += w * d;
+      moment.noalias() += w * d * d.transpose();
+      number_density += wij;
+    });
+    if (moment_correctable<D>(moment, number_density, n0))
+      out[i] = moment.inverse() * sum / rho[i];
+    else
+      out[i] = (Real(D) / (rho[i] * n0)) * (sum + (pi - p_hat) * offset);
+  });
+}
+
+template <int D>
 void divergence(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> f,
                 FieldOut<Real> out, ActiveMask active) {
   const Index n = check_common("divergence", grid, x, kernel, active);

@@ -68,6 +68,11 @@ std::map<std::string, ParameterTable> make_tables() {
               "1.3 % low on average at r_e = 2.1 dl); corrected, W_ij (e_ij . A_i e_ij) with each particle's "
               "tensor A_i, exact for a quadratic velocity field on a sheared lattice (free-surface particles, "
               "n_i < 0.9 n0, keep paper); needs viscous_operator harmonic_mean")
+      .choice("pressure_gradient", {"paper", "corrected"}, "paper",
+              "pressure gradient: paper, Eq. (p_grad) with p_hat (repulsive; on a sheared lattice it pushes the rows "
+              "along each other, back and forth with their offset); corrected, normalised by the particle's own "
+              "moment matrix, exact for a linear pressure field on any complete neighbourhood (free-surface "
+              "particles, n_i < 0.9 n0, keep paper); not repulsive: use it with particle shifting")
       .choice("viscous_integration", {"auto", "explicit", "implicit"}, "auto",
               "viscous part of the predictor: explicit (the paper), implicit (backward Euler, operator II), or auto: "
               "implicit where the viscous time-step limit would bind")
@@ -439,6 +444,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       option_of(num.string("strain_rate"), {StrainRateOperator::paper, StrainRateOperator::corrected});
   s.numerics.viscous_laplacian =
       option_of(num.string("viscous_laplacian"), {ViscousLaplacian::paper, ViscousLaplacian::corrected});
+  s.numerics.pressure_gradient =
+      option_of(num.string("pressure_gradient"), {PressureGradient::paper, PressureGradient::corrected});
   s.numerics.sort_interval = num.integer("sort_interval");
   s.numerics.eos = {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")};
   s.numerics.viscous_integration =

@@ -150,8 +150,7 @@ void Simulation<D>::compute_forces() {
   else
     viscous_term<D>(scene_.numerics.viscous_operator, viscous_input(), viscous_force_, stress_);
   // Eq. (p_grad, erratum 3): grad p^t / rho at r^t.
-  mps::pressure_gradient<D>(grid_, particles_.position(), kernel_, context_.n0, particles_.pressure(),
-                            particles_.density(), pressure_gradient_, phase_mask_);
+  compute_pressure_gradient();
 }
 
 template <int D>
@@ -246,11 +245,21 @@ void Simulation<D>::update_pressure() {
 }
 
 template <int D>
+void Simulation<D>::compute_pressure_gradient() {
+  // Eq. (p_grad, erratum 3), or its corrected form (numerics.pressure_gradient, docs/validation.md section 8)
+  if (scene_.numerics.pressure_gradient == PressureGradient::corrected)
+    mps::corrected_pressure_gradient<D>(grid_, particles_.position(), kernel_, context_.n0, particles_.pressure(),
+                                        particles_.density(), pressure_gradient_, phase_mask_);
+  else
+    mps::pressure_gradient<D>(grid_, particles_.position(), kernel_, context_.n0, particles_.pressure(),
+                              particles_.density(), pressure_gradient_, phase_mask_);
+}
+
+template <int D>
 void Simulation<D>::correct(Real dt) {
   ScopedStageTimer timer(timers_, Stage::correction);
   // Eq. (p_grad) at r* with p^{t+dt}; Eq. (u'): u^{t+dt} = u* - alpha dt grad p^{t+dt} / rho.
-  mps::pressure_gradient<D>(grid_, particles_.position(), kernel_, context_.n0, particles_.pressure(),
-                            particles_.density(), pressure_gradient_, phase_mask_);
+  compute_pressure_gradient();
   auto& u = particles_.velocity();
   const Real alpha = scene_.numerics.alpha;
   const auto N = static_cast<Index>(particles_.size());

@@ -193,6 +193,13 @@ TEST_CASE("extremes: the corrected strain rate and viscous Laplacian, explicit a
   check_stable(Outcome(tank, implicit_tank));
 }
 
+TEST_CASE("extremes: the corrected pressure gradient with particle shifting on the collapse and the tank") {
+  // Not repulsive (mps::corrected_pressure_gradient): the shifting keeps the particles apart; the
+  // free surfaces, corners and walls keep Eq. (p_grad).
+  for (const std::string& scene : {collapse, tank})
+    check_stable(Outcome(scene, {"numerics.pressure_gradient=corrected", R"(hooks=[{"model":"particle_shifting"}])"}));
+}
+
 TEST_CASE("extremes: particle shifting on the collapse and the tank: stable, every shift within its limit") {
   for (const std::string& scene : {collapse, tank}) {
     CAPTURE(scene);

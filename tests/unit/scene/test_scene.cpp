@@ -317,6 +317,8 @@ TEST_CASE("scene: inconsistent sections are refused with the key path") {
                        "viscous_operator \"harmonic_mean\", found \"stress_divergence\"");
   WCMPS_CHECK_CONTAINS(error("numerics.viscous_laplacian=exact"),
                        "tiny.json: numerics.viscous_laplacian: expected one of: paper, corrected");
+  WCMPS_CHECK_CONTAINS(error("numerics.pressure_gradient=consistent"),
+                       "tiny.json: numerics.pressure_gradient: expected one of: paper, corrected");
   WCMPS_CHECK_CONTAINS(error("phases[0].rheology.viscosty=1"),
                        "tiny.json: phases[0].rheology.viscosty: unknown key (did you mean 'viscosity'?)");
   {

@@ -20,6 +20,11 @@ enum class StrainRateOperator { paper, corrected };
 /// exact for quadratic fields on a sheared lattice (docs/validation.md, "Beyond the paper's parameters").
 enum class ViscousLaplacian { paper, corrected };
 
+/// The pressure gradient: the paper's Eq. (p_grad) with p_hat, or the corrected one
+/// (mps::corrected_pressure_gradient), exact for a linear pressure field on a sheared lattice
+/// (docs/validation.md, "Beyond the paper's parameters").
+enum class PressureGradient { paper, corrected };
+
 /// The viscous part of the predictor: explicit (the paper's forward step), implicit (backward
 /// Euler with operator II), or automatic: implicit where the explicit viscous limit would bind.
 enum class ViscousIntegration { automatic, explicit_step, implicit_step };
@@ -35,6 +40,7 @@ std::string_view option_name(ViscousOperator v) noexcept;
 std::string_view option_name(ViscousIntegration v) noexcept;
 std::string_view option_name(StrainRateOperator v) noexcept;
 std::string_view option_name(ViscousLaplacian v) noexcept;
+std::string_view option_name(PressureGradient v) noexcept;
 std::string_view option_name(PhaseKind v) noexcept;
 std::string_view option_name(BodyShape v) noexcept;
 

@@ -76,6 +76,18 @@ template <int D>
 void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Real> p,
                        FieldIn<Real> rho, FieldOut<Vec<D>> out, ActiveMask active = {});
 
+/// The corrected pressure gradient (docs/validation.md section 8, "The pressure gradient on a sheared
+/// lattice"; the gradient correction of Khayyer & Gotoh 2011): <grad p>_i / rho_i =
+/// C_i^-1 sum_{j!=i} W_ij / r_ij^2 (p_j - p_i) r_ij / rho_i, with the moment matrix C_i of the
+/// corrected strain rate: exact for a linear pressure field on any complete neighbourhood, where
+/// Eq. (p_grad)'s p_hat form gives a sheared lattice a force along the rows that changes sign with
+/// their offset. Where C_i may not replace n0 / D I (moment_correctable: a free surface, too few
+/// directions), it is Eq. (p_grad). Not repulsive: without particle shifting a lattice under it
+/// may clump (docs/validation.md). Output and sign as pressure_gradient's.
+template <int D>
+void corrected_pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0,
+                                 FieldIn<Real> p, FieldIn<Real> rho, FieldOut<Vec<D>> out, ActiveMask active = {});
+
 /// Eq. (divergence): <div F>_i = (D/n0) sum_{j!=i} (F_j - F_i)/r_ij . e_ij W(r_ij, r_e).
 template <int D>
 void divergence(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> f,
@@ -111,13 +123,17 @@ inline constexpr Real corrected_strain_rate_min_det = 0.05;
 /// sum = sum W_ij / r_ij^2 u_ij (x) r_ij, moment = C_i, number_density = n_i. sum C_i^-1 where the
 /// neighbourhood is complete (the limits above), else Eq. (srt)'s (D / n0) sum. Shared with the
 /// particle_shifting hook, which carries the velocity with it.
+/// Whether particle i's moment matrix C_i may replace n0 / D I (the limits above): its neighbourhood
+/// is complete (n_i >= corrected_strain_rate_min_density n0) and spans D directions.
+template <int D>
+inline bool moment_correctable(const Mat<D>& moment, Real number_density, Real n0) noexcept {
+  return number_density >= corrected_strain_rate_min_density * n0 &&
+         ((Real(D) / n0) * moment).determinant() >= corrected_strain_rate_min_det;
+}
 template <int D>
 inline Mat<D> corrected_gradient(const Mat<D>& sum, const Mat<D>& moment, Real number_density, Real n0) noexcept {
-  const Real factor = Real(D) / n0;
-  if (number_density >= corrected_strain_rate_min_density * n0 &&
-      (factor * moment).determinant() >= corrected_strain_rate_min_det)
-    return sum * moment.inverse();
-  return factor * sum;  // a free surface, too few directions: Eq. (srt)
+  if (moment_correctable<D>(moment, number_density, n0)) return sum * moment.inverse();
+  return (Real(D) / n0) * sum;  // a free surface, too few directions: Eq. (srt)
 }
 template <int D>
 void corrected_strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Vec<D>> u,
@@ -180,6 +196,8 @@ void volume_fraction(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& k
                           ActiveMask);                                                                                 \
   PREFIX void pressure_gradient<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Real>,            \
                                    FieldIn<Real>, FieldOut<Vec<D>>, ActiveMask);                                       \
+  PREFIX void corrected_pressure_gradient<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Real>,  \
+                                             FieldIn<Real>, FieldOut<Vec<D>>, ActiveMask);                             \
   PREFIX void divergence<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, FieldIn<Vec<D>>, FieldOut<Real>, \
                             ActiveMask);                                                                               \
   PREFIX void laplacian<D>(const CellGrid<D>&, FieldIn<Vec<D>>, const Kernel&, Real, Real, FieldIn<Real>,              \

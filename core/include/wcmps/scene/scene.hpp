@@ -80,6 +80,7 @@ struct NumericsSpec {
   ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;
   StrainRateOperator strain_rate = StrainRateOperator::paper;
   ViscousLaplacian viscous_laplacian = ViscousLaplacian::paper;
+  PressureGradient pressure_gradient = PressureGradient::paper;
   Index sort_interval = 0;  // steps between reorderings of particles by cell
   EosSpec eos;
   ViscousIntegration viscous_integration = ViscousIntegration::automatic;

@@ -153,6 +153,7 @@ class Simulation {
   void predict_implicit(Real dt);
   void update_pressure();
   void correct(Real dt);
+  void compute_pressure_gradient();  // numerics.pressure_gradient's operator into pressure_gradient_
   void move_particles(Real dt);
   void run_hooks(HookPoint point, Real time, Real dt);
   void run_motion_hooks(Real time, Real dt);
