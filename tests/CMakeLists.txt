@@ -79,6 +79,12 @@ add_test(NAME "plugin SDK: the out-of-tree example builds against the installed 
 set_tests_properties("plugin SDK: the out-of-tree example builds against the installed wcmps and runs by the law"
   PROPERTIES LABELS integration TIMEOUT ${WCMPS_TEST_TIMEOUT_integration} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Every script that docs/ quotes as a command parses (python3 -m py_compile, bash -n).
+add_test(NAME "scripts: every Python and shell script parses"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scripts_parse.sh)
+set_tests_properties("scripts: every Python and shell script parses" PROPERTIES
+  LABELS unit TIMEOUT ${WCMPS_TEST_TIMEOUT_unit} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The tree is formatted by .clang-format (skipped, exit 77, where clang-format is missing).
 add_test(NAME "format: every C++ file is formatted by .clang-format"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_format.sh)
