@@ -119,10 +119,6 @@ void strain_rate(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kerne
 /// neighbours), it is Eq. (srt).
 inline constexpr Real corrected_strain_rate_min_density = 0.9;
 inline constexpr Real corrected_strain_rate_min_det = 0.05;
-/// The velocity gradient of the corrected strain rate from its neighbour sums at particle i:
-/// sum = sum W_ij / r_ij^2 u_ij (x) r_ij, moment = C_i, number_density = n_i. sum C_i^-1 where the
-/// neighbourhood is complete (the limits above), else Eq. (srt)'s (D / n0) sum. Shared with the
-/// particle_shifting hook, which carries the velocity with it.
 /// Whether particle i's moment matrix C_i may replace n0 / D I (the limits above): its neighbourhood
 /// is complete (n_i >= corrected_strain_rate_min_density n0) and spans D directions.
 template <int D>
@@ -130,6 +126,10 @@ inline bool moment_correctable(const Mat<D>& moment, Real number_density, Real n
   return number_density >= corrected_strain_rate_min_density * n0 &&
          ((Real(D) / n0) * moment).determinant() >= corrected_strain_rate_min_det;
 }
+/// The velocity gradient of the corrected strain rate from its neighbour sums at particle i:
+/// sum = sum W_ij / r_ij^2 u_ij (x) r_ij, moment = C_i, number_density = n_i. sum C_i^-1 where the
+/// neighbourhood is complete (the limits above), else Eq. (srt)'s (D / n0) sum. Shared with the
+/// particle_shifting hook, which carries the velocity with it.
 template <int D>
 inline Mat<D> corrected_gradient(const Mat<D>& sum, const Mat<D>& moment, Real number_density, Real n0) noexcept {
   if (moment_correctable<D>(moment, number_density, n0)) return sum * moment.inverse();
