@@ -59,6 +59,7 @@ Real particle_shift(const mps::CellGrid<D>& grid, std::span<const Vec<D>> x, std
     if (!is_phase[ui]) continue;
     Vec<D> grad_c = Vec<D>::Zero(), moment = Vec<D>::Zero();
     Mat<D> gradient = Mat<D>::Zero(), second = Mat<D>::Zero();  // sum W/r^2 u_ij (x) r_ij, sum W/r^2 r_ij (x) r_ij
+    Real weights = 0;  // sum W at the positions now, for corrected_gradient's completeness test
     grid.for_each_neighbour(x, i, kernel.re, [&](Index j, const Vec<D>& d, Real r) {
       if (!(r > 0)) return;
       const Real w = kernel(r);
@@ -66,12 +67,14 @@ Real particle_shift(const mps::CellGrid<D>& grid, std::span<const Vec<D>> x, std
       moment += w * d;              // (r_j - r_i) W_ij
       if (s.correct_velocity || s.shear_speed) {
         gradient.noalias() += (w / (r * r)) * (u[static_cast<std::size_t>(j)] - u[ui]) * d.transpose();
-        if (s.corrected_gradient) second.noalias() += (w / (r * r)) * d * d.transpose();
+        if (s.corrected_gradient) {
+          second.noalias() += (w / (r * r)) * d * d.transpose();
+          weights += w;
+        }
       }
     });
     grad_c *= Real(D) / n0;
-    // dr_i = -A dl |u_i| dt grad C_i
-    // The speed that sets the shift: |u_i| (Skillen et al.), or the shear's, dl |E_i| with the paper's
+    // dr_i = -A dl speed dt grad C_i, the speed |u_i| (Skillen et al.), or the shear's, dl |E_i| with the paper's
     // E_i = D/(2 n0) (G + G^T), the speed at which the neighbours move relative to i (Galilean invariant).
     const Real speed =
         s.shear_speed ? dl * (Real(D) / (2 * n0) * (gradient + gradient.transpose())).norm() : u[ui].norm();
@@ -86,7 +89,7 @@ Real particle_shift(const mps::CellGrid<D>& grid, std::span<const Vec<D>> x, std
     largest = std::max(largest, std::min(length, s.max_shift * dl) / dl);
     if (!s.correct_velocity || shift.isZero(0)) continue;
     // u_i += G_i dr_i: the corrected gradient where the neighbourhood is complete, else the paper's
-    du[ui] = s.corrected_gradient ? Vec<D>(mps::corrected_gradient<D>(gradient, second, n[ui], n0) * shift)
+    du[ui] = s.corrected_gradient ? Vec<D>(mps::corrected_gradient<D>(gradient, second, weights, n0) * shift)
                                   : Vec<D>((Real(D) / n0) * (gradient * shift));
   }
   return largest;
