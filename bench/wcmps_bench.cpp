@@ -13,6 +13,7 @@
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/registry.hpp"
+#include "wcmps/scene/json_text.hpp"
 #include "wcmps/scene/scene.hpp"
 #include "wcmps/simulation/simulation.hpp"
 #include "wcmps/simulation/step_timers.hpp"

@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <omp.h>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -24,6 +27,8 @@ const char* usage() {
 }
 
 namespace {
+constexpr int threads_per_cpu_limit = 4;  // the largest oversubscription --threads accepts
+
 [[noreturn]] void bad(const std::string& what) { throw InputError(fmt::format("command line: {}\n{}", what, usage())); }
 
 template <class T>
@@ -65,6 +70,11 @@ Options parse(int argc, char** argv) {
     else if (a == "--threads") {
       const int n = number<int>(a, value());
       if (n < 1) bad("--threads: expected an integer >= 1");
+      // More threads than CPUs only slows a step; thousands exhaust the thread stacks' memory.
+      const int cpus = std::max(omp_get_num_procs(), 1), most = threads_per_cpu_limit * cpus;
+      if (n > most)
+        bad(fmt::format("--threads {}: at most {} ({} per CPU this process may run on, of which there are {})", n, most,
+                        threads_per_cpu_limit, cpus));
       o.threads = n;
     } else if (a == "--t-end") {
       const double t = number<double>(a, value());

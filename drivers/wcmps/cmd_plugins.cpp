@@ -7,6 +7,7 @@
 #include "wcmps/output/atomic_file.hpp"
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/manifest.hpp"
+#include "wcmps/scene/json_text.hpp"
 
 #include <fmt/format.h>
 
@@ -19,12 +20,7 @@ namespace {
 // it. Exit 0: kept; 3: broken, each violation printed.
 int contract(const Registry& registry, const std::string& name, const std::string& text) {
   const ModelEntry& e = registry.find(ModelKind::rheology, name, "plugins --contract");
-  Json parameters;
-  try {
-    parameters = Json::parse(text);
-  } catch (const Json::exception& x) {
-    throw InputError(fmt::format("plugins --contract: the parameters are not JSON: {}", x.what()));
-  }
+  const Json parameters = parse_json_text(text, "plugins --contract");
   const ParameterValues values = e.parameters.validate(parameters, "rheology", "--contract", 2);
   const auto model = e.create<ModelKind::rheology, 2>(values, SceneContext<2>{});
   const std::vector<std::string> violations = check_rheology_contract(*model);

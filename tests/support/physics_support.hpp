@@ -19,7 +19,9 @@
 
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/registry.hpp"
+#include "wcmps/scene/json_text.hpp"
 #include "wcmps/scene/scene.hpp"
+#include "wcmps/scene/scene_override.hpp"
 #include "wcmps/simulation/simulation.hpp"
 
 namespace wcmps::physics_test {

@@ -127,7 +127,8 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& scene_path
   std::vector<fs::path> out;
   for (const auto& p : scene_paths) {
     std::error_code ec;
-    if (!fs::is_directory(p, ec)) throw InputError(fmt::format("plugin_paths: folder {} does not exist", p.string()));
+    if (!fs::is_directory(p, ec))
+      throw InputError(fmt::format("plugin_paths: {} is not a folder (or does not exist)", p.string()));
     out.push_back(p);
   }
   if (const char* env = std::getenv("WCMPS_PLUGIN_PATH")) {

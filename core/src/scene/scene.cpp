@@ -13,7 +13,6 @@
 #include <fstream>
 #include <initializer_list>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <utility>
 
@@ -216,32 +215,6 @@ ModelChoice read_model(const Json& obj, const std::string& path, const std::stri
   return ModelChoice{name, ParameterValues(std::move(resolved), path)};
 }
 
-// Where a number token stands in JSON text: outside string literals, not part of a longer number.
-std::size_t find_number_token(const std::string& text, const std::string& token) {
-  auto number_char = [](char c) {
-    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
-  };
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_string = false;
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-      continue;
-    }
-    if (text.compare(i, token.size(), token) == 0 && (i == 0 || !number_char(text[i - 1])) &&
-        (i + token.size() >= text.size() || !number_char(text[i + token.size()])))
-      return i;
-  }
-  return std::string::npos;
-}
-
 // The option whose scene name is `name` (the table has already checked it is one of them).
 template <class E>
 E option_of(const std::string& name, std::initializer_list<E> options) {
@@ -275,107 +248,6 @@ std::vector<Real> vec_or(const ParameterValues& v, const std::string& key, std::
 
 const ParameterTable& scene_table(const std::string& section) { return tables().at(section); }
 
-Json read_json_file(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(fmt::format("{}: file not found", path.string()));
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot be read", path.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return Json::parse(ss.str());
-  } catch (const Json::parse_error& e) {
-    // nlohmann's message already says "at line L, column C"; keep it, prefixed by the file.
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    throw InputError(
-        fmt::format("{}: malformed JSON: {}", path.string(), pos == std::string::npos ? what : what.substr(pos)));
-  } catch (const Json::out_of_range& e) {
-    // A number too large for a double (1e400): locate the token for the message.
-    std::string what = e.what();
-    std::string where;
-    const auto q1 = what.find('\''), q2 = what.rfind('\'');
-    if (q1 != std::string::npos && q2 > q1) {
-      const std::string text = ss.str();
-      const auto pos = find_number_token(text, what.substr(q1 + 1, q2 - q1 - 1));
-      if (pos != std::string::npos) {
-        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
-        const auto nl = text.rfind('\n', pos);
-        const auto column = pos - (nl == std::string::npos ? 0 : nl + 1) + 1;
-        where = fmt::format(" at line {}, column {}", line, column);
-      }
-    }
-    throw InputError(fmt::format("{}: malformed JSON{}: {} (the value does not fit a double)", path.string(), where,
-                                 what.substr(what.find(']') + 2)));
-  }
-}
-
-void apply_override(Json& scene, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(fmt::format("--set {}: expected PATH=VALUE, e.g. time.t_end=0.2", assignment));
-  const std::string path = assignment.substr(0, eq);
-  const std::string text = assignment.substr(eq + 1);
-  Json value;
-  try {
-    value = Json::parse(text);
-  } catch (const Json::exception&) {
-    static const std::regex bare_word("[A-Za-z_][A-Za-z0-9_.-]*");
-    if (!std::regex_match(text, bare_word))
-      throw InputError(fmt::format("--set {}: value '{}' is neither JSON nor a bare word", path, text));
-    value = text;
-  }
-  // Walk the path: keys separated by '.', array indices as [i].
-  static const std::regex token("([A-Za-z_][A-Za-z0-9_]*)((\\[[0-9]+\\])*)");
-  Json* node = &scene;
-  std::string walked;
-  std::size_t start = 0;
-  std::vector<std::pair<std::string, std::vector<std::size_t>>> parts;
-  while (start <= path.size()) {
-    const std::size_t end = std::min(path.find('.', start), path.size());
-    const std::string part = path.substr(start, end - start);
-    std::smatch m;
-    if (!std::regex_match(part, m, token))
-      throw InputError(fmt::format("--set {}: '{}' is not a valid path element (use key, key[i])", path, part));
-    std::vector<std::size_t> idx;
-    static const std::regex index_re("\\[([0-9]+)\\]");
-    const std::string indices = m[2].str();
-    for (auto it = std::sregex_iterator(indices.begin(), indices.end(), index_re); it != std::sregex_iterator(); ++it)
-      idx.push_back(std::stoul((*it)[1].str()));
-    parts.emplace_back(m[1].str(), idx);
-    start = end + 1;
-  }
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    const auto& [key, indices] = parts[p];
-    const bool last = p + 1 == parts.size() && indices.empty();
-    if (!node->is_object())
-      throw InputError(fmt::format("--set {}: '{}' is not an object", path, walked.empty() ? "(top level)" : walked));
-    walked = child(walked, key);
-    if (last) {
-      (*node)[key] = value;  // a new key is checked by validation like any other (unknown key, did-you-mean)
-      return;
-    }
-    if (!node->contains(key)) {
-      if (indices.empty()) {
-        (*node)[key] = Json::object();  // an optional section absent from the file
-      } else {
-        throw InputError(fmt::format("--set {}: '{}' does not exist in the scene", path, walked));
-      }
-    }
-    node = &(*node)[key];
-    for (std::size_t k = 0; k < indices.size(); ++k) {
-      if (!node->is_array() || indices[k] >= node->size())
-        throw InputError(fmt::format("--set {}: '{}' has no element [{}]", path, walked, indices[k]));
-      walked = item(walked, indices[k]);
-      node = &(*node)[indices[k]];
-      if (p + 1 == parts.size() && k + 1 == indices.size()) {
-        *node = value;
-        return;
-      }
-    }
-  }
-}
-
 std::vector<fs::path> scene_plugin_paths(const Json& scene, const fs::path& source) {
   std::vector<fs::path> out;
   if (!scene.is_object() || !scene.contains("plugin_paths")) return out;
@@ -390,9 +262,12 @@ std::vector<fs::path> scene_plugin_paths(const Json& scene, const fs::path& sour
     fs::path p(list[i].get<std::string>());
     p = p.is_absolute() ? p : base / p;
     std::error_code ec;
-    if (!fs::is_directory(p, ec))
+    if (!fs::exists(p, ec))
       throw InputError(
           fmt::format("{}: plugin_paths[{}]: folder {} does not exist", src, i, p.lexically_normal().string()));
+    if (!fs::is_directory(p, ec))
+      throw InputError(fmt::format("{}: plugin_paths[{}]: {} is not a folder; expected a folder of plugins", src, i,
+                                   p.lexically_normal().string()));
     out.push_back(p.lexically_normal());
   }
   return out;

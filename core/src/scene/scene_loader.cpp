@@ -1,6 +1,9 @@
 // Scene loading (see scene_loader.hpp).
 #include "wcmps/scene/scene_loader.hpp"
 
+#include "wcmps/scene/json_text.hpp"
+#include "wcmps/scene/scene_override.hpp"
+
 namespace wcmps {
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides, Registry& registry,

@@ -12,8 +12,10 @@
 #include "wcmps/base/errors.hpp"
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/plugin/registry.hpp"
+#include "wcmps/scene/json_text.hpp"
 #include "wcmps/scene/scene.hpp"
 #include "wcmps/scene/scene_loader.hpp"
+#include "wcmps/scene/scene_override.hpp"
 
 namespace fs = std::filesystem;
 using wcmps::InputError;

@@ -152,13 +152,6 @@ struct Scene {
   Json resolved;                                    // the whole scene with every default filled in
 };
 
-/// Reads and parses a JSON file; InputError with the file name, line and column on bad JSON.
-Json read_json_file(const std::filesystem::path& path);
-
-/// Applies one `--set PATH=VALUE` override (PATH like `time.t_end` or `phases[0].density`; VALUE
-/// is JSON, or a bare word taken as a string). InputError on a bad path or value.
-void apply_override(Json& scene, const std::string& assignment);
-
 /// The scene's plugin_paths made absolute (relative to the scene file's folder), before validation.
 std::vector<std::filesystem::path> scene_plugin_paths(const Json& scene, const std::filesystem::path& source);
 
