@@ -2,6 +2,7 @@
 #include "cli.hpp"
 
 #include "wcmps/base/errors.hpp"
+#include "wcmps/simulation/run_size.hpp"
 
 #include <fmt/format.h>
 
@@ -17,8 +18,8 @@ namespace wcmps::cli {
 const char* usage() {
   return "usage:\n"
          "  wcmps run SCENE.json -o OUT [--threads N] [--set PATH=JSON]... [--t-end T] [--max-steps N]\n"
-         "            [--log-level trace|debug|info|warn|error] [--quiet] [--overwrite]\n"
-         "  wcmps check SCENE.json [--set PATH=JSON]...\n"
+         "            [--log-level trace|debug|info|warn|error] [--quiet] [--overwrite] [--max-memory SIZE]\n"
+         "  wcmps check SCENE.json [--set PATH=JSON]... [--max-memory SIZE]\n"
          "  wcmps plugins [NAME]\n"
          "  wcmps plugins --write-manifest PLUGIN.so   (what wcmps_add_plugin runs after a build)\n"
          "  wcmps plugins NAME --contract PARAMETERS_JSON   (checks a rheology model's contract)\n"
@@ -84,6 +85,12 @@ Options parse(int argc, char** argv) {
       const long long n = number<long long>(a, value());
       if (n < 0) bad("--max-steps: expected an integer >= 0");
       o.max_steps = n;
+    } else if (a == "--max-memory") {
+      const std::string text = value();
+      const auto bytes = parse_memory_size(text);
+      if (!bytes)
+        bad(fmt::format("--max-memory: expected a size such as 8G, 512M or 1000000 (bytes), found '{}'", text));
+      o.max_memory = *bytes;
     } else if (a == "--log-level") {
       o.log_level = value();
       if (o.log_level != "trace" && o.log_level != "debug" && o.log_level != "info" && o.log_level != "warn" &&

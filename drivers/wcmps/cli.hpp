@@ -1,5 +1,7 @@
 #pragma once
 // Command-line parsing of the wcmps driver.
+#include "wcmps/simulation/run_size.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@ struct Options {
   std::optional<int> threads;
   std::optional<double> t_end;
   std::optional<long long> max_steps;
+  std::optional<double> max_memory;  // --max-memory SIZE [bytes]: replaces the machine's figure
   std::string log_level = "info";
   bool quiet = false;
   bool overwrite = false;
@@ -27,6 +30,15 @@ struct Options {
 Options parse(int argc, char** argv);
 /// The help text.
 const char* usage();
+
+/// The run's size estimated from the scene before anything is generated, with the memory limit it
+/// was checked against (--max-memory, else the machine's); InputError when it cannot fit.
+struct CheckedRunSize {
+  RunSize size;
+  std::optional<MemoryLimit> limit;
+  std::string describe() const;  // one line for the log and `check`
+};
+CheckedRunSize check_run_size(const Options& options, const Scene& scene);
 
 int run_command(const Options& options);
 int check_command(const Options& options);

@@ -15,6 +15,7 @@ int check_command(const Options& o) {
   Registry registry;
   PluginLoader loader(registry);
   const Scene scene = load_scene(o.scene, o.overrides, registry, loader);
+  const CheckedRunSize size = check_run_size(o, scene);  // before anything is generated
   // Building the simulation checks what only the particles can tell (bodies in the domain, ...).
   Json resolved;
   std::size_t phase = 0, wall = 0;
@@ -28,6 +29,7 @@ int check_command(const Options& o) {
     phase = sim.generation().phase_particles, wall = sim.generation().wall_particles;
   }
   fmt::print("{}\n", resolved.dump(2));
+  fmt::print(stderr, "{}: {}\n", o.scene, size.describe());
   fmt::print(stderr, "{}: valid ({} phase particles, {} wall particles)\n", o.scene, phase, wall);
   return 0;
 }

@@ -29,13 +29,14 @@ std::string now_iso() {
 }
 
 template <int D>
-int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
+int run_scene(const Options& o, const Scene& scene, const Registry& registry, const CheckedRunSize& size) {
   Simulation<D> sim(scene, registry);  // may throw InputError: OUT is still untouched
   output::RunOutput out(o.output, o.overwrite, scene.output.formats);
   add_log_file(out.dir() / "log.txt");
 
   spdlog::info("wcmps {} (git {}), {}, {} OpenMP threads", version(), git_revision(), compiler_description(),
                omp_get_max_threads());
+  spdlog::info("{}", size.describe());
   spdlog::info("scene {}: {}-D, {} phase particles, {} wall particles, dl = {} m, r_e = {} m", scene.source.string(), D,
                sim.generation().phase_particles, sim.generation().wall_particles, scene.spacing, sim.kernel().re);
   if (sim.generation().removed_inside_walls)
@@ -60,6 +61,10 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry) {
   run["started"] = now_iso();
   run["phase_particles"] = sim.generation().phase_particles;
   run["wall_particles"] = sim.generation().wall_particles;
+  run["estimate"] = {{"phase_particles", size.size.phase_particles},
+                     {"wall_particles_at_most", size.size.wall_particles},
+                     {"cells", size.size.cells},
+                     {"bytes", size.size.bytes}};
   Json plugins = Json::array();
   for (const auto& p : sim.plugins_used()) {
     plugins.push_back({{"name", p.name}, {"version", p.version}, {"path", p.path}});
@@ -105,7 +110,8 @@ int run_command(const Options& o) {
   std::vector<std::string> overrides = o.overrides;
   if (o.t_end) overrides.push_back(fmt::format("time.t_end={}", *o.t_end));
   const Scene scene = load_scene(o.scene, overrides, registry, loader);
-  return scene.dimension == 2 ? run_scene<2>(o, scene, registry) : run_scene<3>(o, scene, registry);
+  const CheckedRunSize size = check_run_size(o, scene);  // before anything is generated
+  return scene.dimension == 2 ? run_scene<2>(o, scene, registry, size) : run_scene<3>(o, scene, registry, size);
 }
 
 }  // namespace wcmps::cli

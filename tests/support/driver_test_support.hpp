@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,6 +35,7 @@ struct DriverResult {
   std::string out;     // stdout
   std::string err;     // stderr
   bool timed_out = false;
+  long peak_rss_kib = 0;  // the child's largest resident set size [KiB]
 };
 
 struct DriverOptions {
@@ -96,8 +98,9 @@ inline DriverResult run_driver(const std::vector<std::string>& args, const Drive
   DriverResult r;
   int status = 0;
   const auto start = std::chrono::steady_clock::now();
+  rusage usage{};
   for (;;) {
-    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
     if (done == pid) break;
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.time_limit_s) {
       ::kill(pid, SIGKILL);
@@ -107,6 +110,7 @@ inline DriverResult run_driver(const std::vector<std::string>& args, const Drive
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
+  r.peak_rss_kib = usage.ru_maxrss;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   r.out = slurp(out_file);
   r.err = slurp(err_file);

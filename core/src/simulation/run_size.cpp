@@ -1,0 +1,202 @@
+// The run's size from the scene (see run_size.hpp; docs/robustness.md, "Estimate before allocating").
+#include "wcmps/simulation/run_size.hpp"
+
+#include "wcmps/base/errors.hpp"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace wcmps {
+
+namespace {
+
+// Memory per particle, measured as the growth of the peak resident size with the particle count on
+// shipped scenes (docs/robustness.md): about 340 B for a phase particle or a ghost with explicit
+// viscosity, 880 B for a phase particle with implicit viscosity (its solver's vectors); with margins.
+constexpr double bytes_per_wall_particle = 512;
+constexpr double bytes_per_explicit_particle = 512;
+constexpr double bytes_per_implicit_particle = 1536;
+constexpr double bytes_per_cell = 16;            // the grid's cell starts, and their copy while sorting
+constexpr double base_bytes = double(32 << 20);  // the program and its plugins (7-15 MiB measured), with a margin
+
+// Lattice points x = (k + 1/2) dl with lo <= x <= hi (the generator's lattice).
+double lattice_count(double lo, double hi, double dl) {
+  if (!(hi >= lo)) return 0;
+  return std::max(0.0, std::floor(hi / dl - 0.5) - std::ceil(lo / dl - 0.5) + 1);
+}
+
+double box_points(const std::vector<Real>& lo, const std::vector<Real>& hi, const Scene& s) {
+  double n = 1;
+  for (int a = 0; a < s.dimension; ++a) {
+    const auto k = static_cast<std::size_t>(a);
+    n *= lattice_count(std::max(lo[k], s.domain_min[k]), std::min(hi[k], s.domain_max[k]), s.spacing);
+  }
+  return n;
+}
+
+// A polygon's lattice points: its area over dl^2, and one point per spacing of its perimeter.
+double polygon_points(const std::vector<std::vector<Real>>& v, double dl) {
+  double twice_area = 0, perimeter = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto& p = v[i];
+    const auto& q = v[(i + 1) % v.size()];
+    twice_area += p[0] * q[1] - q[0] * p[1];
+    perimeter += std::hypot(q[0] - p[0], q[1] - p[1]);
+  }
+  return std::abs(twice_area) / 2 / (dl * dl) + perimeter / dl;
+}
+
+// A boundary with a box (min, max): its ghosts lie in the shell `layers` spacings thick on both
+// sides of the box's faces (outside for a tank, inside for a solid box).
+double boundary_shell_points(const ModelChoice& b, const Scene& s) {
+  const ParameterValues& p = b.parameters;
+  if (!p.has("min") || !p.has("max") || !p.json("min").is_array() || !p.json("max").is_array()) return 0;
+  const std::vector<Real> lo = p.vector("min"), hi = p.vector("max");
+  if (lo.size() != static_cast<std::size_t>(s.dimension) || hi.size() != lo.size()) return 0;
+  const double layers = p.has("layers") && p.json("layers").is_number_integer() && p.integer("layers") > 0
+                            ? static_cast<double>(p.integer("layers"))
+                            : std::ceil(s.numerics.re_over_spacing - 1e-9);
+  const double t = layers * s.spacing;
+  double outer = 1, inner = 1;
+  for (std::size_t a = 0; a < lo.size(); ++a) {
+    outer *= (hi[a] - lo[a] + 2 * t) / s.spacing;
+    inner *= std::max(0.0, hi[a] - lo[a] - 2 * t) / s.spacing;
+  }
+  return std::max(0.0, outer - inner);
+}
+
+std::optional<double> read_number_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string word;
+  if (!(in >> word) || word == "max") return std::nullopt;
+  try {
+    return std::stod(word);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+RunSize estimate_run_size(const Scene& s) {
+  RunSize r;
+  const double dl = s.spacing;
+  for (const BodySpec& b : s.bodies)
+    r.phase_particles += b.shape == BodyShape::polygon ? polygon_points(b.vertices, dl) : box_points(b.min, b.max, s);
+  for (const ModelChoice& b : s.boundaries) r.wall_particles += boundary_shell_points(b, s);
+  const double re = s.numerics.re_over_spacing * dl;
+  r.cells = 1;
+  for (int a = 0; a < s.dimension; ++a) {
+    const auto k = static_cast<std::size_t>(a);
+    const double extent = s.domain_max[k] - s.domain_min[k];
+    r.cells *= std::max(1.0, std::floor(extent / re));
+    r.lattice_per_axis = std::max(r.lattice_per_axis, extent / dl);
+  }
+  // Implicit viscosity when the scene asks for it, or leaves it to `auto` with a granular phase (whose
+  // viscosity, up to eta_max, binds the explicit limit); `auto` with fluids alone counts as explicit.
+  bool granular = false;
+  for (const PhaseSpec& ph : s.phases) granular = granular || ph.kind == PhaseKind::granular;
+  const ViscousIntegration vi = s.numerics.viscous_integration;
+  const bool implicit = vi == ViscousIntegration::implicit_step || (vi == ViscousIntegration::automatic && granular);
+  const double per_phase = implicit ? bytes_per_implicit_particle : bytes_per_explicit_particle;
+  r.bytes = base_bytes + r.phase_particles * per_phase + r.wall_particles * bytes_per_wall_particle +
+            std::min(r.cells, RunSizeLimits::max_cells) * bytes_per_cell;
+  return r;
+}
+
+void check_run_size(const RunSize& r, const Scene& s, const std::optional<MemoryLimit>& memory) {
+  const std::string src = s.source.string();
+  if (r.lattice_per_axis > RunSizeLimits::max_lattice_per_axis)
+    throw InputError(fmt::format(
+        "{}: particle_spacing {} m: the domain is {:.3g} spacings long on one axis, more than the {:.0f} the lattice "
+        "allows; raise particle_spacing or shrink the domain",
+        src, s.spacing, r.lattice_per_axis, RunSizeLimits::max_lattice_per_axis));
+  if (r.cells > RunSizeLimits::max_cells)
+    throw InputError(fmt::format(
+        "{}: particle_spacing {} m: the neighbour grid would have {:.3g} cells (cell size r_e = {:.4g} m over the "
+        "domain), more than the {:.0f} allowed; raise particle_spacing or shrink the domain",
+        src, s.spacing, r.cells, s.numerics.re_over_spacing * s.spacing, RunSizeLimits::max_cells));
+  if (r.particles() > RunSizeLimits::max_particles)
+    throw InputError(
+        fmt::format("{}: particle_spacing {} m: {:.3g} particles ({:.3g} in the bodies, at most {:.3g} "
+                    "in the walls), more than the {:.0f} a run may have; raise particle_spacing",
+                    src, s.spacing, r.particles(), r.phase_particles, r.wall_particles, RunSizeLimits::max_particles));
+  if (memory && r.bytes > memory->bytes)
+    throw InputError(fmt::format(
+        "{}: particle_spacing {} m: {:.3g} particles ({:.3g} in the bodies, at most {:.3g} in the walls) need about "
+        "{}, more than the {} this process may use ({}); raise particle_spacing, or give --max-memory SIZE if the "
+        "estimate is wrong for this scene",
+        src, s.spacing, r.particles(), r.phase_particles, r.wall_particles, format_bytes(r.bytes),
+        format_bytes(memory->bytes), memory->source));
+}
+
+std::optional<MemoryLimit> available_memory() {
+  std::optional<MemoryLimit> best;
+  auto consider = [&](double bytes, std::string source) {
+    if (bytes > 0 && (!best || bytes < best->bytes)) best = MemoryLimit{bytes, std::move(source)};
+  };
+  {
+    std::ifstream in("/proc/meminfo");
+    std::string key;
+    double kib = 0;
+    std::string unit;
+    while (in >> key >> kib >> unit)
+      if (key == "MemAvailable:") consider(kib * 1024, "MemAvailable of /proc/meminfo");
+  }
+  for (const auto& [resource, name] : {std::pair{RLIMIT_AS, "ulimit -v"}, std::pair{RLIMIT_DATA, "ulimit -d"}}) {
+    rlimit l{};
+    if (::getrlimit(resource, &l) == 0 && l.rlim_cur != RLIM_INFINITY) consider(static_cast<double>(l.rlim_cur), name);
+  }
+  // cgroup v2: what the process's group may still take.
+  std::ifstream cg("/proc/self/cgroup");
+  std::string line;
+  while (std::getline(cg, line)) {
+    if (line.rfind("0::", 0) != 0) continue;
+    const std::string dir = "/sys/fs/cgroup" + line.substr(3);
+    const auto max = read_number_file(dir + "/memory.max");
+    const auto current = read_number_file(dir + "/memory.current");
+    if (max) consider(*max - current.value_or(0), "the cgroup's memory.max less memory.current");
+  }
+  return best;
+}
+
+std::optional<double> parse_memory_size(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  std::string unit = text.substr(used);
+  if (!unit.empty() && (unit.back() == 'B' || unit.back() == 'b')) unit.pop_back();
+  if (!unit.empty() && unit.back() == 'i') unit.pop_back();
+  double scale = 1;
+  if (unit == "K" || unit == "k")
+    scale = 1024.0;
+  else if (unit == "M" || unit == "m")
+    scale = 1024.0 * 1024;
+  else if (unit == "G" || unit == "g")
+    scale = 1024.0 * 1024 * 1024;
+  else if (unit == "T" || unit == "t")
+    scale = 1024.0 * 1024 * 1024 * 1024;
+  else if (!unit.empty())
+    return std::nullopt;
+  if (!std::isfinite(value) || !(value > 0)) return std::nullopt;
+  return value * scale;
+}
+
+std::string format_bytes(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB"};
+  int k = 0;
+  while (bytes >= 1024 && k < 5) bytes /= 1024, ++k;
+  return fmt::format("{:.3g} {}", bytes, units[k]);
+}
+
+}  // namespace wcmps
