@@ -85,6 +85,12 @@ add_test(NAME "scripts: every Python and shell script parses"
 set_tests_properties("scripts: every Python and shell script parses" PROPERTIES
   LABELS unit TIMEOUT ${WCMPS_TEST_TIMEOUT_unit} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Every doctest case name is one CTest can run (no ';', where CTest cuts a name).
+add_test(NAME "test names: no doctest case name has a semicolon"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_case_names.sh)
+set_tests_properties("test names: no doctest case name has a semicolon" PROPERTIES
+  LABELS unit TIMEOUT ${WCMPS_TEST_TIMEOUT_unit} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The tree is formatted by .clang-format (skipped, exit 77, where clang-format is missing).
 add_test(NAME "format: every C++ file is formatted by .clang-format"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_format.sh)

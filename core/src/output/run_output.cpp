@@ -3,6 +3,7 @@
 
 #include "wcmps/base/errors.hpp"
 #include "wcmps/output/atomic_file.hpp"
+#include "wcmps/output/run_files.hpp"
 #include "wcmps/output/vtu_writer.hpp"
 
 #include <fmt/format.h>
@@ -33,13 +34,7 @@ RunOutput::RunOutput(fs::path dir, bool overwrite, std::vector<std::string> form
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw IoError(fmt::format("output folder {}: cannot be created: {}", dir_.string(), ec.message()));
-  if (overwrite) {
-    // Only what a run writes is removed; anything else the user keeps there stays.
-    for (const char* sub : {"particles", "snapshots", "profiles"}) fs::remove_all(dir_ / sub, ec);
-    for (const char* f : {"particles.pvd", "diagnostics.csv", "resolved_scene.json", "front.csv", "deposit.csv",
-                          "profile.csv", "profile_summary.json"})
-      fs::remove(dir_ / f, ec);
-  }
+  if (overwrite) remove_run_files(dir_);  // only what a run writes (run_files.hpp); a user's files stay
   if (vtu_) {
     fs::create_directories(dir_ / "particles", ec);
     if (ec) throw IoError(fmt::format("{}: cannot be created: {}", (dir_ / "particles").string(), ec.message()));

@@ -51,7 +51,7 @@ TEST_CASE("DPC: a close head-on pair of equal masses leaves with a common veloci
   CHECK(p.u[0].x() + p.du[0].x() == doctest::Approx(p.u[1].x() + p.du[1].x()));
 }
 
-TEST_CASE("DPC: unequal masses share the impulse by m_j/(m_i+m_j); momentum is kept") {
+TEST_CASE("DPC: unequal masses share the impulse by m_j/(m_i+m_j), and momentum is kept") {
   const Pair p = collide(0.2 * lc.distance, Vec<2>(1.0, 0), Vec<2>(-0.5, 0), 1000, 3000, false, lc);
   const Real approach = -1.5;  // (u_1 - u_0) . e_x
   CHECK(p.du[0].x() == doctest::Approx(0.75 * approach));
