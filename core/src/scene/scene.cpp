@@ -8,11 +8,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -244,6 +246,84 @@ std::vector<Real> vec_or(const ParameterValues& v, const std::string& key, std::
   return v.json(key).is_null() ? fallback : v.vector(key);
 }
 
+// Rule: a phase has a non-empty name, the name bodies[i].phase (and pore_fluid, output.profile.phase,
+// output.front.phase) give it by. The second key named is the first body that names the phase "".
+void check_phase_name(const std::string& name, const std::string& path, const Json& bodies, const std::string& src) {
+  if (!name.empty()) return;
+  std::string user = "bodies[i].phase";
+  for (std::size_t k = 0; bodies.is_array() && k < bodies.size(); ++k)
+    if (bodies[k].is_object() && bodies[k].contains("phase") && bodies[k]["phase"] == "") {
+      user = fmt::format("bodies[{}].phase", k);
+      break;
+    }
+  throw InputError(
+      fmt::format("{}: {}.name: expected a non-empty phase name, found \"\"; {} (and pore_fluid, output.profile.phase, "
+                  "output.front.phase) name a phase by it: give the phase a name, e.g. \"water\", and {} the same",
+                  src, path, user, user));
+}
+
+// Where the closed segments [a, b] and [c, d] of the plane meet: a crossing (each passes through the
+// other's interior), or a touching (an end on the other, or a collinear overlap); found by the
+// signs of the orientations.
+struct SegmentContact {
+  std::array<Real, 2> at{};
+  bool crossing = false;
+  int end = -1;  // a touching: the end (0 a, 1 b, 2 c, 3 d) that lies on the other segment
+};
+std::optional<SegmentContact> segments_meet(const std::vector<Real>& a, const std::vector<Real>& b,
+                                            const std::vector<Real>& c, const std::vector<Real>& d) {
+  for (std::size_t k = 0; k < 2; ++k)  // bounding boxes apart: no common point
+    if (std::max(a[k], b[k]) < std::min(c[k], d[k]) || std::max(c[k], d[k]) < std::min(a[k], b[k])) return {};
+  auto orient = [](const std::vector<Real>& p, const std::vector<Real>& q, const std::vector<Real>& r) {
+    const Real o = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+    return o > 0 ? 1 : o < 0 ? -1 : 0;
+  };
+  // r on the segment [p, q], given that the three are collinear.
+  auto on = [](const std::vector<Real>& p, const std::vector<Real>& q, const std::vector<Real>& r) {
+    return std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) && std::min(p[1], q[1]) <= r[1] &&
+           r[1] <= std::max(p[1], q[1]);
+  };
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) {
+    const Real ux = b[0] - a[0], uy = b[1] - a[1], vx = d[0] - c[0], vy = d[1] - c[1];
+    const Real t = ((c[0] - a[0]) * vy - (c[1] - a[1]) * vx) / (ux * vy - uy * vx);
+    return SegmentContact{{a[0] + t * ux, a[1] + t * uy}, true, -1};
+  }
+  if (o1 == 0 && on(a, b, c)) return SegmentContact{{c[0], c[1]}, false, 2};
+  if (o2 == 0 && on(a, b, d)) return SegmentContact{{d[0], d[1]}, false, 3};
+  if (o3 == 0 && on(c, d, a)) return SegmentContact{{a[0], a[1]}, false, 0};
+  if (o4 == 0 && on(c, d, b)) return SegmentContact{{b[0], b[1]}, false, 1};
+  return {};
+}
+
+// Rule: a polygon body is simple: no two non-adjacent edges (vertices[i] -> vertices[i + 1], the
+// last closing to vertices[0]) cross or touch. Every pair is tested, O(n^2) (12.5 million
+// bounding-box tests at 5000 vertices); the first pair (i, j), i < j, is reported.
+void check_simple_polygon(const std::vector<std::vector<Real>>& v, const std::string& path, const std::string& src) {
+  const std::size_t n = v.size();
+  auto edge = [&](std::size_t i) {
+    return fmt::format("{0}.vertices[{1}] -> {0}.vertices[{2}]", path, i, (i + 1) % n);
+  };
+  for (std::size_t i = 0; i + 2 < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through vertices[0]
+      const auto c = segments_meet(v[i], v[i + 1], v[j], v[(j + 1) % n]);
+      if (!c) continue;
+      const std::size_t ends[] = {i, i + 1, j, (j + 1) % n};
+      const std::string fix =
+          c->crossing
+              ? fmt::format("listing {0}.vertices[{1}] to {0}.vertices[{2}] in reverse order removes this crossing",
+                            path, i + 1, j)
+              : fmt::format("move {}.vertices[{}] off the edge {} (or drop it where it repeats a vertex)", path,
+                            ends[c->end], c->end < 2 ? edge(j) : edge(i));
+      throw InputError(fmt::format(
+          "{}: {}.vertices: the polygon {} itself: its edge {} and its edge {} meet at ({:.6g}, {:.6g}); expected a "
+          "simple polygon, its vertices in order along its outline and no two non-adjacent edges crossing or "
+          "touching: {}",
+          src, path, c->crossing ? "crosses" : "touches", edge(i), edge(j), c->at[0], c->at[1], fix));
+    }
+}
+
 }  // namespace
 
 const ParameterTable& scene_table(const std::string& section) { return tables().at(section); }
@@ -361,6 +441,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
               out.string_list("formats"),
               out.real("progress_interval_s"),
               std::nullopt,
+              std::nullopt,
               std::nullopt};
   for (std::size_t i = 0; i < s.output.formats.size(); ++i) {
     const auto& f = s.output.formats[i];
@@ -442,6 +523,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     ParameterValues ph = scene_table("phase").validate(phases[i], p, src, D);
     PhaseSpec spec;
     spec.name = ph.string("name");
+    check_phase_name(spec.name, p, top.json("bodies"), src);
     spec.kind = option_of(ph.string("kind"), {PhaseKind::fluid, PhaseKind::granular});
     spec.colour = ph.string("colour");
     spec.grain_density = ph.optional_real("grain_density").value_or(0);
@@ -602,6 +684,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
                                        show_value(v[k])));
         body.vertices.push_back(v[k].get<std::vector<Real>>());
       }
+      check_simple_polygon(body.vertices, p, src);
     }
     // The body must lie inside the domain (particles outside it would be faults at step 0).
     std::vector<std::vector<Real>> corners;

@@ -11,6 +11,7 @@
 #include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/mps/operators.hpp"
 #include "wcmps/particles/field_names.hpp"
+#include "wcmps/simulation/boundary_conflicts.hpp"
 
 #include <fmt/format.h>
 
@@ -143,6 +144,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   context_.viscous_operator = scene.numerics.viscous_operator;
 
   build_models(registry);
+  check_boundary_conflicts<D>(scene_, context_, boundaries_);  // rules across two boundaries
   generation_ = generate_particles<D>(scene_, context_, boundaries_, particles_);
   if (generation_.phase_particles == 0)
     throw InputError(fmt::format("{}: bodies: no particle lies inside the bodies (spacing {} m)", src, scene.spacing));

@@ -30,8 +30,10 @@ class MuI final : public RheologyModel {
       throw InputError(
           fmt::format("{}.mu_2: expected mu_2 >= mu_s = {} (friction grows with I), found {}", p.path(), mu_s_, mu_2_));
     if (!(eta_max_ > eta_0_))
-      throw InputError(fmt::format("{}.eta_max: expected a cap above the base viscosity eta_0 = {} Pa s, found {}",
-                                   p.path(), eta_0_, eta_max_));
+      throw InputError(
+          fmt::format("{}.eta_max: expected a cap above the base viscosity eta_0 = {} Pa s ({}.eta_0), found {}; "
+                      "expected {}.eta_max > {} Pa s, or a smaller {}.eta_0",
+                      p.path(), eta_0_, p.path(), eta_max_, p.path(), eta_0_, p.path()));
   }
 
   void evaluate(const RheologyBlock& b) const noexcept override {

@@ -44,9 +44,13 @@ Settings read_settings(const ParameterValues& p, Real beta) {
                     "||E'||^(beta - 1) has no bound as ||E'|| -> 0; expected a real number in (0, inf) "
                     "[Pa s] (the viscosity cap)",
                     path, beta));
+  // The cap lies above the plastic viscosity eta_0 (beta = 1: below it the cap would replace the law
+  // at every rate). For beta != 1, eta_0 is in Pa s^beta and the cap in Pa s: no comparison holds.
   if (eta_max && beta == 1 && !(*eta_max > s.eta_0))
-    throw InputError(fmt::format("{}.eta_max: expected a cap above the plastic viscosity eta_0 = {} Pa s, found {}",
-                                 path, s.eta_0, *eta_max));
+    throw InputError(
+        fmt::format("{}.eta_max: expected a cap above the plastic viscosity eta_0 = {} Pa s ({}.eta_0), found {}; "
+                    "expected {}.eta_max > {} Pa s, or a smaller {}.eta_0",
+                    path, s.eta_0, path, *eta_max, path, s.eta_0, path));
   s.eta_max = eta_max.value_or(infinity);
   // Shear-thickening (beta > 1): eta_0 ||E'||^(beta - 1) vanishes at rest, and where the yield
   // stress is 0 too the viscosity would be 0, which the viscous operators (a harmonic mean of
@@ -145,8 +149,9 @@ ParameterTable viscoplastic_table(bool herschel_bulkley) {
   t.optional_real("m", "s", Range::positive(),
                   "growth parameter m of the exponential regularisation (required with it, refused with biviscous)");
   t.optional_real("eta_max", "Pa s", Range::positive(),
-                  herschel_bulkley ? "viscosity cap: required for beta < 1 and for biviscous, optional otherwise (for "
-                                     "beta > 1 the viscous time-step limit follows the field's largest viscosity)"
+                  herschel_bulkley ? "viscosity cap (above eta_0 where beta = 1): required for beta < 1 and for "
+                                     "biviscous, optional otherwise (for beta > 1 the viscous time-step limit follows "
+                                     "the field's largest viscosity)"
                                    : "viscosity cap, above eta_0: required for biviscous, optional for exponential");
   t.optional_real("eta_min", "Pa s", Range::positive(),
                   herschel_bulkley ? "viscosity floor: required for beta > 1 without cohesion (the law vanishes at "
