@@ -19,12 +19,14 @@ const char* usage() {
   return "usage:\n"
          "  wcmps run SCENE.json -o OUT [--threads N] [--set PATH=JSON]... [--t-end T] [--max-steps N]\n"
          "            [--log-level trace|debug|info|warn|error] [--quiet] [--overwrite] [--max-memory SIZE]\n"
+         "            [--restart latest|CHECKPOINT]\n"
          "  wcmps check SCENE.json [--set PATH=JSON]... [--max-memory SIZE]\n"
          "  wcmps plugins [NAME]\n"
          "  wcmps plugins --write-manifest PLUGIN.so   (what wcmps_add_plugin runs after a build)\n"
          "  wcmps plugins NAME --contract PARAMETERS_JSON   (checks a rheology model's contract)\n"
          "  wcmps --version\n"
-         "exit codes: 0 done, 2 bad input, 3 numerical failure, 4 I/O failure\n";
+         "exit codes: 0 done, 2 bad input, 3 numerical failure, 4 I/O failure, 128 + N stopped by signal N\n"
+         "  (SIGINT 130, SIGTERM 143, SIGHUP 129: the run finished its step and wrote a checkpoint)\n";
 }
 
 namespace {
@@ -85,6 +87,9 @@ Options parse(int argc, char** argv) {
       const long long n = number<long long>(a, value());
       if (n < 0) bad("--max-steps: expected an integer >= 0");
       o.max_steps = n;
+    } else if (a == "--restart" && o.command == "run") {
+      o.restart = value();
+      if (o.restart->empty()) bad("--restart: expected latest or a checkpoint file");
     } else if (a == "--max-memory") {
       const std::string text = value();
       const auto bytes = parse_memory_size(text);
@@ -120,6 +125,7 @@ Options parse(int argc, char** argv) {
   if (positional.size() != 1) bad(fmt::format("{} needs exactly one scene file", o.command));
   o.scene = positional[0];
   if (o.command == "run" && o.output.empty()) bad("run needs an output folder: -o OUT");
+  if (o.restart && o.overwrite) bad("--restart continues the run in OUT: it cannot be combined with --overwrite");
   return o;
 }
 

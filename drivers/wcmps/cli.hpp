@@ -19,7 +19,8 @@ struct Options {
   std::optional<int> threads;
   std::optional<double> t_end;
   std::optional<long long> max_steps;
-  std::optional<double> max_memory;  // --max-memory SIZE [bytes]: replaces the machine's figure
+  std::optional<double> max_memory;    // --max-memory SIZE [bytes]: replaces the machine's figure
+  std::optional<std::string> restart;  // --restart latest|PATH: continue the run in OUT from a checkpoint
   std::string log_level = "info";
   bool quiet = false;
   bool overwrite = false;

@@ -3,10 +3,12 @@
 #include "cli.hpp"
 
 #include "logging.hpp"
+#include "signals.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/base/version.hpp"
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/scene/scene_loader.hpp"
+#include "wcmps/simulation/checkpoint.hpp"
 #include "wcmps/simulation/run.hpp"
 
 #include <fmt/format.h>
@@ -31,8 +33,10 @@ std::string now_iso() {
 template <int D>
 int run_scene(const Options& o, const Scene& scene, const Registry& registry, const CheckedRunSize& size) {
   Simulation<D> sim(scene, registry);  // may throw InputError: OUT is still untouched
-  output::RunOutput out(o.output, o.overwrite, scene.output.formats);
-  add_log_file(out.dir() / "log.txt");
+  std::optional<std::filesystem::path> checkpoint;
+  if (o.restart) checkpoint = resolve_checkpoint(o.output, *o.restart);  // InputError: OUT still untouched
+  output::RunOutput out(o.output, o.overwrite, scene.output.formats, checkpoint.has_value());
+  add_log_file(out.dir() / "log.txt", checkpoint.has_value());
 
   spdlog::info("wcmps {} (git {}), {}, {} OpenMP threads", version(), git_revision(), compiler_description(),
                omp_get_max_threads());
@@ -71,12 +75,18 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
     spdlog::info("plugin {} {} from {}", p.name, p.version, p.path);
   }
   run["plugins_used"] = plugins;
+  if (checkpoint) run["restarted_from"] = std::filesystem::absolute(*checkpoint).string();
   resolved["run"] = run;
-  out.write_json("resolved_scene.json", resolved);
 
   RunOptions options;
   options.progress = true;
   if (o.max_steps) options.max_steps = static_cast<Index>(*o.max_steps);
+  options.restart = checkpoint;
+  options.stop_signal = &stop_signal();
+  // Written once the initial state is, or once the checkpoint has been restored: a checkpoint that
+  // does not fit leaves the earlier run's record as it was.
+  options.started = [&]() { out.write_json("resolved_scene.json", resolved); };
+  install_stop_handlers();
   const RunSummary s = run_simulation<D>(sim, out, options);
   spdlog::info(
       "done: {} steps to t = {:.6g} s ({}) in {:.1f} s wall, {:.3g} particle-steps/s; max Mach {:.3f}, max density "
@@ -95,6 +105,13 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
     split += fmt::format(" hook:{} {:.1f}%", t.hook_names()[k], 100.0 * t.hook_seconds(k) / total);
   spdlog::info("time per stage of the step:{}", split);
   spdlog::info("results in {}", std::filesystem::absolute(out.dir()).string());
+  if (s.stopped_by == "signal") {
+    spdlog::warn(
+        "stopped by {} after step {}, t = {} s; checkpoint {}; continue with: wcmps run {} -o {} --restart latest",
+        signal_name(s.signal), s.steps, s.time, s.last_checkpoint ? s.last_checkpoint->string() : "(none)",
+        scene.source.string(), o.output);
+    return 128 + s.signal;
+  }
   return exit_ok;
 }
 
@@ -103,7 +120,14 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
 int run_command(const Options& o) {
   setup_console_logging(o.log_level, o.quiet);
   if (o.threads) omp_set_num_threads(*o.threads);
-  output::RunOutput::check_target(o.output, o.overwrite);
+  if (o.restart) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(o.output, ec))
+      throw InputError(
+          fmt::format("--restart: output folder {} does not exist; it is the folder of the run to continue", o.output));
+  } else {
+    output::RunOutput::check_target(o.output, o.overwrite);
+  }
   Registry registry;
   PluginLoader loader(registry);
   // --t-end is the override time.t_end=T: validated, recorded and used like any other.

@@ -27,9 +27,9 @@ void setup_console_logging(const std::string& level, bool quiet) {
   spdlog::set_default_logger(logger);
 }
 
-void add_log_file(const std::filesystem::path& file) {
+void add_log_file(const std::filesystem::path& file, bool append) {
   try {
-    auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), true);
+    auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), !append);
     sink->set_level(spdlog::default_logger()->level());
     sink->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%l] %v");
     spdlog::default_logger()->sinks().push_back(sink);

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "wcmps: numerical failure: %s\n", e.what());
     return exit_numerical;
   } catch (const IoError& e) {
+    spdlog::error("I/O failure: {}", e.what());  // into log.txt too, where the run has one
     std::fprintf(stderr, "wcmps: I/O failure: %s\n", e.what());
     return exit_io;
   } catch (const std::exception& e) {

@@ -109,6 +109,30 @@ void CollapseRecorder<D>::record(const RecordInput<D>& in, output::RunOutput& ou
   out.flush_tables();
 }
 
+// The history of the front and the energy, the last profile and the count of profiles written.
+template <int D>
+Json CollapseRecorder<D>::checkpoint_state() const {
+  Json history = Json::array(), profile = Json::array();
+  for (const auto& h : history_) history.push_back({h.t, h.kinetic_energy, h.front});
+  for (const auto& p : last_profile_) profile.push_back({p.x, p.h});
+  return {{"history", history},
+          {"last_profile", profile},
+          {"last_front", last_.first},
+          {"last_height", last_.second},
+          {"profiles_written", profiles_written_}};
+}
+
+template <int D>
+void CollapseRecorder<D>::restore_checkpoint_state(const Json& s) {
+  history_.clear();
+  last_profile_.clear();
+  for (const Json& h : s.at("history"))
+    history_.push_back({h.at(0).get<Real>(), h.at(1).get<Real>(), h.at(2).get<Real>()});
+  for (const Json& p : s.at("last_profile")) last_profile_.push_back({p.at(0).get<Real>(), p.at(1).get<Real>()});
+  last_ = {s.at("last_front").get<Real>(), s.at("last_height").get<Real>()};
+  profiles_written_ = s.at("profiles_written").get<Index>();
+}
+
 template <int D>
 void CollapseRecorder<D>::finish(const RecordInput<D>& in, output::RunOutput& out) {
   if (history_.empty()) return;

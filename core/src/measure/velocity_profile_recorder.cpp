@@ -121,6 +121,22 @@ void VelocityProfileRecorder<D>::finish(const RecordInput<D>& in, output::RunOut
       exact_.plug_half_width());
 }
 
+// The RMSE at every output so far (the summary's largest over the last half); the last
+// measurement is taken again from the particles where finish() needs it.
+template <int D>
+Json VelocityProfileRecorder<D>::checkpoint_state() const {
+  Json errors = Json::array();
+  for (const auto& [t, rmse] : errors_) errors.push_back({t, rmse});
+  return {{"errors", errors}};
+}
+
+template <int D>
+void VelocityProfileRecorder<D>::restore_checkpoint_state(const Json& s) {
+  errors_.clear();
+  for (const Json& e : s.at("errors")) errors_.emplace_back(e.at(0).get<Real>(), e.at(1).get<Real>());
+  last_.reset();
+}
+
 template class VelocityProfileRecorder<2>;
 template class VelocityProfileRecorder<3>;
 

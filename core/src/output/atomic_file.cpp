@@ -19,6 +19,30 @@ namespace {
 // Distinguishes temporary files of one process that target the same path from different threads.
 std::atomic<unsigned long> temporary_counter{0};
 
+// The temporary files being written now, for remove_temporary_files_now() in a signal handler: a
+// fixed table of paths (nothing is allocated there). A slot is 0 free, 1 being filled, 2 holding a
+// path the handler may remove.
+constexpr std::size_t open_slots = 64, slot_chars = 4096;
+char open_paths[open_slots][slot_chars];
+std::atomic<int> open_state[open_slots];
+
+int register_temporary(const std::filesystem::path& p) noexcept {
+  const std::string& s = p.native();
+  if (s.size() >= slot_chars) return -1;
+  for (std::size_t k = 0; k < open_slots; ++k) {
+    int expected = 0;
+    if (!open_state[k].compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(open_paths[k], s.c_str(), s.size() + 1);
+    open_state[k].store(2, std::memory_order_release);
+    return static_cast<int>(k);
+  }
+  return -1;  // more than 64 at once (never in a run): a second signal leaves this one
+}
+
+void unregister_temporary(int slot) noexcept {
+  if (slot >= 0) open_state[static_cast<std::size_t>(slot)].store(0, std::memory_order_release);
+}
+
 // The cause of a failed call: errno, or EIO where the library left errno at zero.
 int failure_cause() { return errno != 0 ? errno : EIO; }
 
@@ -52,14 +76,18 @@ AtomicFile::AtomicFile(std::filesystem::path path)
     : path_(std::move(path)), temporary_path_(temporary_path_for(path_)) {
   errno = 0;
   // "x": never reuse an existing file of that name (a leftover of a crashed run with the same pid).
+  slot_ = register_temporary(temporary_path_);
   file_ = std::fopen(temporary_path_.c_str(), "wbx");
   if (file_ == nullptr) {
+    unregister_temporary(slot_);
+    slot_ = -1;
     throw_io_error(fmt::format("create a temporary file '{}' for", temporary_path_.string()), path_, failure_cause());
   }
 }
 
 AtomicFile::~AtomicFile() {
   if (!committed_) discard();
+  unregister_temporary(slot_);
 }
 
 void AtomicFile::discard() noexcept {
@@ -116,6 +144,13 @@ void AtomicFile::commit() {
     throw_io_error(fmt::format("rename '{}' to", temporary_path_.string()), path_, cause);
   }
   committed_ = true;
+  unregister_temporary(slot_);
+  slot_ = -1;
+}
+
+void remove_temporary_files_now() noexcept {
+  for (std::size_t k = 0; k < open_slots; ++k)
+    if (open_state[k].load(std::memory_order_acquire) == 2) ::unlink(open_paths[k]);
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {

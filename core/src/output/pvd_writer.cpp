@@ -43,4 +43,9 @@ void PvdCollection::write() const {
   write_file_atomically(path_, text);
 }
 
+void PvdCollection::restore(std::vector<PvdEntry> entries) {
+  entries_ = std::move(entries);
+  write();
+}
+
 }  // namespace wcmps::output

@@ -101,7 +101,16 @@ std::map<std::string, ParameterTable> make_tables() {
       .object("front", false, "measure the flow front of a phase into front.csv: {phase, axis, link_over_spacing}")
       .object("profile", false,
               "the velocity profile of a phase across a channel, at every output into profile_history.csv and at "
-              "the end into profile.csv: {phase, along, across, bin, reference}");
+              "the end into profile.csv: {phase, along, across, bin, reference}")
+      .object("checkpoint", false,
+              "when the run writes a checkpoint into checkpoints/ (always on SIGINT, SIGTERM, SIGHUP): {interval, "
+              "wall_interval_s, keep, at_end}");
+  t["checkpoint"]
+      .optional_real("interval", "s", Range::positive(), "simulated time between checkpoints (unset: none by time)")
+      .real("wall_interval_s", "s", 1800.0, Range::non_negative(),
+            "wall-clock seconds between checkpoints (0: none by wall time)")
+      .integer("keep", 2, Range::closed(1, 1000), "the newest checkpoints kept; older ones are removed")
+      .boolean("at_end", false, "also write one when the run ends (t_end or --max-steps), to continue it later");
   t["profile"]
       .string("phase", std::nullopt, "the phase whose velocity is binned")
       .choice("along", {"x", "y", "z"}, "x", "the flow direction (the velocity component averaged)")
@@ -436,19 +445,27 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
         fmt::format("{}: numerics.eos.sound_speed: required when gravity is zero (it cannot be derived)", src));
 
   ParameterValues out = scene_table("output").validate(top.json("output"), "output", src, D);
+  Json out_checkpoint_resolved;
   s.output = {out.optional_real("interval"),
               out.string_list("fields"),
               out.string_list("formats"),
               out.real("progress_interval_s"),
               std::nullopt,
               std::nullopt,
-              std::nullopt};
+              {}};
+  {
+    ParameterValues ck = scene_table("checkpoint").validate(out.json("checkpoint"), "output.checkpoint", src, D);
+    s.output.checkpoint = {ck.optional_real("interval"), ck.real("wall_interval_s"), ck.integer("keep"),
+                           ck.boolean("at_end")};
+    out_checkpoint_resolved = ck.resolved();
+  }
   for (std::size_t i = 0; i < s.output.formats.size(); ++i) {
     const auto& f = s.output.formats[i];
     if (f != "vtu" && f != "csv")
       throw InputError(fmt::format("{}: output.formats[{}]: expected one of: vtu, csv, found \"{}\"", src, i, f));
   }
   resolved["output"] = out.resolved();
+  resolved["output"]["checkpoint"] = out_checkpoint_resolved;
   if (!out.json("front").empty()) {
     ParameterValues fr = scene_table("front").validate(out.json("front"), "output.front", src, D);
     const std::string axis = fr.string("axis");

@@ -3,6 +3,7 @@
 
 #include "wcmps/base/errors.hpp"
 #include "wcmps/measure/recorder.hpp"
+#include "wcmps/simulation/checkpoint.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -59,6 +60,8 @@ class GrowingWarning {
     last_ = value;
     return true;
   }
+  Real last() const { return last_; }
+  void restore(Real last) { last_ = last; }
 
  private:
   Real level_ = 0, last_ = 0;
@@ -124,15 +127,34 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
     record_diagnostics(sim, out, wall());
     for (auto& r : recorders) r->record(record_input(sim), out);
   };
-  record();
   Real last_output_time = sim.time();
   Real next_output = sim.time() + interval;
+  GrowingWarning mach_warning(scene.guards.warn_mach), density_warning(scene.guards.warn_density_error);
+  if (options.restart) {
+    const RunProgress p = restore_checkpoint<D>(*options.restart, sim, out, recorders);
+    output_index = p.output_index;
+    next_output = p.next_output;
+    last_output_time = p.last_output_time;
+    mach_warning.restore(p.mach_warned);
+    density_warning.restore(p.density_warned);
+    spdlog::info("restarted from {} at step {}, t = {} s", options.restart->string(), sim.steps(), sim.time());
+  } else {
+    record();
+  }
+  if (options.started) options.started();
   Real next_progress = scene.output.progress_interval;
   Index steps_at_progress = 0;
   Real wall_at_progress = 0;
   RunSummary summary;
   summary.stopped_by = "t_end";
-  GrowingWarning mach_warning(scene.guards.warn_mach), density_warning(scene.guards.warn_density_error);
+  const CheckpointSpec& cp = scene.output.checkpoint;
+  Real next_checkpoint = cp.interval ? sim.time() + *cp.interval : std::numeric_limits<Real>::infinity();
+  Real next_checkpoint_wall = cp.wall_interval > 0 ? cp.wall_interval : std::numeric_limits<Real>::infinity();
+  auto checkpoint = [&]() {
+    const RunProgress p{output_index, next_output, last_output_time, mach_warning.last(), density_warning.last()};
+    summary.last_checkpoint = write_checkpoint<D>(sim, out, recorders, p, cp.keep);
+    spdlog::info("checkpoint at step {}, t = {} s: {}", sim.steps(), sim.time(), summary.last_checkpoint->string());
+  };
 
   auto fail = [&](const std::string& cause) {
     spdlog::error("{}", cause);
@@ -144,6 +166,11 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
   while (sim.time() < t_end - eps) {
     if (options.max_steps && sim.steps() >= *options.max_steps) {
       summary.stopped_by = "max_steps";
+      break;
+    }
+    if (options.stop_signal && options.stop_signal->load() != 0) {
+      summary.stopped_by = "signal";
+      summary.signal = options.stop_signal->load();
       break;
     }
     sim.step(t_end - sim.time());
@@ -171,6 +198,11 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       while (next_output <= sim.time() + eps) next_output += interval;
     }
     const Real w = wall();
+    if (sim.time() >= next_checkpoint - eps || w >= next_checkpoint_wall) {
+      checkpoint();
+      while (next_checkpoint <= sim.time() + eps) next_checkpoint += *cp.interval;
+      if (w >= next_checkpoint_wall) next_checkpoint_wall = w + cp.wall_interval;
+    }
     if (options.progress && w >= next_progress) {
       const Real rate = static_cast<Real>(sim.steps() - steps_at_progress) / std::max<Real>(w - wall_at_progress, 1e-9);
       const Real sim_rate = sim.time() / std::max<Real>(w, 1e-9);
@@ -182,8 +214,17 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       wall_at_progress = w;
     }
   }
+  // A signal that came during the last step of the run stops it all the same.
+  if (summary.stopped_by == "t_end" && options.stop_signal && options.stop_signal->load() != 0) {
+    summary.stopped_by = "signal";
+    summary.signal = options.stop_signal->load();
+  }
   // The final state is always written (unless the last output was at this very time).
-  if (sim.time() > last_output_time + eps) record();
+  if (sim.time() > last_output_time + eps) {
+    record();
+    last_output_time = sim.time();
+  }
+  if (summary.stopped_by == "signal" || cp.at_end) checkpoint();
   for (auto& r : recorders) r->finish(record_input(sim), out);
   summary.steps = sim.steps();
   summary.time = sim.time();

@@ -39,6 +39,8 @@ class ParticleCollision final : public StepHook<D> {
   }
 
   std::vector<HookDiagnostic> diagnostics() const override { return {{"collisions", collisions_}}; }
+  Json checkpoint_state() const override { return {{"collisions", collisions_}}; }
+  void restore_checkpoint_state(const Json& state) override { collisions_ = state.at("collisions").get<Index>(); }
 
  private:
   Real distance_over_spacing_, spacing_;

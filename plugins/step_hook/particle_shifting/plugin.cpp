@@ -42,6 +42,10 @@ class ParticleShifting final : public StepHook<D> {
   }
 
   std::vector<HookDiagnostic> diagnostics() const override { return {{"shift_max_over_spacing", last_max_}}; }
+  Json checkpoint_state() const override { return {{"last_max_over_spacing", last_max_}}; }
+  void restore_checkpoint_state(const Json& state) override {
+    last_max_ = state.at("last_max_over_spacing").get<Real>();
+  }
 
  private:
   hooks::ShiftingInput input_;

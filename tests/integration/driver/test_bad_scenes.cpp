@@ -1,6 +1,7 @@
 // Bad input through the real driver: every case exits 2 before anything is simulated, names the
 // key path (or file, or --set assignment) and what was expected, and leaves no output folder.
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <filesystem>
 #include <string>
@@ -9,6 +10,7 @@
 #include "support/driver_test_support.hpp"
 #include "support/output_test_folder.hpp"
 #include "support/plugin_test_support.hpp"
+#include "wcmps/plugin/plugin_api.hpp"
 
 namespace fs = std::filesystem;
 using wcmps::testing::bad_scene;
@@ -166,7 +168,9 @@ TEST_CASE("driver bad scene: a plugin for another API version in plugin_paths is
   Json scene = tiny();
   scene["plugin_paths"] = Json::array({wcmps::testing::test_plugin_dir("bad_api_version_plugin").string()});
   wcmps::testing::write_json(tmp / "scene.json", scene);
-  expect_bad_run(tmp / "scene.json", {}, {"libbad_api_version_plugin.so", "API version 999", "API version 2"});
+  expect_bad_run(tmp / "scene.json", {},
+                 {"libbad_api_version_plugin.so", "API version 999",
+                  fmt::format("this wcmps has API version {}", WCMPS_PLUGIN_API_VERSION)});
 }
 
 TEST_CASE("driver bad scene: a typo in a model parameter and a choice") {

@@ -43,6 +43,8 @@ class CollapseRecorder final : public Recorder<D> {
   CollapseRecorder(const FrontSpec& spec, Real spacing, Real g);
   void record(const RecordInput<D>& in, output::RunOutput& out) override;
   void finish(const RecordInput<D>& in, output::RunOutput& out) override;
+  Json checkpoint_state() const override;
+  void restore_checkpoint_state(const Json& state) override;
 
  private:
   FrontSpec spec_;

@@ -33,6 +33,10 @@ class Recorder {
     (void)in;
     (void)out;
   }
+  /// What it has gathered so far (a history for a measure at the end), for a checkpoint.
+  virtual Json checkpoint_state() const { return nullptr; }
+  /// Takes back checkpoint_state() on a restart, before the next output.
+  virtual void restore_checkpoint_state(const Json& state) { (void)state; }
 };
 
 /// The recorders the scene names (scene.output), in a fixed order.

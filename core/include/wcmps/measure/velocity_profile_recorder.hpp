@@ -21,6 +21,8 @@ class VelocityProfileRecorder final : public Recorder<D> {
   VelocityProfileRecorder(const ProfileOutputSpec& spec, Real spacing);
   void record(const RecordInput<D>& in, output::RunOutput& out) override;
   void finish(const RecordInput<D>& in, output::RunOutput& out) override;
+  Json checkpoint_state() const override;
+  void restore_checkpoint_state(const Json& state) override;
 
  private:
   struct Measured {

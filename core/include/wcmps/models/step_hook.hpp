@@ -7,6 +7,7 @@
 #include "wcmps/models/field_use.hpp"
 #include "wcmps/models/model_context.hpp"
 #include "wcmps/models/model_setup.hpp"
+#include "wcmps/plugin/parameters.hpp"
 
 #include <cstdint>
 #include <span>
@@ -70,6 +71,11 @@ class StepHook {
   virtual Real explicit_kinematic_viscosity() const noexcept { return 0; }
   /// Figures for diagnostics.csv (the same names in every call), e.g. counts since the start.
   virtual std::vector<HookDiagnostic> diagnostics() const { return {}; }
+  /// The hook's own state between steps (a counter since the start, the last step's figure), for a
+  /// checkpoint; its particle fields are checkpointed with the particles. null: it keeps none.
+  virtual Json checkpoint_state() const { return nullptr; }
+  /// Takes back checkpoint_state() on a restart (before the first step); InputError if it cannot.
+  virtual void restore_checkpoint_state(const Json& state) { (void)state; }
 };
 
 extern template class StepHook<2>;

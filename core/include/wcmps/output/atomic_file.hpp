@@ -50,7 +50,12 @@ class AtomicFile {
   std::filesystem::path temporary_path_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;
+  int slot_ = -1;  // its entry in the table remove_temporary_files_now() reads
 };
+
+/// Removes every temporary file an AtomicFile is writing now. Async-signal-safe (unlink only):
+/// for a signal handler that ends the process at once, so that no temporary file is left behind.
+void remove_temporary_files_now() noexcept;
 
 /// Writes all `size` bytes to an open stream; throws IoError naming `path` if fwrite falls short.
 void write_to_stream(std::FILE* stream, const void* data, std::size_t size, const std::filesystem::path& path);

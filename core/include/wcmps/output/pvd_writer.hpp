@@ -29,6 +29,8 @@ class PvdCollection {
   /// Writes the collection atomically, times with round-trip precision; throws IoError.
   void write() const;
 
+  /// Replaces the entries (a restarted run's, from its checkpoint) and rewrites the file; throws IoError.
+  void restore(std::vector<PvdEntry> entries);
   /// The snapshots added so far, in order.
   const std::vector<PvdEntry>& entries() const { return entries_; }
   /// Where the collection is written.

@@ -23,7 +23,8 @@ class RunOutput {
   static void check_target(const std::filesystem::path& dir, bool overwrite);
 
   /// Creates the folder (removing the files of an earlier run when overwriting). IoError on failure.
-  RunOutput(std::filesystem::path dir, bool overwrite, std::vector<std::string> formats);
+  /// `resume`: the folder of the run a checkpoint continues; nothing in it is removed here.
+  RunOutput(std::filesystem::path dir, bool overwrite, std::vector<std::string> formats, bool resume = false);
 
   const std::filesystem::path& dir() const { return dir_; }
   /// Writes a JSON document to dir/name atomically.
@@ -37,6 +38,13 @@ class RunOutput {
   /// Rewrites every table.
   void flush_tables() const;
   Index outputs_written() const { return outputs_written_; }
+
+  /// The tables, the collection's entries and the output count, for a checkpoint (exact: doubles
+  /// round-trip through JSON, a non-finite one as {"real": "nan"}).
+  Json checkpoint_state() const;
+  /// Takes back checkpoint_state() on a restart, rewrites the tables and the collection as they
+  /// were at the checkpoint, and removes the numbered outputs the run wrote after it.
+  void restore_checkpoint_state(const Json& state);
 
  private:
   void write_cloud(const std::string& stem, Real time, const PointCloud& cloud);

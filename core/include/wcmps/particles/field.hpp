@@ -31,6 +31,10 @@ class FieldBase {
   virtual void permute(std::span<const Index> order) = 0;
   /// Pointer to the first scalar (components values per particle, contiguous).
   virtual const void* raw() const = 0;
+  /// The same, writable (a checkpoint's restore).
+  virtual void* raw_mutable() = 0;
+  /// Bytes of one particle's value (components scalars).
+  virtual std::size_t value_bytes() const = 0;
 
  private:
   std::string name_;
@@ -89,6 +93,8 @@ class Field final : public FieldBase {
     data.swap(out);
   }
   const void* raw() const override { return data.data(); }
+  void* raw_mutable() override { return data.data(); }
+  std::size_t value_bytes() const override { return sizeof(T); }
 };
 
 }  // namespace wcmps

@@ -112,6 +112,15 @@ struct ProfileOutputSpec {
   int phase_index = 0;
 };
 
+/// output.checkpoint: when a run writes a checkpoint (docs/robustness.md, "Checkpoints"); always
+/// on a graceful stop (SIGINT, SIGTERM, SIGHUP).
+struct CheckpointSpec {
+  std::optional<Real> interval;  // simulated time between checkpoints [s]; unset: none by simulated time
+  Real wall_interval = 1800;     // wall-clock seconds between checkpoints (0: none by wall time)
+  Index keep = 2;                // the last K kept
+  bool at_end = false;           // one when the run ends (t_end or --max-steps)
+};
+
 struct OutputSpec {
   std::optional<Real> interval;      // [s]; derived: t_end / 100
   std::vector<std::string> fields;   // extra fields to write ("all": every field the models provide)
@@ -119,6 +128,7 @@ struct OutputSpec {
   Real progress_interval = 5;        // wall seconds between progress lines
   std::optional<FrontSpec> front;
   std::optional<ProfileOutputSpec> profile;
+  CheckpointSpec checkpoint;
 };
 
 struct GuardSpec {

@@ -4,14 +4,20 @@
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/simulation/simulation.hpp"
 
+#include <atomic>
+#include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
 namespace wcmps {
 
 struct RunOptions {
-  std::optional<Index> max_steps;  // stop after this many steps
-  bool progress = true;            // progress lines on the console
+  std::optional<Index> max_steps;                 // stop once the run has taken this many steps
+  bool progress = true;                           // progress lines on the console
+  std::optional<std::filesystem::path> restart;   // continue from this checkpoint (simulation/checkpoint.hpp)
+  const std::atomic<int>* stop_signal = nullptr;  // non-zero (a signal number): stop after the current step
+  std::function<void()> started;                  // called once the initial state is written or restored
 };
 
 struct RunSummary {
@@ -19,12 +25,16 @@ struct RunSummary {
   Real time = 0;
   Real wall_seconds = 0;
   Real max_mach = 0;
-  Real max_density_error = 0;  // the largest compression n*/n0 - 1 (guards.max_density_error)
-  std::string stopped_by;      // "t_end" | "max_steps"
+  Real max_density_error = 0;                            // the largest compression n*/n0 - 1 (guards.max_density_error)
+  std::string stopped_by;                                // "t_end" | "max_steps" | "signal"
+  int signal = 0;                                        // the signal that stopped the run
+  std::optional<std::filesystem::path> last_checkpoint;  // the last checkpoint written, if any
 };
 
-/// Runs to the end time. Throws NumericalError (after writing the state at failure, the
-/// diagnostics and the PVD) on a run-time fault, IoError on an output failure.
+/// Runs to the end time (or to max_steps, or to a stop signal: then it finishes the step, writes
+/// the end-of-run files and a checkpoint). Throws NumericalError (after writing the state at
+/// failure, the diagnostics and the PVD) on a run-time fault, IoError on an output failure,
+/// InputError when the restart checkpoint does not fit the scene.
 template <int D>
 RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunOptions& options);
 

@@ -131,6 +131,14 @@ class Simulation {
   /// Every per-particle array held now: the particle fields and the step's scratch.
   std::vector<ArrayUse> memory_use() const;
 
+  /// What a checkpoint keeps besides the particle fields (checkpoint_state.cpp): time, step, the
+  /// last time step and its limiter, the run's maxima and counters, the solver's figures since the
+  /// last output, and each hook's own state.
+  Json checkpoint_state() const;
+  /// Takes back checkpoint_state() once the caller has restored the particle fields, and rebuilds
+  /// what derives from them (index lists, grid). InputError (naming `source`) on a mismatch.
+  void restore_checkpoint_state(const Json& state, const std::string& source);
+
  private:
   // Set-up (setup.cpp).
   void build_models(const Registry& registry);

@@ -1,0 +1,120 @@
+// The graceful stop (docs/robustness.md, "Stopping a run"): SIGINT and SIGTERM (and SIGHUP) finish
+// the current step, write the end-of-run files and a checkpoint, log the cause and exit 128 + the
+// signal; a second signal stops at once. No temporary file is left behind by either.
+#include <doctest/doctest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "support/driver_test_support.hpp"
+#include "support/output_test_folder.hpp"
+#include "support/plugin_test_support.hpp"
+
+namespace fs = std::filesystem;
+using wcmps::testing::OutputTestFolder;
+using wcmps::testing::slurp;
+using wcmps::testing::test_scene;
+
+namespace {
+
+// Starts the driver on a long run of the collapse, waits until it has written its first
+// diagnostics, sends `signals` (spaced by `gap`), and returns the exit status (128 + signal when
+// killed by it) and how long it took after the first signal.
+struct Stopped {
+  int exit_code = -1;
+  double seconds_after_signal = 0;
+};
+
+Stopped run_and_signal(const fs::path& out, const std::vector<int>& signals, std::chrono::milliseconds gap) {
+  const std::string exe = WCMPS_DRIVER_EXE, scene = test_scene("tiny_collapse.json").string();
+  std::vector<std::string> args{exe,          "run",
+                                scene,        "-o",
+                                out.string(), "--quiet",
+                                "--threads",  "1",
+                                "--set",      "time.t_end=100",
+                                "--set",      "output.interval=0.005",
+                                "--set",      "output.front={\"phase\":\"beads\"}"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (!fs::exists(out / "diagnostics.csv") && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the stepping
+  const auto signalled = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < signals.size(); ++k) {
+    if (k) std::this_thread::sleep_for(gap);
+    ::kill(pid, signals[k]);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  Stopped s;
+  s.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  s.seconds_after_signal = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+  return s;
+}
+
+void no_temporary_files(const fs::path& out) {
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    CAPTURE(e.path().string());
+    CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("graceful stop: SIGINT and SIGTERM finish the step, write the end files and a checkpoint") {
+  for (const auto& [sig, name] :
+       std::vector<std::pair<int, std::string>>{{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}, {SIGHUP, "SIGHUP"}}) {
+    CAPTURE(name);
+    const OutputTestFolder tmp("graceful_stop");
+    const fs::path out = tmp / "out";
+    const Stopped s = run_and_signal(out, {sig}, std::chrono::milliseconds(0));
+    CHECK(s.exit_code == 128 + sig);
+    CHECK(s.seconds_after_signal < 30);
+    // The end-of-run files: the collapse recorder's deposit, the last state, the diagnostics.
+    CHECK(fs::exists(out / "deposit.csv"));
+    CHECK(fs::exists(out / "diagnostics.csv"));
+    const std::string log = slurp(out / "log.txt");
+    WCMPS_CHECK_CONTAINS(log, "stopped by " + name);
+    WCMPS_CHECK_CONTAINS(log, "--restart latest");
+    std::vector<fs::path> checkpoints;
+    for (const auto& e : fs::directory_iterator(out / "checkpoints"))
+      if (e.path().extension() == ".wcp") checkpoints.push_back(e.path());
+    REQUIRE(checkpoints.size() == 1);
+    no_temporary_files(out);
+    // And the run goes on from there, five steps more.
+    const std::string stem = checkpoints[0].stem().string();  // checkpoint_NNNNNN
+    const long steps = std::stol(stem.substr(stem.find('_') + 1));
+    CHECK(steps > 0);
+    const auto r = wcmps::testing::run_driver({"run", test_scene("tiny_collapse.json").string(), "-o", out.string(),
+                                               "--quiet", "--threads", "1", "--set", "time.t_end=100", "--set",
+                                               "output.interval=0.005", "--set", "output.front={\"phase\":\"beads\"}",
+                                               "--restart", "latest", "--max-steps", std::to_string(steps + 5)});
+    CAPTURE(r.err);
+    CHECK(r.exit_code == 0);
+  }
+}
+
+TEST_CASE("graceful stop: a second signal stops at once, leaving no temporary file") {
+  const OutputTestFolder tmp("second_signal");
+  const fs::path out = tmp / "out";
+  const Stopped s = run_and_signal(out, {SIGINT, SIGINT}, std::chrono::milliseconds(1));
+  CHECK((s.exit_code == 130));
+  no_temporary_files(out);
+}
