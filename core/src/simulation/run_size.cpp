@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace wcmps {
@@ -67,6 +68,7 @@ double boundary_shell_points(const ModelChoice& b, const Scene& s) {
     outer *= (hi[a] - lo[a] + 2 * t) / s.spacing;
     inner *= std::max(0.0, hi[a] - lo[a] - 2 * t) / s.spacing;
   }
+  if (!std::isfinite(outer)) return std::numeric_limits<double>::infinity();  // a box without bound: refused
   return std::max(0.0, outer - inner);
 }
 
