@@ -2,11 +2,13 @@
 // the current step, write the end-of-run files and a checkpoint, log the cause and exit 128 + the
 // signal; a second signal stops at once. No temporary file is left behind by either.
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -116,5 +118,22 @@ TEST_CASE("graceful stop: a second signal stops at once, leaving no temporary fi
   const fs::path out = tmp / "out";
   const Stopped s = run_and_signal(out, {SIGINT, SIGINT}, std::chrono::milliseconds(1));
   CHECK((s.exit_code == 130));
+  no_temporary_files(out);
+}
+
+TEST_CASE("I/O failure: a write that fails (as on a full disk) exits 4 and is logged in log.txt too") {
+  // A file-size limit of 64 KiB stands in for a full disk: a write past it fails with EFBIG (the
+  // SIGXFSZ it would raise is ignored, as a full disk raises none).
+  const OutputTestFolder tmp("full_disk");
+  const fs::path out = tmp / "out";
+  const std::string command = fmt::format(
+      "bash -c 'trap \"\" XFSZ; ulimit -f 64; exec \"{}\" run \"{}\" -o \"{}\" --quiet --threads 1 --set "
+      "\"output.formats=[\\\"vtu\\\",\\\"csv\\\"]\" --set output.interval=0.001' > /dev/null 2>&1",
+      WCMPS_DRIVER_EXE, test_scene("tiny_collapse.json").string(), out.string());
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 4);
+  const std::string log = slurp(out / "log.txt");
+  WCMPS_CHECK_CONTAINS(log, "I/O failure: ");
   no_temporary_files(out);
 }
