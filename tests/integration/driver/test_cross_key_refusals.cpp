@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/bad_run.hpp"
 #include "support/driver_test_support.hpp"
 #include "support/output_test_folder.hpp"
 #include "support/plugin_test_support.hpp"
@@ -16,32 +17,13 @@
 namespace fs = std::filesystem;
 using wcmps::testing::DriverOptions;
 using wcmps::testing::DriverResult;
+using wcmps::testing::expect_bad_run;
 using wcmps::testing::OutputTestFolder;
 using wcmps::testing::run_driver;
 using wcmps::testing::test_scene;
 using Json = nlohmann::ordered_json;
 
 namespace {
-
-// Runs `wcmps run SCENE -o OUT extra...` into a fresh OUT and checks the bad-input contract:
-// exit 2, "wcmps: error: " on stderr naming every part, OUT not created, nothing simulated.
-// (The helper of test_bad_scenes.cpp.)
-DriverResult expect_bad_run(const fs::path& scene, const std::vector<std::string>& extra,
-                            const std::vector<std::string>& parts, const DriverOptions& options = {}) {
-  const OutputTestFolder tmp("bad_scene");
-  const fs::path out = tmp / "out";
-  std::vector<std::string> args{"run", scene.string(), "-o", out.string()};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const DriverResult r = run_driver(args, options);
-  CAPTURE(r.err);
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.rfind("wcmps: error: ", 0) == 0);
-  for (const auto& p : parts) WCMPS_CHECK_CONTAINS(r.err, p);
-  CHECK_FALSE(fs::exists(out));
-  WCMPS_CHECK_NOT_CONTAINS(r.out, "initial time step");  // nothing was set up to run
-  CHECK(tmp.entries().empty());
-  return r;
-}
 
 // Writes `scene` to NAME in a fresh folder; `wcmps check` and `wcmps run` both refuse it (exit 2),
 // with a message that starts with the scene file's name and names every part.
