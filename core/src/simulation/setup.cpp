@@ -112,7 +112,8 @@ void check_reads(const FieldDemand& demand, bool effective_pressure,
                           f == fields::viscosity.name || demand.writes(f) ||
                           (f == fields::yield_stress.name && demand.rheology_yield_stress) ||
                           (f == fields::yielded.name && demand.rheology_yielded);
-    const bool exists = std::any_of(existing.begin(), existing.end(), [&](const auto& e) { return e->name() == f; });
+    const std::string& name = f;  // a structured binding cannot be captured by a lambda in clang 14's C++20
+    const bool exists = std::any_of(existing.begin(), existing.end(), [&](const auto& e) { return e->name() == name; });
     if (!computed && !exists)
       throw InputError(
           fmt::format("{}: {} reads the particle field '{}', which nothing in this scene computes", src, who, f));
