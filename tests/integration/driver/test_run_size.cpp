@@ -57,6 +57,7 @@ TEST_CASE("run size: the estimate bounds the peak memory of a run, within a fact
     const auto [estimate, peak] = estimate_and_peak(c.scene, c.spacing, c.integration);
     CAPTURE(estimate);
     CAPTURE(peak);
+    MESSAGE(c.scene << " (" << c.integration << "): estimate / peak RSS = " << estimate / peak);
     CHECK(peak <= estimate);
     CHECK(estimate <= 4 * peak);
   }
