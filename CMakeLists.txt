@@ -77,3 +77,9 @@ if(WCMPS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The libFuzzer targets (tests/scripts/test_fuzz.sh), in a clang tree of their own; added last, as
+# they instrument every target above with the sanitizers.
+if(WCMPS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

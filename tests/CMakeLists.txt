@@ -79,6 +79,15 @@ add_test(NAME "plugin SDK: the out-of-tree example builds against the installed 
 set_tests_properties("plugin SDK: the out-of-tree example builds against the installed wcmps and runs by the law"
   PROPERTIES LABELS integration TIMEOUT ${WCMPS_TEST_TIMEOUT_integration} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The libFuzzer targets of tests/fuzz/ built in a clang tree of their own (${PROJECT_BINARY_DIR}/build-fuzz,
+# with ASan and UBSan) and run 30 s each over the shipped scenes; exit 77 (no clang++-14, libFuzzer or
+# libomp) is a skip. FUZZ_SECONDS sets the seconds per target.
+add_test(NAME "fuzz: the scene and checkpoint readers survive a short libFuzzer run under ASan and UBSan"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_fuzz.sh ${PROJECT_BINARY_DIR})
+set_tests_properties("fuzz: the scene and checkpoint readers survive a short libFuzzer run under ASan and UBSan"
+  PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT ${WCMPS_TEST_TIMEOUT_integration}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Every script that docs/ quotes as a command parses (python3 -m py_compile, bash -n).
 add_test(NAME "scripts: every Python and shell script parses"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scripts_parse.sh)
