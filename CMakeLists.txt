@@ -17,6 +17,7 @@ option(WCMPS_BUILD_TESTS "Build the test suite" ON)
 option(WCMPS_WERROR "Treat warnings as errors" OFF)
 option(WCMPS_GRANULAR_PASSES "Compile the granular passes (strain rate, volume fraction, effective pressure) into the core; OFF only for the benchmark of their cost" ON)
 option(WCMPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (make sanitize)" OFF)
+option(WCMPS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments the whole tree with ASan and UBSan)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -11,7 +11,7 @@
 # instrumented here with AddressSanitizer and UndefinedBehaviorSanitizer (a sanitized core cannot be
 # linked by an unsanitized executable), the core and the built-in plugins also with libFuzzer's
 # coverage (-fsanitize=fuzzer-no-link), so that the fuzzer sees the branches of the code under test.
-option(WCMPS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments the whole tree with ASan and UBSan)" OFF)
+# WCMPS_FUZZ is declared with the other options in the top CMakeLists.txt.
 
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "WCMPS_FUZZ needs clang and its libFuzzer (the compiler is ${CMAKE_CXX_COMPILER_ID}): "
