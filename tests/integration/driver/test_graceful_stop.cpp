@@ -27,13 +27,16 @@ namespace {
 
 // Starts the driver on a long run of the collapse, waits until it has written its first
 // diagnostics, sends `signals` (spaced by `gap`), and returns the exit status (128 + signal when
-// killed by it) and how long it took after the first signal.
+// killed by it) and how long it took after the first signal. `held`: the signals are sent while the
+// process is stopped (SIGSTOP) and it is continued after them, so that all of them are pending when
+// it runs again and are delivered before it runs one more instruction of the step.
 struct Stopped {
   int exit_code = -1;
   double seconds_after_signal = 0;
 };
 
-Stopped run_and_signal(const fs::path& out, const std::vector<int>& signals, std::chrono::milliseconds gap) {
+Stopped run_and_signal(const fs::path& out, const std::vector<int>& signals, std::chrono::milliseconds gap,
+                       bool held = false) {
   const std::string exe = WCMPS_DRIVER_EXE, scene = test_scene("tiny_collapse.json").string();
   std::vector<std::string> args{exe,          "run",
                                 scene,        "-o",
@@ -59,10 +62,17 @@ Stopped run_and_signal(const fs::path& out, const std::vector<int>& signals, std
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the stepping
   const auto signalled = std::chrono::steady_clock::now();
+  if (held) {
+    ::kill(pid, SIGSTOP);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, WUNTRACED) == pid);
+    REQUIRE(WIFSTOPPED(status));
+  }
   for (std::size_t k = 0; k < signals.size(); ++k) {
     if (k) std::this_thread::sleep_for(gap);
     ::kill(pid, signals[k]);
   }
+  if (held) ::kill(pid, SIGCONT);
   int status = 0;
   ::waitpid(pid, &status, 0);
   Stopped s;
@@ -118,6 +128,24 @@ TEST_CASE("graceful stop: a second signal stops at once, leaving no temporary fi
   const fs::path out = tmp / "out";
   const Stopped s = run_and_signal(out, {SIGINT, SIGINT}, std::chrono::milliseconds(1));
   CHECK((s.exit_code == 130));
+  no_temporary_files(out);
+}
+
+TEST_CASE("graceful stop: a second signal stops before the step is finished (no checkpoint, no end files)") {
+  // SIGINT and SIGTERM both pending when the stopped process continues: the first asks for the
+  // graceful stop, the second ends the process inside its handler, before the step goes on. So
+  // nothing of the graceful path may exist: no checkpoint, no deposit, no "stopped by" in the log.
+  const OutputTestFolder tmp("second_signal_at_once");
+  const fs::path out = tmp / "out";
+  const Stopped s = run_and_signal(out, {SIGINT, SIGTERM}, std::chrono::milliseconds(0), true);
+  CHECK((s.exit_code == 130 || s.exit_code == 143));
+  CHECK_FALSE(fs::exists(out / "deposit.csv"));
+  if (fs::exists(out / "checkpoints"))
+    for (const auto& e : fs::directory_iterator(out / "checkpoints")) {
+      CAPTURE(e.path().string());
+      CHECK(e.path().extension() != ".wcp");
+    }
+  CHECK(slurp(out / "log.txt").find("stopped by") == std::string::npos);
   no_temporary_files(out);
 }
 
