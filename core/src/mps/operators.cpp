@@ -2,6 +2,8 @@
 // order, for locality) whose body sums over the neighbours j of i and writes only out[i].
 #include "wcmps/mps/operators.hpp"
 
+#include "wcmps/mps/neighbour_walk.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
@@ -47,29 +49,6 @@ void check_positive(const char* op, const char* what, Real value) {
     throw std::invalid_argument(fmt::format("{}: {} must be finite and > 0, got {}", op, what, value));
   }
 }
-
-/// Runs body(i) for every active particle i, in parallel, in the grid's sorted order. The order
-/// of the targets does not matter for the result (each out[i] is computed by one iteration, its
-/// neighbour sum in the grid's fixed order), so any schedule and thread count give the same bits.
-template <int D, class Body>
-void for_each_target(const CellGrid<D>& grid, ActiveMask active, const Body& body) noexcept {
-  const std::span<const Index> order = grid.sorted_indices();
-  const auto n = static_cast<Index>(order.size());
-  const bool all = active.empty();
-#pragma omp parallel for schedule(dynamic, 256)
-  for (Index k = 0; k < n; ++k) {
-    const Index i = order[static_cast<std::size_t>(k)];
-    if (all || active[static_cast<std::size_t>(i)] != 0) body(static_cast<std::size_t>(i));
-  }
-}
-
-/// One neighbour j of a particle as the cell walk gave it: index, r_j - r_i and |r_j - r_i|.
-template <int D>
-struct PairTerm {
-  Index j;
-  Vec<D> d;
-  Real r;
-};
 
 /// A value of the field type T set to zero (T = Real or an Eigen vector).
 template <class T>
@@ -200,22 +179,14 @@ void pressure_gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel&
   // Eq. (p_grad, erratum 3): <grad p>_i / rho_i = D/(rho_i n0) sum_{j!=i} (p_j - p_hat_i)/r_ij e_ij
   // W, p_hat_i = min(p_i, min_{j: r_ij < r_e} p_j)
   for_each_target(grid, active, [&](std::size_t i) {
-    const auto ii = static_cast<Index>(i);
-    // One cell walk finds p_hat and keeps the neighbours, in the walk's order; the sum then runs
-    // over that buffer with the arithmetic a second walk would do: the same bits, one walk.
-    thread_local std::vector<PairTerm<D>> near;
-    near.clear();
-    Real p_hat = p[i];
-    grid.for_each_neighbour(x, ii, kernel.re, [&](Index j, const Vec<D>& d, Real r) {
-      const Real pj = p[static_cast<std::size_t>(j)];
-      if (pj < p_hat) p_hat = pj;
-      near.push_back({j, d, r});
-    });
+    // One cell walk keeps the neighbours; p_hat and the sum then run over that buffer with the
+    // arithmetic a second walk would do: the same bits, one walk.
+    auto& near = thread_neighbour_buffer<D>();
+    gather_neighbours(grid, x, i, kernel.re, near);
+    const Real p_hat = minimum_pressure(p, i, std::span<const Neighbour<D>>(near));
     Vec<D> sum = Vec<D>::Zero();
-    for (const PairTerm<D>& nb : near) {
-      if (nb.r == 0) continue;  // coincident: no direction
-      sum += ((p[static_cast<std::size_t>(nb.j)] - p_hat) * kernel(nb.r) / (nb.r * nb.r)) * nb.d;
-    }
+    for (const Neighbour<D>& nb : near)
+      if (nb.r != 0) sum += pressure_gradient_pair(p[static_cast<std::size_t>(nb.j)], p_hat, nb, kernel(nb.r));
     out[i] = (Real(D) / (rho[i] * n0)) * sum;
   });
 }

@@ -4,6 +4,7 @@
 
 #include "build_options.hpp"
 #include "wcmps/mps/operators.hpp"
+#include "wcmps/stepping/fused_forces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -144,6 +145,13 @@ void Simulation<D>::compute_forces() {
   if (!laplacian_correction_.empty())
     mps::laplacian_correction<D>(grid_, particles_.position(), kernel_, context_.n0, context_.lambda,
                                  laplacian_correction_, phase_mask_);
+  // Operator II and the paper's pressure gradient: both from one neighbour walk (the same bits).
+  if (!implicit_ && scene_.numerics.viscous_operator == ViscousOperator::harmonic_mean &&
+      scene_.numerics.pressure_gradient == PressureGradient::paper) {
+    harmonic_mean_term_and_pressure_gradient<D>(viscous_input(), particles_.pressure(), particles_.density(),
+                                                viscous_force_, pressure_gradient_);
+    return;
+  }
   // div tau by operator I, II or III (Eq. SS1-3); zero where the viscosity is integrated implicitly.
   if (implicit_)
     std::fill(viscous_force_.begin(), viscous_force_.end(), Vec<D>::Zero());

@@ -10,24 +10,6 @@ namespace wcmps {
 namespace {
 
 constexpr std::size_t reduction_block = 4096;  // fixed blocks: thread-count independent sums
-
-// Sum over i of f(i) per component, in a fixed order of fixed blocks.
-template <int D, class F>
-Vec<D> deterministic_sum(std::size_t n, F&& f) {
-  const std::size_t blocks = (n + reduction_block - 1) / reduction_block;
-  std::vector<Vec<D>> partial(blocks, Vec<D>::Zero());
-#pragma omp parallel for schedule(static)
-  for (Index b = 0; b < static_cast<Index>(blocks); ++b) {
-    const std::size_t lo = static_cast<std::size_t>(b) * reduction_block, hi = std::min(n, lo + reduction_block);
-    Vec<D> s = Vec<D>::Zero();
-    for (std::size_t i = lo; i < hi; ++i) s += f(i);
-    partial[static_cast<std::size_t>(b)] = s;
-  }
-  Vec<D> total = Vec<D>::Zero();
-  for (const auto& s : partial) total += s;
-  return total;
-}
-
 }  // namespace
 
 template <int D>
@@ -103,14 +85,8 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
 template <int D>
 void ImplicitViscousOperator<D>::multiply(std::span<const Vec<D>> x, std::span<Vec<D>> y) const {
   const auto rows = static_cast<Index>(diagonal_.size());
-#pragma omp parallel for schedule(static)
-  for (Index r = 0; r < rows; ++r) {
-    const auto ur = static_cast<std::size_t>(r);
-    Vec<D> s = diagonal_[ur] * x[ur];
-    for (auto k = row_start_[ur]; k < row_start_[ur + 1]; ++k)
-      s += value_[static_cast<std::size_t>(k)] * x[static_cast<std::size_t>(col_[static_cast<std::size_t>(k)])];
-    y[ur] = s;
-  }
+#pragma omp parallel for schedule(static) if (rows >= static_cast <Index>(serial_rows))
+  for (Index r = 0; r < rows; ++r) y[static_cast<std::size_t>(r)] = product_row(x, static_cast<std::size_t>(r));
 }
 
 template <int D>
@@ -148,56 +124,128 @@ Eigen::VectorXd ImplicitViscousOperator<D>::right_hand_side(std::span<const Vec<
 template <int D>
 ImplicitSolveReport ImplicitViscousOperator<D>::solve(std::span<const Vec<D>> b, std::span<Vec<D>> u,
                                                       const ImplicitSolverSettings& s) {
+  // Jacobi-preconditioned CG per component, in one parallel region: every vector pass works on
+  // fixed blocks of rows, each block's partial sums go to its own slot, and every thread then
+  // adds the slots in block order itself. So the sums (and the results) do not depend on the
+  // thread count, and an iteration costs three barriers (A p with p.q; x, r, z with r.z and r.r;
+  // p), not one per vector operation: on a loaded machine every barrier waits for the slowest,
+  // perhaps descheduled, thread. Small systems run on one thread (no barrier at all).
   const std::size_t n = diagonal_.size();
-  std::vector<Vec<D>> x(n), rhs(n), r(n), z(n), p(n), q(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto i = static_cast<std::size_t>(particle_of_row_[k]);
-    x[k] = u[i];
-    rhs[k] = scale_[k] * b[i] + wall_term_[k];
-  }
-  multiply(x, q);
-  for (std::size_t k = 0; k < n; ++k) r[k] = rhs[k] - q[k];
-  const Vec<D> rhs_norm2 = deterministic_sum<D>(n, [&](std::size_t k) -> Vec<D> { return rhs[k].cwiseAbs2(); });
-  // Relative to the whole right-hand side: a component that is zero (flow along one axis) is
-  // converged once its residual is small against the others, not against zero.
-  const Real reference2 = std::max(rhs_norm2.sum(), Real(1e-300));
-  const Vec<D> target2 = Vec<D>::Constant(s.relative_tolerance * s.relative_tolerance * reference2);
-  auto residual2 = [&]() { return deterministic_sum<D>(n, [&](std::size_t k) -> Vec<D> { return r[k].cwiseAbs2(); }); };
-  auto done = [&](const Vec<D>& res2) { return (res2.array() <= target2.array()).all(); };
+  const std::size_t blocks = (n + reduction_block - 1) / reduction_block;
+  for (auto* v : {&x_, &rhs_, &r_, &z_, &p_, &q_}) v->resize(n);
+  for (auto* v : {&partial_a_, &partial_b_, &partial_c_}) v->resize(blocks);
+  auto total = [](const std::vector<Vec<D>>& partial) {
+    Vec<D> t = Vec<D>::Zero();
+    for (const auto& v : partial) t += v;
+    return t;
+  };
+  auto rows_of = [n](Index block) {
+    const std::size_t lo = static_cast<std::size_t>(block) * reduction_block;
+    return std::pair{lo, std::min(n, lo + reduction_block)};
+  };
   ImplicitSolveReport report;
-  Vec<D> res2 = residual2();
-  for (std::size_t k = 0; k < n; ++k) z[k] = r[k] / diagonal_[k];
-  p = z;
-  Vec<D> rz = deterministic_sum<D>(n, [&](std::size_t k) -> Vec<D> { return r[k].cwiseProduct(z[k]); });
-  while (!done(res2) && report.iterations < s.max_iterations) {
-    multiply(p, q);
-    const Vec<D> pq = deterministic_sum<D>(n, [&](std::size_t k) -> Vec<D> { return p[k].cwiseProduct(q[k]); });
-    Vec<D> alpha;
-    for (int a = 0; a < D; ++a) alpha[a] = pq[a] > 0 ? rz[a] / pq[a] : 0;  // a converged component stops moving
-#pragma omp parallel for schedule(static)
-    for (Index k = 0; k < static_cast<Index>(n); ++k) {
-      const auto uk = static_cast<std::size_t>(k);
-      x[uk] += alpha.cwiseProduct(p[uk]);
-      r[uk] -= alpha.cwiseProduct(q[uk]);
-      z[uk] = r[uk] / diagonal_[uk];
+  Vec<D> res2 = Vec<D>::Zero(), target2 = Vec<D>::Zero();
+  Real reference2 = 1e-300;
+  const auto block_count = static_cast<Index>(blocks);
+#pragma omp parallel if (n >= serial_rows)
+  {
+    // The right-hand side, the guess and r = rhs - A x, with ||rhs||^2.
+#pragma omp for schedule(static)
+    for (Index bl = 0; bl < block_count; ++bl) {
+      const auto [lo, hi] = rows_of(bl);
+      Vec<D> rr = Vec<D>::Zero();
+      for (std::size_t k = lo; k < hi; ++k) {
+        const auto i = static_cast<std::size_t>(particle_of_row_[k]);
+        x_[k] = u[i];
+        rhs_[k] = scale_[k] * b[i] + wall_term_[k];
+        rr += rhs_[k].cwiseAbs2();
+      }
+      partial_a_[static_cast<std::size_t>(bl)] = rr;
     }
-    const Vec<D> rz_new = deterministic_sum<D>(n, [&](std::size_t k) -> Vec<D> { return r[k].cwiseProduct(z[k]); });
-    Vec<D> beta;
-    for (int a = 0; a < D; ++a) beta[a] = rz[a] > 0 ? rz_new[a] / rz[a] : 0;
-    rz = rz_new;
-#pragma omp parallel for schedule(static)
-    for (Index k = 0; k < static_cast<Index>(n); ++k) {
-      const auto uk = static_cast<std::size_t>(k);
-      p[uk] = z[uk] + beta.cwiseProduct(p[uk]);
+    // Relative to the whole right-hand side: a component that is zero (flow along one axis) is
+    // converged once its residual is small against the others, not against zero. Every thread
+    // computes the same scalars from the same slots in the same order. A slot read after a
+    // barrier is written again only after the next one: here partial_a_ is next written by A p,
+    // after the barrier of the loop below.
+    const Real ref2 = std::max(total(partial_a_).sum(), Real(1e-300));
+    const Vec<D> tgt2 = Vec<D>::Constant(s.relative_tolerance * s.relative_tolerance * ref2);
+#pragma omp for schedule(static)
+    for (Index bl = 0; bl < block_count; ++bl) {
+      const auto [lo, hi] = rows_of(bl);
+      Vec<D> rr = Vec<D>::Zero(), rz = Vec<D>::Zero();
+      for (std::size_t k = lo; k < hi; ++k) {
+        r_[k] = rhs_[k] - product_row(x_, k);
+        z_[k] = r_[k] / diagonal_[k];
+        p_[k] = z_[k];
+        rr += r_[k].cwiseAbs2();
+        rz += r_[k].cwiseProduct(z_[k]);
+      }
+      partial_b_[static_cast<std::size_t>(bl)] = rr;
+      partial_c_[static_cast<std::size_t>(bl)] = rz;
     }
-    res2 = residual2();
-    ++report.iterations;
+    Vec<D> r2 = total(partial_b_), rz = total(partial_c_);
+    Index iterations = 0;
+    while (!(r2.array() <= tgt2.array()).all() && iterations < s.max_iterations) {
+      // q = A p and p.q.
+#pragma omp for schedule(static)
+      for (Index bl = 0; bl < block_count; ++bl) {
+        const auto [lo, hi] = rows_of(bl);
+        Vec<D> pq = Vec<D>::Zero();
+        for (std::size_t k = lo; k < hi; ++k) {
+          q_[k] = product_row(p_, k);
+          pq += p_[k].cwiseProduct(q_[k]);
+        }
+        partial_a_[static_cast<std::size_t>(bl)] = pq;
+      }
+      const Vec<D> pq = total(partial_a_);
+      Vec<D> alpha;
+      for (int a = 0; a < D; ++a)
+        alpha[a] = pq[a] > 0 ? rz[a] / pq[a] : 0;  // a converged component stops moving
+                                                   // x, r, z, with r.z and r.r.
+#pragma omp for schedule(static)
+      for (Index bl = 0; bl < block_count; ++bl) {
+        const auto [lo, hi] = rows_of(bl);
+        Vec<D> rr = Vec<D>::Zero(), rz_new = Vec<D>::Zero();
+        for (std::size_t k = lo; k < hi; ++k) {
+          x_[k] += alpha.cwiseProduct(p_[k]);
+          r_[k] -= alpha.cwiseProduct(q_[k]);
+          z_[k] = r_[k] / diagonal_[k];
+          rz_new += r_[k].cwiseProduct(z_[k]);
+          rr += r_[k].cwiseAbs2();
+        }
+        partial_b_[static_cast<std::size_t>(bl)] = rr;
+        partial_c_[static_cast<std::size_t>(bl)] = rz_new;
+      }
+      const Vec<D> rz_new = total(partial_c_);
+      Vec<D> beta;
+      for (int a = 0; a < D; ++a) beta[a] = rz[a] > 0 ? rz_new[a] / rz[a] : 0;
+      rz = rz_new;
+      r2 = total(partial_b_);
+#pragma omp for schedule(static)
+      for (Index bl = 0; bl < block_count; ++bl) {
+        const auto [lo, hi] = rows_of(bl);
+        for (std::size_t k = lo; k < hi; ++k) p_[k] = z_[k] + beta.cwiseProduct(p_[k]);
+      }
+      ++iterations;
+    }
+#pragma omp single
+    {
+      report.iterations = iterations;
+      res2 = r2;
+      target2 = tgt2;
+      reference2 = ref2;
+    }
+    // The solution back into particle indexing.
+#pragma omp for schedule(static)
+    for (Index bl = 0; bl < block_count; ++bl) {
+      const auto [lo, hi] = rows_of(bl);
+      for (std::size_t k = lo; k < hi; ++k) u[static_cast<std::size_t>(particle_of_row_[k])] = x_[k];
+    }
   }
-  report.converged = done(res2);
+  report.converged = (res2.array() <= target2.array()).all();
   Real worst = 0;
   for (int a = 0; a < D; ++a) worst = std::max(worst, std::sqrt(res2[a] / reference2));
   report.relative_residual = worst;
-  for (std::size_t k = 0; k < n; ++k) u[static_cast<std::size_t>(particle_of_row_[k])] = x[k];
   return report;
 }
 

@@ -21,21 +21,10 @@ void harmonic_mean_term(const ViscousInput<D>& in, std::span<Vec<D>> out) {
     if (!in.is_wall[ui]) {
       const Real eta_i = in.viscosity[ui];
       in.grid.for_each_neighbour(in.position, i, in.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
-        const auto uj = static_cast<std::size_t>(j);
-        const Real eta_j = in.is_wall[uj] ? eta_i : in.viscosity[uj];
-        const Real w = in.kernel(r) * in.pair_factor(ui, uj, d, r);
-        if (in.is_wall[uj] && in.wall_scale && in.wall_scale->applies(ui, uj)) {
-          const Real c_ig = c * pair_viscosity(eta_i, eta_j) * w;
-          scaled.coupling += c_ig;
-          scaled.flux += c_ig * in.velocity[uj];
-          return;
-        }
-        sum += pair_viscosity(eta_i, eta_j) * (in.velocity[uj] - in.velocity[ui]) * w;
+        harmonic_mean_pair(in, ui, eta_i, static_cast<std::size_t>(j), d, r, in.kernel(r), c, sum, scaled);
       });
     }
-    out[ui] = c * sum;
-    // The scaled ghost couplings: s_i sum_g c_ig (u_g - u_i).
-    if (scaled.coupling > 0) out[ui] += in.wall_scale->scale[ui] * (scaled.flux - scaled.coupling * in.velocity[ui]);
+    out[ui] = harmonic_mean_total(in, ui, sum, scaled, c);
   }
 }
 

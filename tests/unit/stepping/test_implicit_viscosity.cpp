@@ -8,6 +8,10 @@
 
 #include <Eigen/Dense>
 
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
 #include <random>
 
 using namespace wcmps;
@@ -109,4 +113,59 @@ TEST_CASE("implicit viscosity: a uniform velocity with walls moving alike is a f
   CHECK(rep.converged);
   for (std::size_t i = 0; i < u.size(); ++i)
     if (!s.wall[i]) CHECK((u[i] - Vec<2>(0.3, -0.2)).norm() <= 1e-9);
+}
+
+TEST_CASE("implicit viscosity: CG on several blocks gives the same bits on 1, 2 and 3 threads, solve after solve") {
+  // 12,000 particles: about 10,800 rows, three reduction blocks of 4096 and far above the rows
+  // under which the solve runs on one thread, so that the parallel region, its per-block partial
+  // sums and its barriers are what runs. Twenty solves per thread count: a race between one
+  // thread reading the partial sums and another writing the next ones made the threads leave the
+  // CG loop at different iterations and wait for each other for ever (a hang the test's time
+  // limit catches) or, had it not hung, would make the bits differ.
+  RandomSet s = random_set(12000, 11);
+  const mps::Kernel kernel{mps::KernelType::spiky, 0.0155};
+  const auto lc = mps::lattice_constants<2>(kernel, 0.005);
+  mps::CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), kernel.re);
+  grid.build(s.x);
+  const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
+  ImplicitViscousOperator<2> op;
+  op.assemble(in, s.rho, 1e-2);
+  REQUIRE(op.rows() > 2 * 4096);
+  ImplicitSolverSettings settings;
+  settings.relative_tolerance = 1e-10;
+  settings.max_iterations = 2000;
+  const int saved = omp_get_max_threads();
+  std::vector<Vec<2>> reference;
+  ImplicitSolveReport first;
+  for (const int threads : {1, 2, 3}) {
+    CAPTURE(threads);
+    omp_set_num_threads(threads);
+    for (int repeat = 0; repeat < 20; ++repeat) {
+      std::vector<Vec<2>> u(s.u.size(), Vec<2>::Zero());
+      const ImplicitSolveReport rep = op.solve(s.u, u, settings);
+      REQUIRE(rep.converged);
+      if (reference.empty()) {
+        reference = u;
+        first = rep;
+        CHECK(rep.iterations > 5);  // a real solve, not a fixed point
+      }
+      CHECK(rep.iterations == first.iterations);
+      CHECK(std::memcmp(u.data(), reference.data(), u.size() * sizeof(Vec<2>)) == 0);
+    }
+  }
+  omp_set_num_threads(saved);
+  // And the solution is the system's: A u = rhs to the tolerance, by the operator's own product.
+  std::vector<Vec<2>> compact(op.rows()), product(op.rows());
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    if (op.row_of(i) >= 0) compact[static_cast<std::size_t>(op.row_of(i))] = reference[i];
+  op.multiply(compact, product);
+  Real residual2 = 0, rhs2 = 0;
+  for (int axis = 0; axis < 2; ++axis) {
+    const Eigen::VectorXd rhs = op.right_hand_side(s.u, axis);
+    for (std::size_t k = 0; k < op.rows(); ++k) {
+      residual2 += std::pow(product[k][axis] - rhs[static_cast<Eigen::Index>(k)], 2);
+      rhs2 += std::pow(rhs[static_cast<Eigen::Index>(k)], 2);
+    }
+  }
+  CHECK(std::sqrt(residual2 / rhs2) <= 2e-10);
 }

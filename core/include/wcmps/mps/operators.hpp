@@ -32,6 +32,7 @@
 #include "wcmps/base/real.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/kernel.hpp"
+#include "wcmps/mps/neighbour_walk.hpp"
 
 namespace wcmps::mps {
 
@@ -64,6 +65,24 @@ void weighted_average(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& 
 template <int D>
 void gradient(const CellGrid<D>& grid, FieldIn<Vec<D>> x, const Kernel& kernel, Real n0, FieldIn<Real> f,
               FieldOut<Vec<D>> out, ActiveMask active = {});
+
+/// p_hat_i of Eq. (p_grad, erratum 3): min(p_i, min_j p_j) over i's neighbours.
+template <int D>
+Real minimum_pressure(std::span<const Real> p, std::size_t i, std::span<const Neighbour<D>> near) noexcept {
+  Real p_hat = p[i];
+  for (const Neighbour<D>& nb : near) {
+    const Real pj = p[static_cast<std::size_t>(nb.j)];
+    if (pj < p_hat) p_hat = pj;
+  }
+  return p_hat;
+}
+
+/// One pair's term of Eq. (p_grad): (p_j - p_hat_i) W_ij / r_ij^2 r_ij_vector, for r_ij > 0 (the
+/// caller skips coincident pairs), with w = W(r_ij).
+template <int D>
+Vec<D> pressure_gradient_pair(Real p_j, Real p_hat, const Neighbour<D>& nb, Real w) noexcept {
+  return ((p_j - p_hat) * w / (nb.r * nb.r)) * nb.d;
+}
 
 /// Eq. (p_grad, erratum 3): <grad p>_i / rho_i =
 ///   D/(rho_i n0) sum_{j!=i} (p_j - p_hat_i)/r_ij e_ij W(r_ij, r_e),

@@ -50,6 +50,17 @@ class ImplicitViscousOperator {
   Index row_of(std::size_t particle) const { return row_of_particle_[particle]; }
 
  private:
+  /// Below this many rows the solve and the product run on one thread: the work of a pass is then
+  /// shorter than the barriers it would pay.
+  static constexpr std::size_t serial_rows = 1024;
+  /// Row k of A x (k a compact row).
+  Vec<D> product_row(std::span<const Vec<D>> x, std::size_t k) const {
+    Vec<D> s = diagonal_[k] * x[k];
+    for (auto e = row_start_[k]; e < row_start_[k + 1]; ++e)
+      s += value_[static_cast<std::size_t>(e)] * x[static_cast<std::size_t>(col_[static_cast<std::size_t>(e)])];
+    return s;
+  }
+
   std::vector<Index> particle_of_row_;  // compact row -> particle index
   std::vector<Index> row_of_particle_;  // particle index -> compact row (-1: wall)
   std::vector<Index> row_start_;        // CSR
@@ -58,6 +69,10 @@ class ImplicitViscousOperator {
   std::vector<Real> diagonal_;     // rho_i/dt + sum_j c_ij (walls included)
   std::vector<Vec<D>> wall_term_;  // sum over ghost j of c_ij u_j (right-hand side)
   std::vector<Real> scale_;        // rho_i / dt
+  // The solver's workspace, kept between solves (no allocation in the step once sized): the
+  // compact vectors of CG and the per-block partial sums.
+  std::vector<Vec<D>> x_, rhs_, r_, z_, p_, q_;
+  std::vector<Vec<D>> partial_a_, partial_b_, partial_c_;
 };
 
 extern template class ImplicitViscousOperator<2>;

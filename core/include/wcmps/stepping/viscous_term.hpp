@@ -70,6 +70,32 @@ struct ViscousInput {
   }
 };
 
+/// One pair's term of Eq. (SS2) for phase particle i (viscosity eta_i) and neighbour j at offset d,
+/// distance r, w = W(r_ij): eta_ij (u_j - u_i) w f_ij is added to `sum` (f_ij: the pair factor), or,
+/// for a ghost whose coupling a wall law scales, c_ig = c eta_ij w f_ij and c_ig u_g to `scaled`.
+template <int D>
+void harmonic_mean_pair(const ViscousInput<D>& in, std::size_t i, Real eta_i, std::size_t j, const Vec<D>& d, Real r,
+                        Real w, Real c, Vec<D>& sum, ScaledCoupling<D>& scaled) noexcept {
+  const Real eta_j = in.is_wall[j] ? eta_i : in.viscosity[j];
+  const Real wf = w * in.pair_factor(i, j, d, r);
+  if (in.is_wall[j] && in.wall_scale && in.wall_scale->applies(i, j)) {
+    const Real c_ig = c * pair_viscosity(eta_i, eta_j) * wf;
+    scaled.coupling += c_ig;
+    scaled.flux += c_ig * in.velocity[j];
+    return;
+  }
+  sum += pair_viscosity(eta_i, eta_j) * (in.velocity[j] - in.velocity[i]) * wf;
+}
+
+/// Eq. (SS2) for particle i from its pair sums: c sum, plus s_i sum_g c_ig (u_g - u_i) for the scaled ghosts.
+template <int D>
+Vec<D> harmonic_mean_total(const ViscousInput<D>& in, std::size_t i, const Vec<D>& sum, const ScaledCoupling<D>& scaled,
+                           Real c) noexcept {
+  Vec<D> out = c * sum;
+  if (scaled.coupling > 0) out += in.wall_scale->scale[i] * (scaled.flux - scaled.coupling * in.velocity[i]);
+  return out;
+}
+
 /// (div tau)_i for every phase particle i (walls: zero). `stress` is scratch space of size N
 /// used by operator III only.
 template <int D>
