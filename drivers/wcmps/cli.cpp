@@ -19,7 +19,7 @@ const char* usage() {
   return "usage:\n"
          "  wcmps run SCENE.json -o OUT [--threads N] [--set PATH=JSON]... [--t-end T] [--max-steps N]\n"
          "            [--log-level trace|debug|info|warn|error] [--quiet] [--overwrite] [--max-memory SIZE]\n"
-         "            [--restart latest|CHECKPOINT]\n"
+         "            [--restart latest|CHECKPOINT] [--fixed-threads]\n"
          "  wcmps check SCENE.json [--set PATH=JSON]... [--max-memory SIZE]\n"
          "  wcmps plugins [NAME]\n"
          "  wcmps plugins --write-manifest PLUGIN.so   (what wcmps_add_plugin runs after a build)\n"
@@ -79,6 +79,8 @@ Options parse(int argc, char** argv) {
         bad(fmt::format("--threads {}: at most {} ({} per CPU this process may run on, of which there are {})", n, most,
                         threads_per_cpu_limit, cpus));
       o.threads = n;
+    } else if (a == "--fixed-threads" && o.command == "run") {
+      o.fixed_threads = true;
     } else if (a == "--t-end") {
       const double t = number<double>(a, value());
       if (!(t > 0) || !std::isfinite(t)) bad("--t-end: expected a time > 0 [s]");

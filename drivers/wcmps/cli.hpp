@@ -24,6 +24,7 @@ struct Options {
   std::string log_level = "info";
   bool quiet = false;
   bool overwrite = false;
+  bool fixed_threads = false;     // --fixed-threads: no fewer threads on a loaded machine
   std::vector<std::string> argv;  // the whole command line, for the record
 };
 

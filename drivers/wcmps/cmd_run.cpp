@@ -4,6 +4,7 @@
 
 #include "logging.hpp"
 #include "signals.hpp"
+#include "wait_policy.hpp"
 #include "wcmps/base/errors.hpp"
 #include "wcmps/base/version.hpp"
 #include "wcmps/output/run_output.hpp"
@@ -38,8 +39,8 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
   output::RunOutput out(o.output, o.overwrite, scene.output.formats, checkpoint.has_value());
   add_log_file(out.dir() / "log.txt", checkpoint.has_value());
 
-  spdlog::info("wcmps {} (git {}), {}, {} OpenMP threads", version(), git_revision(), compiler_description(),
-               omp_get_max_threads());
+  spdlog::info("wcmps {} (git {}), {}, {} OpenMP threads at most, {}", version(), git_revision(),
+               compiler_description(), omp_get_max_threads(), wait_policy_description());
   spdlog::info("{}", size.describe());
   spdlog::info("scene {}: {}-D, {} phase particles, {} wall particles, dl = {} m, r_e = {} m", scene.source.string(), D,
                sim.generation().phase_particles, sim.generation().wall_particles, scene.spacing, sim.kernel().re);
@@ -62,6 +63,8 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
   run["git_revision"] = git_revision();
   run["compiler"] = compiler_description();
   run["threads"] = omp_get_max_threads();
+  run["openmp_wait"] = wait_policy_description();
+  run["threads_adapt"] = !o.fixed_threads;
   run["started"] = now_iso();
   run["phase_particles"] = sim.generation().phase_particles;
   run["wall_particles"] = sim.generation().wall_particles;
@@ -83,6 +86,7 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
   if (o.max_steps) options.max_steps = static_cast<Index>(*o.max_steps);
   options.restart = checkpoint;
   options.stop_signal = &stop_signal();
+  options.adapt_threads = !o.fixed_threads;
   // Written once the initial state is, or once the checkpoint has been restored: a checkpoint that
   // does not fit leaves the earlier run's record as it was.
   options.started = [&]() { out.write_json("resolved_scene.json", resolved); };
@@ -94,6 +98,7 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
       s.steps, s.time, s.stopped_by, s.wall_seconds,
       static_cast<double>(s.steps) * static_cast<double>(sim.particles().size()) / std::max(s.wall_seconds, 1e-9),
       s.max_mach, s.max_density_error);
+  spdlog::info("threads: {}", s.threads_used);
   std::string split;
   const StepTimers& t = sim.timers();
   const Real total = std::max(t.total(), 1e-12);

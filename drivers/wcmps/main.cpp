@@ -1,6 +1,7 @@
 // wcmps: the driver. Maps errors to the documented exit codes:
 // 0 done, 2 bad input, 3 numerical failure, 4 I/O failure (1: internal error).
 #include "cli.hpp"
+#include "wait_policy.hpp"
 
 #include "wcmps/base/errors.hpp"
 
@@ -11,6 +12,7 @@
 
 int main(int argc, char** argv) {
   using namespace wcmps;
+  cli::apply_wait_policy(argc, argv);  // before OpenMP runs anything (it may start the driver again)
   try {
     const cli::Options o = cli::parse(argc, argv);
     if (o.command == "help") {

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace wcmps {
 
@@ -61,17 +63,33 @@ Diagnostics Simulation<D>::diagnostics() const {
   const auto& rho = particles_.density();
   const auto& n = particles_.number_density();
   const auto N = static_cast<Index>(particles_.size());
-  Real ke = 0, pe = 0, vmax2 = 0, dn = 0;
+  // The energies as sums over fixed blocks of particles added in block order, the maxima exact:
+  // the same bits for any thread count, so that the thread governor (thread_governor.hpp) changes
+  // no figure of diagnostics.csv.
+  constexpr Index block = 4096;
+  const Index blocks = (N + block - 1) / block;
+  std::vector<Real> ke_of(static_cast<std::size_t>(blocks)), pe_of(ke_of.size());
+  Real vmax2 = 0, dn = 0;
   const Vec<D> g = context_.gravity;
-#pragma omp parallel for reduction(+ : ke, pe) reduction(max : vmax2, dn)
-  for (Index i = 0; i < N; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    if (!phase_mask_[ui]) continue;
-    const Real m = rho[ui] * volume;
-    ke += 0.5 * m * u[ui].squaredNorm();
-    pe -= m * g.dot(x[ui]);
-    vmax2 = std::max(vmax2, u[ui].squaredNorm());
-    dn = std::max(dn, std::abs(n[ui] / context_.n0 - 1));
+#pragma omp parallel for schedule(static) reduction(max : vmax2, dn)
+  for (Index b = 0; b < blocks; ++b) {
+    Real ke_b = 0, pe_b = 0;
+    for (Index i = b * block; i < std::min(N, (b + 1) * block); ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      if (!phase_mask_[ui]) continue;
+      const Real m = rho[ui] * volume;
+      ke_b += 0.5 * m * u[ui].squaredNorm();
+      pe_b -= m * g.dot(x[ui]);
+      vmax2 = std::max(vmax2, u[ui].squaredNorm());
+      dn = std::max(dn, std::abs(n[ui] / context_.n0 - 1));
+    }
+    ke_of[static_cast<std::size_t>(b)] = ke_b;
+    pe_of[static_cast<std::size_t>(b)] = pe_b;
+  }
+  Real ke = 0, pe = 0;
+  for (std::size_t b = 0; b < ke_of.size(); ++b) {
+    ke += ke_of[b];
+    pe += pe_of[b];
   }
   d.kinetic_energy = ke;
   d.potential_energy = pe;

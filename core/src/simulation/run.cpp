@@ -4,8 +4,10 @@
 #include "wcmps/base/errors.hpp"
 #include "wcmps/measure/recorder.hpp"
 #include "wcmps/simulation/checkpoint.hpp"
+#include "wcmps/simulation/thread_governor.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -163,6 +165,12 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
     throw NumericalError(cause);
   };
 
+  // The thread count: OpenMP's at the start, at most; fewer while they are faster (a loaded machine).
+  const int max_threads = omp_get_max_threads();
+  ThreadGovernorSettings governor_settings;
+  governor_settings.max_threads = options.adapt_threads ? max_threads : 1;
+  ThreadGovernor governor(governor_settings);
+  int threads = max_threads;
   while (sim.time() < t_end - eps) {
     if (options.max_steps && sim.steps() >= *options.max_steps) {
       summary.stopped_by = "max_steps";
@@ -173,7 +181,19 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       summary.signal = options.stop_signal->load();
       break;
     }
+    const auto step_start = Clock::now();
     sim.step(t_end - sim.time());
+    if (options.adapt_threads && max_threads > 1) {
+      std::optional<ThreadChange> kept;
+      const int next = governor.record_step(std::chrono::duration<double>(Clock::now() - step_start).count(), &kept);
+      if (kept)
+        spdlog::info(
+            "step {}: {} thread{} instead of {}: {:.3g} ms per step against {:.3g} ms (other processes are "
+            "taking the cores, or they were given back)",
+            sim.steps(), kept->to, kept->to == 1 ? "" : "s", kept->from, 1e3 * kept->seconds_per_step_to,
+            1e3 * kept->seconds_per_step_from);
+      if (next != threads) omp_set_num_threads(threads = next);
+    }
     // The step's own limit (computed once, inside the step); a step cut to reach t_end is no collapse.
     const TimeStepLimit& limit = sim.last_time_step();
     if (limit.limiter != "t_end" && limit.dt < scene.guards.dt_min)
@@ -214,6 +234,9 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
       wall_at_progress = w;
     }
   }
+  if (threads != max_threads) omp_set_num_threads(max_threads);  // the end-of-run files with every thread
+  summary.threads_used =
+      options.adapt_threads && max_threads > 1 ? governor.summary() : fmt::format("{} (fixed)", max_threads);
   // A signal that came during the last step of the run stops it all the same.
   if (summary.stopped_by == "t_end" && options.stop_signal && options.stop_signal->load() != 0) {
     summary.stopped_by = "signal";

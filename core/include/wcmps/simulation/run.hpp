@@ -18,6 +18,9 @@ struct RunOptions {
   std::optional<std::filesystem::path> restart;   // continue from this checkpoint (simulation/checkpoint.hpp)
   const std::atomic<int>* stop_signal = nullptr;  // non-zero (a signal number): stop after the current step
   std::function<void()> started;                  // called once the initial state is written or restored
+  // The thread count follows the time the steps take, up to OpenMP's count at the start
+  // (simulation/thread_governor.hpp); false: that count throughout (wcmps run --fixed-threads).
+  bool adapt_threads = true;
 };
 
 struct RunSummary {
@@ -29,6 +32,7 @@ struct RunSummary {
   std::string stopped_by;                                // "t_end" | "max_steps" | "signal"
   int signal = 0;                                        // the signal that stopped the run
   std::optional<std::filesystem::path> last_checkpoint;  // the last checkpoint written, if any
+  std::string threads_used;                              // the steps run at each thread count
 };
 
 /// Runs to the end time (or to max_steps, or to a stop signal: then it finishes the step, writes

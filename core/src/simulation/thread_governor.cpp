@@ -1,0 +1,63 @@
+// The thread count of a run from the wall time of its steps (see thread_governor.hpp).
+#include "wcmps/simulation/thread_governor.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace wcmps {
+
+ThreadGovernor::ThreadGovernor(const ThreadGovernorSettings& s) : s_(s), probe_every_(std::max(s.probe_every, 1)) {
+  for (int t = std::max(s.max_threads, 1); t >= 1; t /= 2)
+    if (ladder_.empty() || ladder_.back() != t) ladder_.push_back(t);
+  if (ladder_.back() != 1) ladder_.push_back(1);
+}
+
+int ThreadGovernor::record_step(double seconds, std::optional<ThreadChange>* kept) {
+  ++steps_;
+  ++steps_at_[threads()];
+  if (kept) kept->reset();
+  if (ladder_.size() < 2) return threads();
+  ++window_steps_;
+  window_seconds_ += std::max(seconds, 0.0);
+  if (window_steps_ < s_.min_window_steps || window_seconds_ < s_.window_seconds) return threads();
+  const double per_step = window_seconds_ / static_cast<double>(window_steps_);
+  window_steps_ = 0;
+  window_seconds_ = 0;
+  if (probing_) {
+    probing_ = false;
+    windows_since_probe_ = 0;
+    if (per_step < (1 - s_.margin) * steady_per_step_) {  // the probe won: stay
+      if (kept) *kept = ThreadChange{steps_, ladder_[steady_], ladder_[current_], steady_per_step_, per_step};
+      steady_ = current_;
+      steady_per_step_ = per_step;
+      probe_every_ = std::max(s_.probe_every, 1);
+    } else {  // back, and probe less often
+      current_ = steady_;
+      probe_every_ = std::min(2 * probe_every_, std::max(s_.max_probe_every, 1));
+    }
+    return threads();
+  }
+  steady_per_step_ = per_step;
+  if (++windows_since_probe_ < probe_every_) return threads();
+  // A probe: one step along the ladder, alternately towards fewer and more threads.
+  const bool can_down = current_ + 1 < ladder_.size(), can_up = current_ > 0;
+  const bool down = can_down && (probe_down_next_ || !can_up);
+  probe_down_next_ = !down;
+  steady_ = current_;
+  current_ = down ? current_ + 1 : current_ - 1;
+  probing_ = true;
+  return threads();
+}
+
+std::string ThreadGovernor::summary() const {
+  std::string out;
+  for (auto it = steps_at_.rbegin(); it != steps_at_.rend(); ++it) {
+    if (!out.empty()) out += ", ";
+    out += fmt::format("{} thread{} for {} step{}", it->first, it->first == 1 ? "" : "s", it->second,
+                       it->second == 1 ? "" : "s");
+  }
+  return out.empty() ? "no step" : out;
+}
+
+}  // namespace wcmps
