@@ -270,6 +270,9 @@ struct Case {
   std::optional<double> output_s;
   std::uintmax_t output_bytes = 0;
   std::string fault;            // a guard's fault during the run, if any
+  long cg_iterations = 0;       // implicit viscosity: CG iterations over the timed steps
+  long cg_solves = 0;           // and solves
+  std::size_t array_bytes = 0;  // the simulation's per-particle arrays (Simulation::memory_use)
   std::vector<double> samples;  // wall seconds of every run of this case (--repeat)
 
   std::size_t total() const { return phase + wall; }
@@ -311,6 +314,7 @@ void run_case(const Scene& scene, const Registry& registry, const Options& o, co
 
   for (long k = 0; k < c.warmup && sim.time() < t_end; ++k) one_step(false);
   sim.timers().reset();
+  (void)sim.take_solver_stats();
   const Real time0 = sim.time();
   const double cpu0 = process_cpu_seconds();
   const long switches0 = involuntary_switches();
@@ -325,6 +329,10 @@ void run_case(const Scene& scene, const Registry& registry, const Options& o, co
     c.phase_s[static_cast<std::size_t>(p)] = sim.timers().seconds(static_cast<Stage>(p));
   c.sim_time = sim.time() - time0;
   c.dt = sim.last_time_step().dt;
+  const auto solver = sim.take_solver_stats();
+  c.cg_iterations = static_cast<long>(solver.iterations);
+  c.cg_solves = static_cast<long>(solver.solves);
+  for (const auto& a : sim.memory_use()) c.array_bytes += a.bytes;
 
   if (o.write_output) {
     const fs::path dir = tmp / fmt::format("case_{}_{}", c.phase, c.threads);
@@ -371,6 +379,19 @@ void print_tables(const std::vector<Case>& cases) {
         si(c.particle_steps_per_s()), us, c.wall_s > 0 ? c.cpu_s / c.wall_s : 0.0, c.preempted, c.setup_s,
         c.output_s ? fmt::format("{:.3f}", *c.output_s) : "-",
         c.output_s ? fmt::format("{:.1f}", static_cast<double>(c.output_bytes) / 1e6) : "-");
+  }
+
+  fmt::print("\n### Implicit solve and memory\n\n");
+  fmt::print(
+      "| target | threads | CG solves | CG iterations per solve | predictor (CG) share | arrays held [B / particle] "
+      "|\n");
+  fmt::print("|---|---:|---:|---:|---:|---:|\n");
+  for (const Case& c : cases) {
+    const double predictor = c.phase_s[static_cast<std::size_t>(Stage::predictor)];
+    fmt::print("| {} | {} | {} | {} | {:.1f}% | {:.0f} |\n", size_label(c.target), c.threads, c.cg_solves,
+               c.cg_solves > 0 ? fmt::format("{:.1f}", static_cast<double>(c.cg_iterations) / c.cg_solves) : "-",
+               c.wall_s > 0 ? 100 * predictor / c.wall_s : 0.0,
+               c.total() > 0 ? static_cast<double>(c.array_bytes) / c.total() : 0.0);
   }
 
   fmt::print("\n### Time per phase of the step (seconds over the timed steps, and percent of the wall time)\n\n");
@@ -475,6 +496,9 @@ Json to_json(const Options& o, const std::vector<Case>& cases, const std::vector
     k["phases"] = ph;
     k["simulated_seconds"] = c.sim_time;
     k["last_dt"] = c.dt;
+    k["cg_iterations"] = c.cg_iterations;
+    k["cg_solves"] = c.cg_solves;
+    k["array_bytes_per_particle"] = c.total() > 0 ? static_cast<double>(c.array_bytes) / c.total() : 0.0;
     if (c.output_s) {
       k["vtu_output_seconds"] = *c.output_s;
       k["vtu_output_bytes"] = c.output_bytes;

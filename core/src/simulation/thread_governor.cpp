@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace wcmps {
 
@@ -24,16 +25,26 @@ int ThreadGovernor::record_step(double seconds, std::optional<ThreadChange>* kep
   const double per_step = window_seconds_ / static_cast<double>(window_steps_);
   window_steps_ = 0;
   window_seconds_ = 0;
-  if (probing_) {
-    probing_ = false;
+  if (phase_ == Phase::probe) {  // back to the steady count for one more window
+    probe_per_step_ = per_step;
+    std::swap(current_, steady_);
+    phase_ = Phase::confirm;
+    return threads();
+  }
+  if (phase_ == Phase::confirm) {
+    // The probe against the steady windows before and after it: a step cost that drifts (a flow
+    // speeding up, the CG taking more iterations) shifts both alike.
+    phase_ = Phase::steady;
     windows_since_probe_ = 0;
-    if (per_step < (1 - s_.margin) * steady_per_step_) {  // the probe won: stay
-      if (kept) *kept = ThreadChange{steps_, ladder_[steady_], ladder_[current_], steady_per_step_, per_step};
+    const double steady = 0.5 * (steady_per_step_ + per_step);
+    if (probe_per_step_ < (1 - s_.margin) * steady) {  // the probe won: move there
+      if (kept) *kept = ThreadChange{steps_, ladder_[current_], ladder_[steady_], steady, probe_per_step_};
+      current_ = steady_;
+      steady_per_step_ = probe_per_step_;  // the cost at the new count, until its own window
+      probe_every_ = std::max(s_.probe_every, 1);
+    } else {  // stay, and probe less often
       steady_ = current_;
       steady_per_step_ = per_step;
-      probe_every_ = std::max(s_.probe_every, 1);
-    } else {  // back, and probe less often
-      current_ = steady_;
       probe_every_ = std::min(2 * probe_every_, std::max(s_.max_probe_every, 1));
     }
     return threads();
@@ -46,7 +57,7 @@ int ThreadGovernor::record_step(double seconds, std::optional<ThreadChange>* kep
   probe_down_next_ = !down;
   steady_ = current_;
   current_ = down ? current_ + 1 : current_ - 1;
-  probing_ = true;
+  phase_ = Phase::probe;
   return threads();
 }
 

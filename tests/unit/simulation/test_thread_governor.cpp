@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <functional>
 
 using namespace wcmps;
@@ -88,4 +89,27 @@ TEST_CASE("thread governor: the ladder halves from the most threads down to one"
   CHECK(kept->from == 4);
   CHECK(kept->to == 2);
   CHECK(kept->seconds_per_step_to < kept->seconds_per_step_from);
+}
+
+TEST_CASE("thread governor: a step cost that falls as the run goes on does not make it switch") {
+  // Two threads 1.1 times faster than one, and the cost of a step falling by 20 % per second of
+  // the run (a flow coming to rest). A probe window at one thread, compared with the window before
+  // it alone, would look 1.1 / 1.25 = 0.88 times as costly and win; against the mean of the
+  // windows before and after it, it loses.
+  ThreadGovernor g(settings(2));
+  double elapsed = 0;
+  bool changed = false;
+  Index steps = 0;
+  std::optional<ThreadChange> kept;
+  while (elapsed < 15) {
+    const double base = 0.1 * std::pow(0.8, elapsed);
+    const double seconds = g.threads() == 2 ? base / 1.1 : base;
+    elapsed += seconds;
+    g.record_step(seconds, &kept);
+    changed = changed || kept.has_value();
+    ++steps;
+  }
+  CHECK(steps > 500);
+  CHECK_FALSE(changed);
+  CHECK(g.steps_per_count().at(2) > 2 * g.steps_per_count().at(1));  // one thread: the probes only
 }

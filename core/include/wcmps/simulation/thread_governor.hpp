@@ -4,7 +4,9 @@
 // step's barriers waits for a descheduled thread, and two threads can run several times slower
 // than one. The governor runs windows of steps (at least min_window_steps and window_seconds of
 // wall time) at the current count and, now and then, one window at a neighbouring count of the
-// ladder max, max/2, ..., 1; it keeps whichever took less time per step. A probe that loses
+// ladder max, max/2, ..., 1, then one more at the current count; it moves to the probed count
+// when that took less time per step than the mean of the windows around it (so a step cost that
+// drifts, as a flow speeds up, favours neither). A probe that loses
 // doubles the windows until the next one (up to max_probe_every), so a quiet machine pays for
 // probing about 1 % of its time. Every field of the state is computed identically for any thread
 // count (docs/benchmarks.md), so changing the count changes no result, only the time.
@@ -52,12 +54,14 @@ class ThreadGovernor {
   ThreadGovernorSettings s_;
   std::vector<int> ladder_;  // max, max/2, ..., 1 (distinct)
   std::size_t current_ = 0;  // index into ladder_ of the count that runs now
-  std::size_t steady_ = 0;   // the count a probe returns to when it loses
-  bool probing_ = false;
+  std::size_t steady_ = 0;   // during a probe the count it returns to; during the window after, the probed one
+  enum class Phase { steady, probe, confirm };
+  Phase phase_ = Phase::steady;  // probe: a window at the probed count; confirm: one more at the steady count
   bool probe_down_next_ = true;  // probes alternate between fewer and more threads
   Index window_steps_ = 0;
   double window_seconds_ = 0;
   double steady_per_step_ = 0;  // seconds per step of the last steady window
+  double probe_per_step_ = 0;   // seconds per step of the probe window
   int windows_since_probe_ = 0;
   int probe_every_;
   Index steps_ = 0;
