@@ -85,7 +85,10 @@ std::map<std::string, ParameterTable> make_tables() {
       .integer("max_iterations", 1000, Range::closed(1, 1e7), "iteration limit; not converging is a run-time fault")
       .integer(
           "picard_iterations", 0, Range::closed(0, 100),
-          "extra solves with the viscosity re-evaluated from the predicted velocity (0: lagged from the last step)");
+          "extra solves with the viscosity re-evaluated from the predicted velocity (0: lagged from the last step)")
+      .choice("initial_guess", {"extrapolated", "last_velocity"}, "extrapolated",
+              "where conjugate gradients start: extrapolated, u^t + dt a with a = (u* - u^t)/dt of the last step "
+              "(fewer iterations where the flow changes smoothly); last_velocity, u^t");
   t["eos"]
       .real("gamma", "-", 7.0, Range::closed(1, 20), "Tait exponent gamma")
       .optional_real("sound_speed", "m/s", Range::positive(),
@@ -415,7 +418,9 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   s.numerics.viscous_integration =
       option_of(num.string("viscous_integration"),
                 {ViscousIntegration::automatic, ViscousIntegration::explicit_step, ViscousIntegration::implicit_step});
-  s.numerics.implicit = {imp.real("tolerance"), imp.integer("max_iterations"), imp.integer("picard_iterations")};
+  s.numerics.implicit = {
+      imp.real("tolerance"), imp.integer("max_iterations"), imp.integer("picard_iterations"),
+      option_of(imp.string("initial_guess"), {InitialGuess::extrapolated, InitialGuess::last_velocity})};
   resolved["numerics"] = num.resolved();
   resolved["numerics"]["eos"] = eos.resolved();
   resolved["numerics"]["implicit"] = imp.resolved();

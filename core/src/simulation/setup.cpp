@@ -162,6 +162,8 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   resolve_front_reference<D>(scene_, particles_, context_);  // output.front's l0, h0, ... (measure/)
   derive_sound_speed();
   choose_viscous_integration();
+  if (implicit_ && scene_.numerics.implicit.initial_guess == InitialGuess::extrapolated)
+    predictor_acceleration_ = particles_.add(fields::predictor_acceleration<D>);  // zero: u^t at the first step
   rebuild_index_lists();
   setup_models();
 

@@ -193,7 +193,9 @@ template <int D>
 void Simulation<D>::predict_implicit(Real dt) {
   // Backward Euler for the viscous part (operator II, Eq. SS2): solve
   // rho u* / dt - sum_j c_ij (u*_j - u*_i) = rho b / dt, b = u^t + dt (g + f/rho - (1 - alpha) grad p^t),
-  // warm-started from u^t; the viscosity is lagged (Picard), re-evaluated picard_iterations times.
+  // warm-started from u^t, or from u^t + dt a with a = (u* - u^t)/dt of the last step
+  // (numerics.implicit.initial_guess); the viscosity is lagged (Picard), re-evaluated
+  // picard_iterations times.
   auto& u = particles_.velocity();
   const auto& rho = particles_.density();
   const Real alpha = scene_.numerics.alpha;
@@ -211,6 +213,19 @@ void Simulation<D>::predict_implicit(Real dt) {
               : u[ui];
     }
   }
+  // The extrapolated guess; a keeps u^t meanwhile, so that a = (u* - u^t)/dt after the solves.
+  std::span<Vec<D>> a = predictor_acceleration_ ? predictor_acceleration_.span() : std::span<Vec<D>>{};
+  if (!a.empty()) {
+    ScopedStageTimer timer(timers_, Stage::predictor);
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < N; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      if (!phase_mask_[ui]) continue;
+      const Vec<D> last = a[ui];
+      a[ui] = u[ui];
+      u[ui] += dt * last;
+    }
+  }
   const ImplicitSolverSettings settings{scene_.numerics.implicit.tolerance, scene_.numerics.implicit.max_iterations};
   for (Index k = 0; k <= scene_.numerics.implicit.picard_iterations; ++k) {
     if (k > 0) {  // the viscosity (and what the hooks derive from it) from the predicted velocity
@@ -224,6 +239,14 @@ void Simulation<D>::predict_implicit(Real dt) {
     ++solver_stats_.solves;
     solver_stats_.max_residual = std::max(solver_stats_.max_residual, last_solve_.relative_residual);
     if (!last_solve_.converged) break;
+  }
+  if (!a.empty()) {
+    ScopedStageTimer timer(timers_, Stage::predictor);
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < N; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      if (phase_mask_[ui]) a[ui] = (u[ui] - a[ui]) / dt;
+    }
   }
 }
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace wcmps {
 
@@ -23,6 +25,8 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
       particle_of_row_.push_back(static_cast<Index>(i));
     }
   const std::size_t rows = particle_of_row_.size();
+  if (rows > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::length_error("implicit viscosity: more than 2^31 - 1 phase particles in one system");
   const Real k = 4.0 * D / (in.lambda * in.n0);
   // Pass 1: row lengths (phase neighbours only).
   row_start_.assign(rows + 1, 0);
@@ -66,7 +70,7 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
                                  if (wall_j) {
                                    wall += c * in.velocity[uj];
                                  } else {
-                                   col_[pos] = row_of_particle_[uj];
+                                   col_[pos] = static_cast<std::int32_t>(row_of_particle_[uj]);
                                    value_[pos] = -c;
                                    ++pos;
                                  }

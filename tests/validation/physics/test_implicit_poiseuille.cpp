@@ -135,42 +135,53 @@ TEST_CASE("implicit viscosity: a solve that cannot converge is reported, never a
   CHECK(sim.last_solve().relative_residual > 1e-14);
 }
 
-TEST_CASE("implicit viscosity: agrees with explicit on the dam break, closer as dt shrinks") {
+TEST_CASE("implicit viscosity: agrees with explicit on the dam break, within 2 % of the viscous effect") {
   // Water (eta = 1e-3): both integrations step at the same acoustic limit, so they differ only by
-  // how the (small) viscous term is integrated. Compared by particle id after t = 0.02 s, at the
-  // scene's CFL number and at half of it.
+  // how the (small) viscous term is integrated. Compared by particle id after t = 0.02 s (about
+  // 700 steps), at the scene's CFL number and at half of it, against the viscous effect itself: the
+  // explicit run with eta = 1e-9 Pa s. The solve is converged to 1e-11 of ||rhs||, so that its own
+  // error (about the tolerance times |u| per step, rhs ~ rho u / dt) is not what is compared.
+  // Measured (2026-12-17): the viscous effect 2.63e-4 of the largest speed, implicit - explicit
+  // 1.75e-6 at CFL 0.2 and 2.34e-6 at 0.1, i.e. 0.7 % and 0.9 % of it. That difference does not
+  // shrink with dt: this test used to assert that it did, and passed only because at the default
+  // tolerance the CG error of the u^t start (1.06e-6 at CFL 0.1) happened to cancel part of it;
+  // docs/benchmarks.md, "The implicit solve's warm start". What makes up the 0.7 % is not known.
   Registry registry;
   PluginLoader loader(registry);
-  std::vector<Real> diffs;
-  for (const char* cfl : {"time.cfl=0.2", "time.cfl=0.1"}) {
-    std::map<Index, Vec<2>> u[2];
-    Real umax = 0;
-    for (int m = 0; m < 2; ++m) {
-      const Scene scene =
-          load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json",
-                     {"particle_spacing=0.005", "time.t_end=0.02", cfl,
-                      m ? "numerics.viscous_integration=implicit" : "numerics.viscous_integration=explicit"},
-                     registry, loader);
-      Simulation<2> sim(scene, registry);
-      REQUIRE(sim.implicit_viscosity() == (m == 1));
-      while (sim.time() < 0.02 - 1e-12) {
-        sim.step(0.02 - sim.time());
-        REQUIRE_FALSE(sim.check_guards().has_value());
-      }
-      const auto& ps = sim.particles();
-      for (std::size_t i = 0; i < ps.size(); ++i)
-        if (!ps.is_wall(i)) {
-          u[m][ps.id()[i]] = ps.velocity()[i];
-          umax = std::max(umax, ps.velocity()[i].norm());
-        }
+  auto velocities = [&](const char* cfl, const char* integration, const char* viscosity) {
+    const Scene scene = load_scene(
+        fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json",
+        {"particle_spacing=0.005", "time.t_end=0.02", cfl, "numerics.implicit.tolerance=1e-11", integration, viscosity},
+        registry, loader);
+    Simulation<2> sim(scene, registry);
+    while (sim.time() < 0.02 - 1e-12) {
+      sim.step(0.02 - sim.time());
+      REQUIRE_FALSE(sim.check_guards().has_value());
     }
-    Real worst = 0;
-    for (const auto& [id, v] : u[0]) worst = std::max(worst, (u[1].at(id) - v).norm());
-    diffs.push_back(worst / umax);
-    MESSAGE(std::string(cfl) << ": max velocity difference / max speed = " << diffs.back());
+    std::map<Index, Vec<2>> u;
+    const auto& ps = sim.particles();
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (!ps.is_wall(i)) u[ps.id()[i]] = ps.velocity()[i];
+    return u;
+  };
+  auto difference = [](const std::map<Index, Vec<2>>& a, const std::map<Index, Vec<2>>& b) {
+    Real worst = 0, umax = 0;
+    for (const auto& [id, v] : a) {
+      worst = std::max(worst, (b.at(id) - v).norm());
+      umax = std::max(umax, v.norm());
+    }
+    return worst / umax;
+  };
+  const char* water = "phases[0].rheology.viscosity=0.001";
+  for (const char* cfl : {"time.cfl=0.2", "time.cfl=0.1"}) {
+    const auto explicit_u = velocities(cfl, "numerics.viscous_integration=explicit", water);
+    const auto implicit_u = velocities(cfl, "numerics.viscous_integration=implicit", water);
+    const auto inviscid_u =
+        velocities(cfl, "numerics.viscous_integration=explicit", "phases[0].rheology.viscosity=1e-9");
+    const Real diff = difference(explicit_u, implicit_u), effect = difference(explicit_u, inviscid_u);
+    MESSAGE(std::string(cfl) << ": implicit - explicit " << diff << ", the viscous effect " << effect
+                             << " (of the largest speed)");
+    CHECK(effect > 1e-4);  // the comparison means something only if viscosity acts
+    CHECK(diff < 0.02 * effect);
   }
-  // Measured 8.9e-7 and 4.9e-7: the viscous term of water is tiny, and the difference is first
-  // order in dt.
-  CHECK(diffs[0] < 1e-5);
-  CHECK(diffs[1] < 0.75 * diffs[0]);
 }

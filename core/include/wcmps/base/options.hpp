@@ -29,6 +29,10 @@ enum class PressureGradient { paper, corrected };
 /// Euler with operator II), or automatic: implicit where the explicit viscous limit would bind.
 enum class ViscousIntegration { automatic, explicit_step, implicit_step };
 
+/// Where the implicit viscous solve starts: u^t, or extrapolated, u^t + dt (u* - u^t)/dt of the
+/// last step (simulation.cpp predict_implicit).
+enum class InitialGuess { last_velocity, extrapolated };
+
 /// A phase is a fluid (Omega^f) or a granular material (Omega^g), Sec. 3.2.
 enum class PhaseKind { fluid, granular };
 
@@ -41,6 +45,7 @@ std::string_view option_name(ViscousIntegration v) noexcept;
 std::string_view option_name(StrainRateOperator v) noexcept;
 std::string_view option_name(ViscousLaplacian v) noexcept;
 std::string_view option_name(PressureGradient v) noexcept;
+std::string_view option_name(InitialGuess v) noexcept;
 std::string_view option_name(PhaseKind v) noexcept;
 std::string_view option_name(BodyShape v) noexcept;
 

@@ -41,6 +41,12 @@ inline constexpr FieldName<Real> yield_stress{"yield_stress"};
 /// 1 where the material has yielded (||tau|| > tau_y): written by a rheology with a yield stress.
 inline constexpr FieldName<std::uint8_t> yielded{"yielded"};
 
+/// (u*_i - u_i^t) / dt of the last implicit viscous predictor [m/s^2]: the warm start of the next
+/// solve extrapolates from it (numerics.implicit.initial_guess, simulation.cpp predict_implicit);
+/// present with implicit viscosity, kept in checkpoints so that a restart is exact.
+template <int D>
+inline constexpr FieldName<Vec<D>> predictor_acceleration{"predictor_acceleration"};
+
 /// The scale s_i >= 0 of particle i's viscous coupling with the ghosts flagged in
 /// wall_coupling_scaled (operator II, stepping/viscous_term.hpp); negative: unscaled. Written by a
 /// wall law (a step hook after the viscosity), read by the core's viscous term.

@@ -71,6 +71,7 @@ struct ImplicitSpec {
   Real tolerance = 1e-8;
   Index max_iterations = 1000;
   Index picard_iterations = 0;
+  InitialGuess initial_guess = InitialGuess::extrapolated;
 };
 
 struct NumericsSpec {

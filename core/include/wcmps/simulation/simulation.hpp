@@ -227,6 +227,7 @@ class Simulation {
   ImplicitSolveReport last_solve_;
   SolverStats solver_stats_;
   std::vector<Vec<D>> implicit_rhs_;
+  FieldHandle<Vec<D>> predictor_acceleration_;  // the warm start's (u* - u^t)/dt (initial_guess: extrapolated)
 };
 
 extern template class Simulation<2>;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Sparse>
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -64,11 +65,11 @@ class ImplicitViscousOperator {
   std::vector<Index> particle_of_row_;  // compact row -> particle index
   std::vector<Index> row_of_particle_;  // particle index -> compact row (-1: wall)
   std::vector<Index> row_start_;        // CSR
-  std::vector<Index> col_;
-  std::vector<Real> value_;        // off-diagonal entries: -c_ij
-  std::vector<Real> diagonal_;     // rho_i/dt + sum_j c_ij (walls included)
-  std::vector<Vec<D>> wall_term_;  // sum over ghost j of c_ij u_j (right-hand side)
-  std::vector<Real> scale_;        // rho_i / dt
+  std::vector<std::int32_t> col_;       // 4 bytes: the product reads a third less matrix (rows < 2^31, checked)
+  std::vector<Real> value_;             // off-diagonal entries: -c_ij
+  std::vector<Real> diagonal_;          // rho_i/dt + sum_j c_ij (walls included)
+  std::vector<Vec<D>> wall_term_;       // sum over ghost j of c_ij u_j (right-hand side)
+  std::vector<Real> scale_;             // rho_i / dt
   // The solver's workspace, kept between solves (no allocation in the step once sized): the
   // compact vectors of CG and the per-block partial sums.
   std::vector<Vec<D>> x_, rhs_, r_, z_, p_, q_;
