@@ -11,7 +11,9 @@ namespace wcmps {
 
 namespace {
 
-constexpr std::size_t reduction_block = 4096;  // fixed blocks: thread-count independent sums
+// Fixed blocks: thread-count independent sums. 1024 rows, not 4096: D1's 4717 rows make five blocks
+// that two threads share 3 : 2, not 4096 : 621 (docs/benchmarks.md, "The implicit solve's warm start").
+constexpr std::size_t reduction_block = 1024;
 }  // namespace
 
 template <int D>

@@ -116,7 +116,7 @@ TEST_CASE("implicit viscosity: a uniform velocity with walls moving alike is a f
 }
 
 TEST_CASE("implicit viscosity: CG on several blocks gives the same bits on 1, 2 and 3 threads, solve after solve") {
-  // 12,000 particles: about 10,800 rows, three reduction blocks of 4096 and far above the rows
+  // 12,000 particles: about 10,800 rows, eleven reduction blocks of 1024 and far above the rows
   // under which the solve runs on one thread, so that the parallel region, its per-block partial
   // sums and its barriers are what runs. Twenty solves per thread count: a race between one
   // thread reading the partial sums and another writing the next ones made the threads leave the
@@ -130,7 +130,7 @@ TEST_CASE("implicit viscosity: CG on several blocks gives the same bits on 1, 2 
   const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
   ImplicitViscousOperator<2> op;
   op.assemble(in, s.rho, 1e-2);
-  REQUIRE(op.rows() > 2 * 4096);
+  REQUIRE(op.rows() > 8 * 1024);
   ImplicitSolverSettings settings;
   settings.relative_tolerance = 1e-10;
   settings.max_iterations = 2000;
