@@ -2,6 +2,8 @@
 // (see implicit_viscosity.hpp).
 #include "wcmps/stepping/implicit_viscosity.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -30,61 +32,76 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
   if (rows > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::length_error("implicit viscosity: more than 2^31 - 1 phase particles in one system");
   const Real k = 4.0 * D / (in.lambda * in.n0);
-  // Pass 1: row lengths (phase neighbours only).
+  // One walk per row. Each thread takes a contiguous range of rows and keeps their off-diagonal
+  // entries in its own buffer, in walk order; after the prefix sum of the row lengths the buffers
+  // are copied into place: the entries and their order of a counting walk and a filling walk, from
+  // one. A wall j takes eta_j = eta_i, as in the explicit operator.
   row_start_.assign(rows + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (Index r = 0; r < static_cast<Index>(rows); ++r) {
-    Index count = 0;
-    in.grid.for_each_neighbour(in.position, particle_of_row_[static_cast<std::size_t>(r)], in.kernel.re,
-                               [&](Index j, const Vec<D>&, Real) {
-                                 if (!in.is_wall[static_cast<std::size_t>(j)]) ++count;
-                               });
-    row_start_[static_cast<std::size_t>(r) + 1] = count;
+  diagonal_.assign(rows, 0);
+  wall_term_.assign(rows, Vec<D>::Zero());
+  scale_.assign(rows, 0);
+  const int team = rows >= serial_rows ? omp_get_max_threads() : 1;
+  if (thread_entries_.size() < static_cast<std::size_t>(team)) thread_entries_.resize(static_cast<std::size_t>(team));
+  std::size_t parts = 1;
+#pragma omp parallel num_threads(team)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+#pragma omp single nowait
+    parts = nt;
+    // The thread's buffer is moved out and back: its vector objects lie side by side in
+    // thread_entries_, and a push_back on them would write one cache line from every thread.
+    std::vector<Entry> entries = std::move(thread_entries_[t]);
+    entries.clear();
+    for (std::size_t ur = rows * t / nt; ur < rows * (t + 1) / nt; ++ur) {
+      const auto i = static_cast<std::size_t>(particle_of_row_[ur]);
+      const Real eta_i = in.viscosity[i];
+      const std::size_t first = entries.size();
+      Real diag = rho[i] / dt;
+      Vec<D> wall = Vec<D>::Zero();
+      ScaledCoupling<D> scaled;
+      in.grid.for_each_neighbour(in.position, static_cast<Index>(i), in.kernel.re,
+                                 [&](Index j, const Vec<D>& d, Real dist) {
+                                   const auto uj = static_cast<std::size_t>(j);
+                                   const bool wall_j = in.is_wall[uj];
+                                   const Real w = in.kernel(dist) * in.pair_factor(i, uj, d, dist);
+                                   const Real c = k * pair_viscosity(eta_i, wall_j ? eta_i : in.viscosity[uj]) * w;
+                                   if (wall_j && in.wall_scale && in.wall_scale->applies(i, uj)) {
+                                     scaled.coupling += c;
+                                     scaled.flux += c * in.velocity[uj];
+                                     return;
+                                   }
+                                   diag += c;
+                                   if (wall_j)
+                                     wall += c * in.velocity[uj];
+                                   else
+                                     entries.push_back({static_cast<std::int32_t>(row_of_particle_[uj]), -c});
+                                 });
+      if (scaled.coupling > 0) {  // a wall law's scaled couplings: s_i c_ig
+        const Real s_i = in.wall_scale->scale[i];
+        diag += s_i * scaled.coupling;
+        wall += s_i * scaled.flux;
+      }
+      row_start_[ur + 1] = static_cast<Index>(entries.size() - first);
+      diagonal_[ur] = diag;
+      wall_term_[ur] = wall;
+      scale_[ur] = rho[i] / dt;
+    }
+    thread_entries_[t] = std::move(entries);
   }
   for (std::size_t r = 0; r < rows; ++r) row_start_[r + 1] += row_start_[r];
   col_.resize(static_cast<std::size_t>(row_start_[rows]));
   value_.resize(col_.size());
-  diagonal_.assign(rows, 0);
-  wall_term_.assign(rows, Vec<D>::Zero());
-  scale_.assign(rows, 0);
-  // Pass 2: entries. A wall j takes eta_j = eta_i, as in the explicit operator.
-#pragma omp parallel for schedule(static)
-  for (Index r = 0; r < static_cast<Index>(rows); ++r) {
-    const auto ur = static_cast<std::size_t>(r);
-    const auto i = static_cast<std::size_t>(particle_of_row_[ur]);
-    const Real eta_i = in.viscosity[i];
-    auto pos = static_cast<std::size_t>(row_start_[ur]);
-    Real diag = rho[i] / dt;
-    Vec<D> wall = Vec<D>::Zero();
-    ScaledCoupling<D> scaled;
-    in.grid.for_each_neighbour(in.position, static_cast<Index>(i), in.kernel.re,
-                               [&](Index j, const Vec<D>& d, Real dist) {
-                                 const auto uj = static_cast<std::size_t>(j);
-                                 const bool wall_j = in.is_wall[uj];
-                                 const Real w = in.kernel(dist) * in.pair_factor(i, uj, d, dist);
-                                 const Real c = k * pair_viscosity(eta_i, wall_j ? eta_i : in.viscosity[uj]) * w;
-                                 if (wall_j && in.wall_scale && in.wall_scale->applies(i, uj)) {
-                                   scaled.coupling += c;
-                                   scaled.flux += c * in.velocity[uj];
-                                   return;
-                                 }
-                                 diag += c;
-                                 if (wall_j) {
-                                   wall += c * in.velocity[uj];
-                                 } else {
-                                   col_[pos] = static_cast<std::int32_t>(row_of_particle_[uj]);
-                                   value_[pos] = -c;
-                                   ++pos;
-                                 }
-                               });
-    if (scaled.coupling > 0) {  // a wall law's scaled couplings: s_i c_ig
-      const Real s = in.wall_scale->scale[i];
-      diag += s * scaled.coupling;
-      wall += s * scaled.flux;
+  const auto part_count = static_cast<Index>(parts);
+#pragma omp parallel for schedule(static) num_threads(team)
+  for (Index t = 0; t < part_count; ++t) {
+    const auto ut = static_cast<std::size_t>(t);
+    auto pos = static_cast<std::size_t>(row_start_[rows * ut / parts]);
+    for (const Entry& e : thread_entries_[ut]) {
+      col_[pos] = e.col;
+      value_[pos] = e.value;
+      ++pos;
     }
-    diagonal_[ur] = diag;
-    wall_term_[ur] = wall;
-    scale_[ur] = rho[i] / dt;
   }
 }
 

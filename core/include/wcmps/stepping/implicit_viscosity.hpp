@@ -70,6 +70,12 @@ class ImplicitViscousOperator {
   std::vector<Real> diagonal_;          // rho_i/dt + sum_j c_ij (walls included)
   std::vector<Vec<D>> wall_term_;       // sum over ghost j of c_ij u_j (right-hand side)
   std::vector<Real> scale_;             // rho_i / dt
+  // The assembly's per-thread entries (one walk per row, then copied into the CSR arrays).
+  struct Entry {
+    std::int32_t col;
+    Real value;
+  };
+  std::vector<std::vector<Entry>> thread_entries_;
   // The solver's workspace, kept between solves (no allocation in the step once sized): the
   // compact vectors of CG and the per-block partial sums.
   std::vector<Vec<D>> x_, rhs_, r_, z_, p_, q_;
