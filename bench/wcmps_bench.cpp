@@ -57,6 +57,12 @@ double process_cpu_seconds() {
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+// The process's peak resident set so far [bytes] (getrusage's ru_maxrss, in KiB on Linux).
+double peak_rss_bytes() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return 1024.0 * static_cast<double>(ru.ru_maxrss);
+}
 long involuntary_switches() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
@@ -273,11 +279,17 @@ struct Case {
   long cg_iterations = 0;       // implicit viscosity: CG iterations over the timed steps
   long cg_solves = 0;           // and solves
   std::size_t array_bytes = 0;  // the simulation's per-particle arrays (Simulation::memory_use)
+  double peak_rss = 0;          // the process's peak RSS after this case [bytes]: cases run in order,
+                                // so it is this case's only where it is the largest so far
+  double neighbours = 0;        // mean neighbours within r_e of a phase particle, at the end
   std::vector<double> samples;  // wall seconds of every run of this case (--repeat)
 
   std::size_t total() const { return phase + wall; }
   double particle_steps_per_s() const { return wall_s > 0 ? static_cast<double>(steps) * total() / wall_s : 0; }
   double phase_particle_steps_per_s() const { return wall_s > 0 ? static_cast<double>(steps) * phase / wall_s : 0; }
+  /// Neighbour pairs (i, j within r_e, i a phase particle) per second, counted once per step: the
+  /// rate of one neighbour walk over the phase particles; the step walks several times.
+  double neighbour_pairs_per_s() const { return phase_particle_steps_per_s() * neighbours; }
   double timers_total() const {
     double t = 0;
     for (double s : phase_s) t += s;
@@ -333,6 +345,20 @@ void run_case(const Scene& scene, const Registry& registry, const Options& o, co
   c.cg_iterations = static_cast<long>(solver.iterations);
   c.cg_solves = static_cast<long>(solver.solves);
   for (const auto& a : sim.memory_use()) c.array_bytes += a.bytes;
+  c.peak_rss = peak_rss_bytes();
+  {  // neighbours within r_e at the end, on a copy of the grid rebuilt at the current positions
+    mps::CellGrid<D> grid = sim.grid();
+    const auto& x = sim.particles().position();
+    grid.build(x);
+    const Real re = sim.scene().resolved["numerics"]["re"].template get<Real>();
+    std::size_t pairs = 0, targets = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (sim.particles().is_wall(i)) continue;
+      ++targets;
+      grid.for_each_neighbour(x, static_cast<Index>(i), re, [&](Index, const Vec<D>&, Real) { ++pairs; });
+    }
+    c.neighbours = targets ? static_cast<double>(pairs) / static_cast<double>(targets) : 0.0;
+  }
 
   if (o.write_output) {
     const fs::path dir = tmp / fmt::format("case_{}_{}", c.phase, c.threads);
@@ -384,14 +410,17 @@ void print_tables(const std::vector<Case>& cases) {
   fmt::print("\n### Implicit solve and memory\n\n");
   fmt::print(
       "| target | threads | CG solves | CG iterations per solve | predictor (CG) share | arrays held [B / particle] "
+      "| peak RSS so far [MB] | peak RSS / particle [B] | neighbours per phase particle | neighbour pairs / s "
       "|\n");
-  fmt::print("|---|---:|---:|---:|---:|---:|\n");
+  fmt::print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Case& c : cases) {
     const double predictor = c.phase_s[static_cast<std::size_t>(Stage::predictor)];
-    fmt::print("| {} | {} | {} | {} | {:.1f}% | {:.0f} |\n", size_label(c.target), c.threads, c.cg_solves,
-               c.cg_solves > 0 ? fmt::format("{:.1f}", static_cast<double>(c.cg_iterations) / c.cg_solves) : "-",
-               c.wall_s > 0 ? 100 * predictor / c.wall_s : 0.0,
-               c.total() > 0 ? static_cast<double>(c.array_bytes) / c.total() : 0.0);
+    fmt::print(
+        "| {} | {} | {} | {} | {:.1f}% | {:.0f} | {:.0f} | {:.0f} | {:.1f} | {} |\n", size_label(c.target), c.threads,
+        c.cg_solves, c.cg_solves > 0 ? fmt::format("{:.1f}", static_cast<double>(c.cg_iterations) / c.cg_solves) : "-",
+        c.wall_s > 0 ? 100 * predictor / c.wall_s : 0.0,
+        c.total() > 0 ? static_cast<double>(c.array_bytes) / c.total() : 0.0, c.peak_rss / 1e6,
+        c.total() > 0 ? c.peak_rss / static_cast<double>(c.total()) : 0.0, c.neighbours, si(c.neighbour_pairs_per_s()));
   }
 
   fmt::print("\n### Time per phase of the step (seconds over the timed steps, and percent of the wall time)\n\n");
@@ -499,6 +528,9 @@ Json to_json(const Options& o, const std::vector<Case>& cases, const std::vector
     k["cg_iterations"] = c.cg_iterations;
     k["cg_solves"] = c.cg_solves;
     k["array_bytes_per_particle"] = c.total() > 0 ? static_cast<double>(c.array_bytes) / c.total() : 0.0;
+    k["peak_rss_bytes_so_far"] = c.peak_rss;
+    k["neighbours_per_phase_particle"] = c.neighbours;
+    k["neighbour_pairs_per_second"] = c.neighbour_pairs_per_s();
     if (c.output_s) {
       k["vtu_output_seconds"] = *c.output_s;
       k["vtu_output_bytes"] = c.output_bytes;
