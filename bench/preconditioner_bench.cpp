@@ -2,7 +2,7 @@
 // backward Euler) on a real particle state: the scene is stepped a few times, then the system of
 // the next step is solved by wcmps's Jacobi CG and by Eigen's ConjugateGradient with the diagonal
 // and the IncompleteCholesky preconditioners. Prints iterations and seconds; asserts nothing.
-//   wcmps_preconditioner_bench SCENE.json [--set PATH=JSON]... [--steps N] [--tolerance T]
+//   wcmps_preconditioner_bench SCENE.json [--set PATH=JSON]... [--steps N] [--tolerance T] [--repeat R]
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/scene/scene_loader.hpp"
 #include "wcmps/simulation/simulation.hpp"
@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+#include <array>
 
 #include <chrono>
 #include <string>
@@ -44,13 +45,15 @@ void run_eigen(const char* name, const Eigen::SparseMatrix<Real>& a, const std::
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    fmt::print(stderr,
-               "usage: wcmps_preconditioner_bench SCENE.json [--set PATH=JSON]... [--steps N] [--tolerance T]\n");
+    fmt::print(
+        stderr,
+        "usage: wcmps_preconditioner_bench SCENE.json [--set PATH=JSON]... [--steps N] [--tolerance T] [--repeat R]\n");
     return 2;
   }
   std::vector<std::string> overrides{"numerics.viscous_integration=implicit"};
   int steps = 5;
   Real tol = 1e-8;
+  int repeat = 1;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--set")
@@ -59,6 +62,8 @@ int main(int argc, char** argv) {
       steps = std::stoi(argv[i + 1]);
     else if (flag == "--tolerance")
       tol = std::stod(argv[i + 1]);
+    else if (flag == "--repeat")
+      repeat = std::max(1, std::stoi(argv[i + 1]));
   }
   Registry registry;
   PluginLoader loader(registry);
@@ -85,13 +90,23 @@ int main(int argc, char** argv) {
   fmt::print(
       "| solver | iterations (max over components) | relative residual | setup [s] | total [s] "
       "|\n|---|---:|---:|---:|---:|\n");
-  {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::vector<Vec<2>> u(ps.size(), Vec<2>::Zero());
-    const ImplicitSolveReport r = op.solve(ps.velocity(), u, {tol, 100000});
-    fmt::print("| wcmps CG, Jacobi (both components at once, cold start) | {} | {:.3e} | 0 | {:.4f} |\n", r.iterations,
-               r.relative_residual, seconds_since(t0));
-  }
+  // wcmps's own CG, both preconditioners, in turn `repeat` times (a shared machine's load then
+  // falls on both alike): the time is the mean over the repeats.
+  const std::array<ImplicitPreconditioner, 2> kinds{ImplicitPreconditioner::jacobi, ImplicitPreconditioner::block_sgs};
+  std::array<ImplicitSolveReport, 2> report;
+  std::array<double, 2> seconds{0, 0};
+  for (int k = 0; k < repeat; ++k)
+    for (std::size_t c = 0; c < kinds.size(); ++c) {
+      std::vector<Vec<2>> u(ps.size(), Vec<2>::Zero());
+      const auto t0 = std::chrono::steady_clock::now();
+      report[c] = op.solve(ps.velocity(), u, {tol, 100000, kinds[c]});
+      seconds[c] += seconds_since(t0) / repeat;
+    }
+  for (std::size_t c = 0; c < kinds.size(); ++c)
+    fmt::print(
+        "| wcmps CG, {} (both components at once, cold start; {:.2f} us per iteration) | {} | {:.3e} | 0 | {:.4f} |\n",
+        option_name(kinds[c]), 1e6 * seconds[c] / std::max<Index>(report[c].iterations, 1), report[c].iterations,
+        report[c].relative_residual, seconds[c]);
   const Eigen::SparseMatrix<Real> a = op.matrix();
   run_eigen<Eigen::ConjugateGradient<Eigen::SparseMatrix<Real>, Eigen::Lower | Eigen::Upper,
                                      Eigen::DiagonalPreconditioner<Real>>>("Eigen CG, diagonal", a, rhs, tol);

@@ -37,6 +37,10 @@ std::string_view option_name(InitialGuess v) noexcept {
   return v == InitialGuess::extrapolated ? "extrapolated" : "last_velocity";
 }
 
+std::string_view option_name(ImplicitPreconditioner v) noexcept {
+  return v == ImplicitPreconditioner::block_sgs ? "block_sgs" : "jacobi";
+}
+
 std::string_view option_name(PhaseKind v) noexcept { return v == PhaseKind::granular ? "granular" : "fluid"; }
 
 std::string_view option_name(BodyShape v) noexcept { return v == BodyShape::polygon ? "polygon" : "box"; }

@@ -88,7 +88,11 @@ std::map<std::string, ParameterTable> make_tables() {
           "extra solves with the viscosity re-evaluated from the predicted velocity (0: lagged from the last step)")
       .choice("initial_guess", {"extrapolated", "last_velocity"}, "extrapolated",
               "where conjugate gradients start: extrapolated, u^t + dt a with a = (u* - u^t)/dt of the last step "
-              "(fewer iterations where the flow changes smoothly); last_velocity, u^t");
+              "(fewer iterations where the flow changes smoothly); last_velocity, u^t")
+      .choice(
+          "preconditioner", {"block_sgs", "jacobi"}, "block_sgs",
+          "the preconditioner of conjugate gradients: block_sgs, symmetric Gauss-Seidel within fixed blocks of "
+          "1024 rows (by Eisenstat's trick: fewer iterations at the cost of one product each); jacobi, the diagonal");
   t["eos"]
       .real("gamma", "-", 7.0, Range::closed(1, 20), "Tait exponent gamma")
       .optional_real("sound_speed", "m/s", Range::positive(),
@@ -420,7 +424,8 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
                 {ViscousIntegration::automatic, ViscousIntegration::explicit_step, ViscousIntegration::implicit_step});
   s.numerics.implicit = {
       imp.real("tolerance"), imp.integer("max_iterations"), imp.integer("picard_iterations"),
-      option_of(imp.string("initial_guess"), {InitialGuess::extrapolated, InitialGuess::last_velocity})};
+      option_of(imp.string("initial_guess"), {InitialGuess::extrapolated, InitialGuess::last_velocity}),
+      option_of(imp.string("preconditioner"), {ImplicitPreconditioner::block_sgs, ImplicitPreconditioner::jacobi})};
   resolved["numerics"] = num.resolved();
   resolved["numerics"]["eos"] = eos.resolved();
   resolved["numerics"]["implicit"] = imp.resolved();

@@ -226,7 +226,8 @@ void Simulation<D>::predict_implicit(Real dt) {
       u[ui] += dt * last;
     }
   }
-  const ImplicitSolverSettings settings{scene_.numerics.implicit.tolerance, scene_.numerics.implicit.max_iterations};
+  const ImplicitSolverSettings settings{scene_.numerics.implicit.tolerance, scene_.numerics.implicit.max_iterations,
+                                        scene_.numerics.implicit.preconditioner};
   for (Index k = 0; k <= scene_.numerics.implicit.picard_iterations; ++k) {
     if (k > 0) {  // the viscosity (and what the hooks derive from it) from the predicted velocity
       compute_viscosity();

@@ -1,22 +1,16 @@
 // Implicit viscous predictor: CSR assembly of Eq. (SS2) and Jacobi-preconditioned CG
-// (see implicit_viscosity.hpp).
+// (see implicit_viscosity.hpp; the block Gauss-Seidel CG is in implicit_block_sgs.cpp).
 #include "wcmps/stepping/implicit_viscosity.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
 namespace wcmps {
-
-namespace {
-
-// Fixed blocks: thread-count independent sums. 1024 rows, not 4096: D1's 4717 rows make five blocks
-// that two threads share 3 : 2, not 4096 : 621 (docs/benchmarks.md, "The implicit solve's warm start").
-constexpr std::size_t reduction_block = 1024;
-}  // namespace
 
 template <int D>
 void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<const Real> rho, Real dt) {
@@ -38,6 +32,9 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
   // one. A wall j takes eta_j = eta_i, as in the explicit operator.
   row_start_.assign(rows + 1, 0);
   diagonal_.assign(rows, 0);
+  inverse_diagonal_.assign(rows, 0);
+  upper_begin_.assign(rows, 0);
+  outer_begin_.assign(rows, 0);
   wall_term_.assign(rows, Vec<D>::Zero());
   scale_.assign(rows, 0);
   const int team = rows >= serial_rows ? omp_get_max_threads() : 1;
@@ -84,6 +81,7 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
       }
       row_start_[ur + 1] = static_cast<Index>(entries.size() - first);
       diagonal_[ur] = diag;
+      inverse_diagonal_[ur] = 1 / diag;
       wall_term_[ur] = wall;
       scale_[ur] = rho[i] / dt;
     }
@@ -93,14 +91,40 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
   col_.resize(static_cast<std::size_t>(row_start_[rows]));
   value_.resize(col_.size());
   const auto part_count = static_cast<Index>(parts);
+  // Into place, each row in three runs: the couplings inside the row's block below the
+  // diagonal, those above it, those to other blocks. The Gauss-Seidel sweeps of
+  // implicit_block_sgs.cpp read the first two runs, its coupling between blocks the third.
 #pragma omp parallel for schedule(static) num_threads(team)
   for (Index t = 0; t < part_count; ++t) {
     const auto ut = static_cast<std::size_t>(t);
-    auto pos = static_cast<std::size_t>(row_start_[rows * ut / parts]);
-    for (const Entry& e : thread_entries_[ut]) {
-      col_[pos] = e.col;
-      value_[pos] = e.value;
-      ++pos;
+    const std::vector<Entry>& entries = thread_entries_[ut];
+    std::size_t from = 0;
+    for (std::size_t r = rows * ut / parts; r < rows * (ut + 1) / parts; ++r) {
+      const auto [lo, hi] = rows_of_block(static_cast<Index>(r / row_block));
+      const std::size_t count = static_cast<std::size_t>(row_start_[r + 1] - row_start_[r]);
+      auto pos = static_cast<std::size_t>(row_start_[r]);
+      // Copies the row's entries that are in the run, in walk order or, for the sweeps, ordered
+      // so that the row the sweep solved last comes last: a row's sum then waits for the last
+      // solved value only at its end (the sweeps are chains of dependent rows).
+      auto place = [&](auto&& in_run, auto&& before) {
+        const std::size_t begin = pos;
+        for (std::size_t e = from; e < from + count; ++e)
+          if (in_run(static_cast<std::size_t>(entries[e].col))) {
+            std::size_t at = pos++;
+            for (; at > begin && before(entries[e].col, col_[at - 1]); --at) {
+              col_[at] = col_[at - 1];
+              value_[at] = value_[at - 1];
+            }
+            col_[at] = entries[e].col;
+            value_[at] = entries[e].value;
+          }
+      };
+      place([&](std::size_t c) { return c >= lo && c < r; }, std::less<>{});
+      upper_begin_[r] = static_cast<Index>(pos);
+      place([&](std::size_t c) { return c > r && c < hi; }, std::greater<>{});
+      outer_begin_[r] = static_cast<Index>(pos);
+      place([&](std::size_t c) { return c < lo || c >= hi; }, [](auto, auto) { return false; });
+      from += count;
     }
   }
 }
@@ -147,6 +171,12 @@ Eigen::VectorXd ImplicitViscousOperator<D>::right_hand_side(std::span<const Vec<
 template <int D>
 ImplicitSolveReport ImplicitViscousOperator<D>::solve(std::span<const Vec<D>> b, std::span<Vec<D>> u,
                                                       const ImplicitSolverSettings& s) {
+  return s.preconditioner == ImplicitPreconditioner::block_sgs ? solve_block_sgs(b, u, s) : solve_jacobi(b, u, s);
+}
+
+template <int D>
+ImplicitSolveReport ImplicitViscousOperator<D>::solve_jacobi(std::span<const Vec<D>> b, std::span<Vec<D>> u,
+                                                             const ImplicitSolverSettings& s) {
   // Jacobi-preconditioned CG per component, in one parallel region: every vector pass works on
   // fixed blocks of rows, each block's partial sums go to its own slot, and every thread then
   // adds the slots in block order itself. So the sums (and the results) do not depend on the
@@ -154,7 +184,7 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve(std::span<const Vec<D>> b,
   // p), not one per vector operation: on a loaded machine every barrier waits for the slowest,
   // perhaps descheduled, thread. Small systems run on one thread (no barrier at all).
   const std::size_t n = diagonal_.size();
-  const std::size_t blocks = (n + reduction_block - 1) / reduction_block;
+  const std::size_t blocks = (n + row_block - 1) / row_block;
   for (auto* v : {&x_, &rhs_, &r_, &z_, &p_, &q_}) v->resize(n);
   for (auto* v : {&partial_a_, &partial_b_, &partial_c_}) v->resize(blocks);
   auto total = [](const std::vector<Vec<D>>& partial) {
@@ -162,10 +192,7 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve(std::span<const Vec<D>> b,
     for (const auto& v : partial) t += v;
     return t;
   };
-  auto rows_of = [n](Index block) {
-    const std::size_t lo = static_cast<std::size_t>(block) * reduction_block;
-    return std::pair{lo, std::min(n, lo + reduction_block)};
-  };
+  auto rows_of = [this](Index block) { return rows_of_block(block); };
   ImplicitSolveReport report;
   Vec<D> res2 = Vec<D>::Zero(), target2 = Vec<D>::Zero();
   Real reference2 = 1e-300;

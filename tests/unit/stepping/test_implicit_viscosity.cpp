@@ -1,6 +1,7 @@
 // The implicit viscous operator (Eq. SS2 by backward Euler): the assembled matrix is symmetric
 // and positive definite on random particle sets, and conjugate gradients solve it to the asked
-// tolerance (checked against a dense Cholesky solve of the same matrix).
+// tolerance (checked against a dense Cholesky solve of the same matrix), with either
+// preconditioner (Jacobi; block Gauss-Seidel by Eisenstat's trick, implicit_block_sgs.cpp).
 #include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/stepping/implicit_viscosity.hpp"
 
@@ -10,6 +11,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -65,31 +67,38 @@ TEST_CASE("implicit viscosity: the matrix is symmetric positive definite and CG 
       CHECK(A(ri, ri) >= A.row(ri).cwiseAbs().sum() - A(ri, ri));
     }
     // Solve with CG and compare with the dense solution of the same system.
-    std::vector<Vec<2>> b = s.u, u(s.u.size(), Vec<2>::Zero());
-    ImplicitSolverSettings settings;
-    settings.relative_tolerance = 1e-12;
-    settings.max_iterations = 2000;
-    const ImplicitSolveReport rep = op.solve(b, u, settings);
-    CHECK(rep.converged);
-    CHECK(rep.relative_residual <= 1e-12);
-    // The right-hand side built independently of the operator: rho_i b_i / dt plus, for each
-    // wall neighbour j, c_ij u_j with eta_j = eta_i (so eta_i eta_j / (eta_i + eta_j) = eta_i / 2).
-    Eigen::MatrixXd rhs(static_cast<Eigen::Index>(m), 2);
-    Eigen::MatrixXd sol(static_cast<Eigen::Index>(m), 2);
-    const Real k = 4.0 * 2 / (lc.lambda * lc.n0);
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
-      const Index r = op.row_of(i);
-      if (r < 0) continue;
-      Vec<2> row = s.rho[i] / dt * b[i];
-      for (std::size_t j = 0; j < s.x.size(); ++j) {
-        const Real dist = (s.x[j] - s.x[i]).norm();
-        if (j != i && s.wall[j] && dist < kernel.re) row += k * (s.eta[i] / 2) * kernel(dist) * s.u[j];
+    for (const auto pc : {ImplicitPreconditioner::jacobi, ImplicitPreconditioner::block_sgs}) {
+      CAPTURE(option_name(pc));
+      std::vector<Vec<2>> b = s.u, u(s.u.size(), Vec<2>::Zero());
+      ImplicitSolverSettings settings;
+      settings.relative_tolerance = 1e-12;
+      settings.max_iterations = 2000;
+      settings.preconditioner = pc;
+      const ImplicitSolveReport rep = op.solve(b, u, settings);
+      CHECK(rep.converged);
+      CHECK(rep.relative_residual <= 1e-12);
+      // The right-hand side built independently of the operator: rho_i b_i / dt plus, for each
+      // wall neighbour j, c_ij u_j with eta_j = eta_i (so eta_i eta_j / (eta_i + eta_j) = eta_i / 2).
+      Eigen::MatrixXd rhs(static_cast<Eigen::Index>(m), 2);
+      Eigen::MatrixXd sol(static_cast<Eigen::Index>(m), 2);
+      const Real k = 4.0 * 2 / (lc.lambda * lc.n0);
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        const Index r = op.row_of(i);
+        if (r < 0) continue;
+        Vec<2> row = s.rho[i] / dt * b[i];
+        for (std::size_t j = 0; j < s.x.size(); ++j) {
+          const Real dist = (s.x[j] - s.x[i]).norm();
+          if (j != i && s.wall[j] && dist < kernel.re) row += k * (s.eta[i] / 2) * kernel(dist) * s.u[j];
+        }
+        rhs.row(r) = row.transpose();
+        sol.row(r) = u[i].transpose();
       }
-      rhs.row(r) = row.transpose();
-      sol.row(r) = u[i].transpose();
+      const Eigen::MatrixXd dense = llt.solve(rhs);
+      CHECK((dense - sol).cwiseAbs().maxCoeff() <= 1e-9 * sol.cwiseAbs().maxCoeff());
+      // The reported residual is the true one of the returned solution, per component.
+      const Eigen::MatrixXd residual = A * sol - rhs;
+      for (int axis = 0; axis < 2; ++axis) CHECK(residual.col(axis).norm() <= 1e-12 * rhs.norm());
     }
-    const Eigen::MatrixXd dense = llt.solve(rhs);
-    CHECK((dense - sol).cwiseAbs().maxCoeff() <= 1e-9 * sol.cwiseAbs().maxCoeff());
   }
 }
 
@@ -105,67 +114,127 @@ TEST_CASE("implicit viscosity: a uniform velocity with walls moving alike is a f
   const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
   ImplicitViscousOperator<2> op;
   op.assemble(in, s.rho, 1.0);  // a huge dt: the viscous part dominates
-  std::vector<Vec<2>> u(s.u.size(), Vec<2>::Zero());
-  ImplicitSolverSettings settings;
-  settings.relative_tolerance = 1e-13;
-  settings.max_iterations = 5000;
-  const ImplicitSolveReport rep = op.solve(s.u, u, settings);
-  CHECK(rep.converged);
-  for (std::size_t i = 0; i < u.size(); ++i)
-    if (!s.wall[i]) CHECK((u[i] - Vec<2>(0.3, -0.2)).norm() <= 1e-9);
+  for (const auto pc : {ImplicitPreconditioner::jacobi, ImplicitPreconditioner::block_sgs}) {
+    CAPTURE(option_name(pc));
+    std::vector<Vec<2>> u(s.u.size(), Vec<2>::Zero());
+    ImplicitSolverSettings settings;
+    settings.relative_tolerance = 1e-13;
+    settings.max_iterations = 5000;
+    settings.preconditioner = pc;
+    const ImplicitSolveReport rep = op.solve(s.u, u, settings);
+    CHECK(rep.converged);
+    for (std::size_t i = 0; i < u.size(); ++i)
+      if (!s.wall[i]) CHECK((u[i] - Vec<2>(0.3, -0.2)).norm() <= 1e-9);
+  }
 }
 
 TEST_CASE("implicit viscosity: CG on several blocks gives the same bits on 1, 2 and 3 threads, solve after solve") {
-  // 12,000 particles: about 10,800 rows, eleven reduction blocks of 1024 and far above the rows
-  // under which the solve runs on one thread, so that the parallel region, its per-block partial
-  // sums and its barriers are what runs. Twenty solves per thread count: a race between one
-  // thread reading the partial sums and another writing the next ones made the threads leave the
-  // CG loop at different iterations and wait for each other for ever (a hang the test's time
-  // limit catches) or, had it not hung, would make the bits differ.
-  RandomSet s = random_set(12000, 11);
+  // Both preconditioners: block Gauss-Seidel's blocks are the reduction blocks, each swept by one
+  // thread, so its bits must not depend on the thread count either.
+  for (const auto pc : {ImplicitPreconditioner::jacobi, ImplicitPreconditioner::block_sgs}) {
+    CAPTURE(option_name(pc));
+    // 12,000 particles: about 10,800 rows, eleven reduction blocks of 1024 and far above the rows
+    // under which the solve runs on one thread, so that the parallel region, its per-block partial
+    // sums and its barriers are what runs. Twenty solves per thread count: a race between one
+    // thread reading the partial sums and another writing the next ones made the threads leave the
+    // CG loop at different iterations and wait for each other for ever (a hang the test's time
+    // limit catches) or, had it not hung, would make the bits differ.
+    RandomSet s = random_set(12000, 11);
+    const mps::Kernel kernel{mps::KernelType::spiky, 0.0155};
+    const auto lc = mps::lattice_constants<2>(kernel, 0.005);
+    mps::CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), kernel.re);
+    grid.build(s.x);
+    const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
+    ImplicitViscousOperator<2> op;
+    op.assemble(in, s.rho, 1e-2);
+    REQUIRE(op.rows() > 8 * 1024);
+    ImplicitSolverSettings settings;
+    settings.relative_tolerance = 1e-10;
+    settings.max_iterations = 2000;
+    settings.preconditioner = pc;
+    const int saved = omp_get_max_threads();
+    std::vector<Vec<2>> reference;
+    ImplicitSolveReport first;
+    for (const int threads : {1, 2, 3}) {
+      CAPTURE(threads);
+      omp_set_num_threads(threads);
+      for (int repeat = 0; repeat < 20; ++repeat) {
+        std::vector<Vec<2>> u(s.u.size(), Vec<2>::Zero());
+        const ImplicitSolveReport rep = op.solve(s.u, u, settings);
+        REQUIRE(rep.converged);
+        if (reference.empty()) {
+          reference = u;
+          first = rep;
+          CHECK(rep.iterations > 5);  // a real solve, not a fixed point
+        }
+        CHECK(rep.iterations == first.iterations);
+        CHECK(std::memcmp(u.data(), reference.data(), u.size() * sizeof(Vec<2>)) == 0);
+      }
+    }
+    omp_set_num_threads(saved);
+    // And the solution is the system's: A u = rhs to the tolerance, by the operator's own product.
+    std::vector<Vec<2>> compact(op.rows()), product(op.rows());
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      if (op.row_of(i) >= 0) compact[static_cast<std::size_t>(op.row_of(i))] = reference[i];
+    op.multiply(compact, product);
+    Real residual2 = 0, rhs2 = 0;
+    for (int axis = 0; axis < 2; ++axis) {
+      const Eigen::VectorXd rhs = op.right_hand_side(s.u, axis);
+      for (std::size_t k = 0; k < op.rows(); ++k) {
+        residual2 += std::pow(product[k][axis] - rhs[static_cast<Eigen::Index>(k)], 2);
+        rhs2 += std::pow(rhs[static_cast<Eigen::Index>(k)], 2);
+      }
+    }
+    CHECK(std::sqrt(residual2 / rhs2) <= 2e-10);
+  }
+}
+
+TEST_CASE("implicit viscosity: block Gauss-Seidel needs fewer iterations than Jacobi and reaches the same solution") {
+  // The same system as above (eleven blocks); Eisenstat's form of symmetric Gauss-Seidel is the
+  // same preconditioned CG as applying M = (D + L) D^-1 (D + U) to the residual, which on a
+  // diagonally dominant matrix like this one converges in about half the iterations of Jacobi,
+  // where the rows are in cell order, as the simulation keeps them (numerics.sort_interval): a
+  // block's rows are then neighbours. In random order a block holds few couplings of its own and
+  // Gauss-Seidel within it does little more than Jacobi (measured: 91 against 97 iterations).
+  RandomSet random = random_set(12000, 11);
   const mps::Kernel kernel{mps::KernelType::spiky, 0.0155};
+  std::vector<std::size_t> order(random.x.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto cell_of = [&](std::size_t i) {
+    return std::pair{std::floor(random.x[i][1] / kernel.re), std::floor(random.x[i][0] / kernel.re)};
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell_of(a) < cell_of(b); });
+  RandomSet s;
+  for (const std::size_t i : order) {
+    s.x.push_back(random.x[i]);
+    s.u.push_back(random.u[i]);
+    s.eta.push_back(random.eta[i]);
+    s.rho.push_back(random.rho[i]);
+    s.wall.push_back(random.wall[i]);
+  }
   const auto lc = mps::lattice_constants<2>(kernel, 0.005);
   mps::CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), kernel.re);
   grid.build(s.x);
   const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
   ImplicitViscousOperator<2> op;
   op.assemble(in, s.rho, 1e-2);
-  REQUIRE(op.rows() > 8 * 1024);
+  std::vector<Vec<2>> jacobi(s.u.size(), Vec<2>::Zero()), sgs(s.u.size(), Vec<2>::Zero());
   ImplicitSolverSettings settings;
   settings.relative_tolerance = 1e-10;
   settings.max_iterations = 2000;
-  const int saved = omp_get_max_threads();
-  std::vector<Vec<2>> reference;
-  ImplicitSolveReport first;
-  for (const int threads : {1, 2, 3}) {
-    CAPTURE(threads);
-    omp_set_num_threads(threads);
-    for (int repeat = 0; repeat < 20; ++repeat) {
-      std::vector<Vec<2>> u(s.u.size(), Vec<2>::Zero());
-      const ImplicitSolveReport rep = op.solve(s.u, u, settings);
-      REQUIRE(rep.converged);
-      if (reference.empty()) {
-        reference = u;
-        first = rep;
-        CHECK(rep.iterations > 5);  // a real solve, not a fixed point
-      }
-      CHECK(rep.iterations == first.iterations);
-      CHECK(std::memcmp(u.data(), reference.data(), u.size() * sizeof(Vec<2>)) == 0);
-    }
-  }
-  omp_set_num_threads(saved);
-  // And the solution is the system's: A u = rhs to the tolerance, by the operator's own product.
-  std::vector<Vec<2>> compact(op.rows()), product(op.rows());
+  settings.preconditioner = ImplicitPreconditioner::jacobi;
+  const ImplicitSolveReport rj = op.solve(s.u, jacobi, settings);
+  settings.preconditioner = ImplicitPreconditioner::block_sgs;
+  const ImplicitSolveReport rs = op.solve(s.u, sgs, settings);
+  REQUIRE(rj.converged);
+  REQUIRE(rs.converged);
+  MESSAGE("iterations: Jacobi " << rj.iterations << ", block Gauss-Seidel " << rs.iterations);
+  CHECK(rs.iterations <= 0.7 * static_cast<double>(rj.iterations));
+  Real diff = 0, scale = 0;
   for (std::size_t i = 0; i < s.x.size(); ++i)
-    if (op.row_of(i) >= 0) compact[static_cast<std::size_t>(op.row_of(i))] = reference[i];
-  op.multiply(compact, product);
-  Real residual2 = 0, rhs2 = 0;
-  for (int axis = 0; axis < 2; ++axis) {
-    const Eigen::VectorXd rhs = op.right_hand_side(s.u, axis);
-    for (std::size_t k = 0; k < op.rows(); ++k) {
-      residual2 += std::pow(product[k][axis] - rhs[static_cast<Eigen::Index>(k)], 2);
-      rhs2 += std::pow(rhs[static_cast<Eigen::Index>(k)], 2);
+    if (op.row_of(i) >= 0) {
+      diff = std::max(diff, (jacobi[i] - sgs[i]).cwiseAbs().maxCoeff());
+      scale = std::max(scale, jacobi[i].cwiseAbs().maxCoeff());
     }
-  }
-  CHECK(std::sqrt(residual2 / rhs2) <= 2e-10);
+  CHECK(diff <= 1e-8 * scale);
 }

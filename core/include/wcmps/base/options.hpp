@@ -33,6 +33,11 @@ enum class ViscousIntegration { automatic, explicit_step, implicit_step };
 /// last step (simulation.cpp predict_implicit).
 enum class InitialGuess { last_velocity, extrapolated };
 
+/// The preconditioner of the implicit solve's conjugate gradients: the diagonal (Jacobi), or
+/// symmetric Gauss-Seidel within fixed blocks of rows applied by Eisenstat's trick
+/// (implicit_block_sgs.cpp).
+enum class ImplicitPreconditioner { jacobi, block_sgs };
+
 /// A phase is a fluid (Omega^f) or a granular material (Omega^g), Sec. 3.2.
 enum class PhaseKind { fluid, granular };
 
@@ -46,6 +51,7 @@ std::string_view option_name(StrainRateOperator v) noexcept;
 std::string_view option_name(ViscousLaplacian v) noexcept;
 std::string_view option_name(PressureGradient v) noexcept;
 std::string_view option_name(InitialGuess v) noexcept;
+std::string_view option_name(ImplicitPreconditioner v) noexcept;
 std::string_view option_name(PhaseKind v) noexcept;
 std::string_view option_name(BodyShape v) noexcept;
 
