@@ -2,6 +2,7 @@
 // order, for locality) whose body sums over the neighbours j of i and writes only out[i].
 #include "wcmps/mps/operators.hpp"
 
+#include "operator_checks.hpp"
 #include "wcmps/mps/neighbour_walk.hpp"
 
 #include <fmt/format.h>
@@ -18,37 +19,6 @@
 namespace wcmps::mps {
 
 namespace {
-
-/// Validates what every neighbour-summing operator needs; returns the particle count.
-template <int D>
-Index check_common(const char* op, const CellGrid<D>& grid, std::span<const Vec<D>> x, const Kernel& kernel,
-                   ActiveMask active) {
-  validate(kernel);
-  grid.require_radius(kernel.re);
-  const auto n = static_cast<Index>(x.size());
-  if (grid.num_particles() != n) {
-    throw std::invalid_argument(
-        fmt::format("{}: the cell grid was built for {} particles, the positions have {} (rebuild the grid)", op,
-                    grid.num_particles(), n));
-  }
-  if (!active.empty() && static_cast<Index>(active.size()) != n) {
-    throw std::invalid_argument(
-        fmt::format("{}: the active mask has {} entries for {} particles", op, active.size(), n));
-  }
-  return n;
-}
-
-void check_size(const char* op, const char* what, std::size_t size, Index n) {
-  if (static_cast<Index>(size) != n) {
-    throw std::invalid_argument(fmt::format("{}: {} has {} entries for {} particles", op, what, size, n));
-  }
-}
-
-void check_positive(const char* op, const char* what, Real value) {
-  if (!std::isfinite(value) || !(value > 0)) {
-    throw std::invalid_argument(fmt::format("{}: {} must be finite and > 0, got {}", op, what, value));
-  }
-}
 
 /// A value of the field type T set to zero (T = Real or an Eigen vector).
 template <class T>

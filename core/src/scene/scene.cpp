@@ -79,6 +79,10 @@ std::map<std::string, ParameterTable> make_tables() {
               "implicit where the viscous time-step limit would bind")
       .object("implicit", false, "settings of the implicit viscous solve")
       .integer("sort_interval", 10, Range::closed(1, 1e9), "steps between reorderings of particles by cell")
+      .boolean("keep_pairs", true,
+               "keep the pairs of the number-density walk at r* (12 bytes each: about 340 B per particle in 2-D, "
+               "1.5 kB in 3-D) for the pressure gradient at r*, which then needs no walk of its own (paper "
+               "pressure_gradient only); false: walk again, less memory")
       .object("eos", false, "equation of state (Tait)");
   t["implicit"]
       .real("tolerance", "-", 1e-8, Range::open_closed(0, 1e-2), "relative residual at which conjugate gradients stop")
@@ -418,6 +422,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   s.numerics.pressure_gradient =
       option_of(num.string("pressure_gradient"), {PressureGradient::paper, PressureGradient::corrected});
   s.numerics.sort_interval = num.integer("sort_interval");
+  s.numerics.keep_pairs = num.boolean("keep_pairs");
   s.numerics.eos = {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")};
   s.numerics.viscous_integration =
       option_of(num.string("viscous_integration"),

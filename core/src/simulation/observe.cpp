@@ -157,6 +157,7 @@ std::vector<ArrayUse> Simulation<D>::memory_use() const {
   scratch("rheology block yielded", block_yielded_);
   scratch("granular mask", granular_mask_);
   scratch("implicit right-hand side", implicit_rhs_);
+  if (pairs_at_star_.bytes() > 0) out.push_back({"scratch: pairs kept at r*", pairs_at_star_.bytes()});
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 namespace wcmps {
@@ -22,6 +23,9 @@ namespace {
 constexpr double bytes_per_wall_particle = 512;
 constexpr double bytes_per_explicit_particle = 512;
 constexpr double bytes_per_implicit_particle = 1536;
+// numerics.keep_pairs (mps/pair_list.hpp): 12 B per pair within r_e, about pi (r_e/dl)^2 pairs per
+// phase particle in 2-D and 4/3 pi (r_e/dl)^3 in 3-D; twice that, for the buffers' growth.
+constexpr double bytes_per_kept_pair = 2 * 12;
 constexpr double bytes_per_cell = 16;            // the grid's cell starts, and their copy while sorting
 constexpr double base_bytes = double(32 << 20);  // the program and its plugins (7-15 MiB measured), with a margin
 
@@ -105,7 +109,12 @@ RunSize estimate_run_size(const Scene& s) {
   for (const PhaseSpec& ph : s.phases) granular = granular || ph.kind == PhaseKind::granular;
   const ViscousIntegration vi = s.numerics.viscous_integration;
   const bool implicit = vi == ViscousIntegration::implicit_step || (vi == ViscousIntegration::automatic && granular);
-  const double per_phase = implicit ? bytes_per_implicit_particle : bytes_per_explicit_particle;
+  double per_phase = implicit ? bytes_per_implicit_particle : bytes_per_explicit_particle;
+  if (s.numerics.keep_pairs && s.numerics.pressure_gradient == PressureGradient::paper) {
+    const double q = s.numerics.re_over_spacing;
+    per_phase +=
+        bytes_per_kept_pair * (s.dimension == 2 ? std::numbers::pi * q * q : 4.0 / 3.0 * std::numbers::pi * q * q * q);
+  }
   r.bytes = base_bytes + r.phase_particles * per_phase + r.wall_particles * bytes_per_wall_particle +
             std::min(r.cells, RunSizeLimits::max_cells) * bytes_per_cell;
   return r;

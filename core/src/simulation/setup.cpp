@@ -164,6 +164,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   choose_viscous_integration();
   if (implicit_ && scene_.numerics.implicit.initial_guess == InitialGuess::extrapolated)
     predictor_acceleration_ = particles_.add(fields::predictor_acceleration<D>);  // zero: u^t at the first step
+  keep_pairs_ = scene_.numerics.keep_pairs && scene_.numerics.pressure_gradient == PressureGradient::paper;
   rebuild_index_lists();
   setup_models();
 

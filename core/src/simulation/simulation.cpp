@@ -261,7 +261,10 @@ void Simulation<D>::update_pressure() {
   auto& p = particles_.pressure();
   auto& n_star = particles_.number_density();
   const auto& rho = particles_.density();
-  mps::number_density<D>(grid_, particles_.position(), kernel_, n_star, phase_mask_);  // Eq. (n)
+  if (keep_pairs_)  // Eq. (n), the pairs kept for the correction
+    pairs_at_star_.number_density_keeping_pairs(grid_, particles_.position(), kernel_, n_star, phase_mask_);
+  else
+    mps::number_density<D>(grid_, particles_.position(), kernel_, n_star, phase_mask_);  // Eq. (n)
   const auto N = static_cast<Index>(particles_.size());
   const Real n0 = context_.n0;
   Real compression = 0;
@@ -290,8 +293,13 @@ void Simulation<D>::compute_pressure_gradient() {
 template <int D>
 void Simulation<D>::correct(Real dt) {
   ScopedStageTimer timer(timers_, Stage::correction);
-  // Eq. (p_grad) at r* with p^{t+dt}; Eq. (u'): u^{t+dt} = u* - alpha dt grad p^{t+dt} / rho.
-  compute_pressure_gradient();
+  // Eq. (p_grad) at r* with p^{t+dt} (over the number density's pairs where they are kept);
+  // Eq. (u'): u^{t+dt} = u* - alpha dt grad p^{t+dt} / rho.
+  if (keep_pairs_)
+    pairs_at_star_.pressure_gradient(grid_, particles_.position(), context_.n0, particles_.pressure(),
+                                     particles_.density(), pressure_gradient_);
+  else
+    compute_pressure_gradient();
   auto& u = particles_.velocity();
   const Real alpha = scene_.numerics.alpha;
   const auto N = static_cast<Index>(particles_.size());

@@ -84,6 +84,7 @@ struct NumericsSpec {
   ViscousLaplacian viscous_laplacian = ViscousLaplacian::paper;
   PressureGradient pressure_gradient = PressureGradient::paper;
   Index sort_interval = 0;  // steps between reorderings of particles by cell
+  bool keep_pairs = true;   // the number density's pairs at r* kept for the pressure gradient (mps/pair_list.hpp)
   EosSpec eos;
   ViscousIntegration viscous_integration = ViscousIntegration::automatic;
   ImplicitSpec implicit;

@@ -10,6 +10,7 @@
 #include "wcmps/models/step_hook.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/kernel.hpp"
+#include "wcmps/mps/pair_list.hpp"
 #include "wcmps/output/point_cloud.hpp"
 #include "wcmps/particles/field_handle.hpp"
 #include "wcmps/particles/particle_set.hpp"
@@ -224,6 +225,8 @@ class Simulation {
   bool implicit_ = false;
   WallCouplingScale wall_coupling_;  // valid when a wall law writes the scale
   ImplicitViscousOperator<D> implicit_operator_;
+  bool keep_pairs_ = false;         // numerics.keep_pairs with the paper's pressure gradient
+  mps::PairList<D> pairs_at_star_;  // the number density's pairs at r*, for the correction's pressure gradient
   ImplicitSolveReport last_solve_;
   SolverStats solver_stats_;
   std::vector<Vec<D>> implicit_rhs_;
