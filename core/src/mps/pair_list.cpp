@@ -39,6 +39,23 @@ void PairList<D>::number_density_keeping_pairs(const CellGrid<D>& grid, std::spa
     part.j.clear();
     part.g.clear();
     try {
+      // Room for the pairs before the walk, so that the buffers do not grow by doubling (a growth
+      // holds the old and the new buffer at once: twice the pairs' memory at the peak). The first
+      // build counts them with a walk of its own; later ones allow 10 % more than the last.
+      if (part.j.capacity() == 0) {
+        std::size_t pairs = 0;
+        for (std::size_t k = part.first; k < part.last; ++k) {
+          const auto i = static_cast<std::size_t>(order[k]);
+          if (all || active[i] != 0)
+            grid.for_each_neighbour(x, static_cast<Index>(i), kernel.re, [&](Index, const Vec<D>&, Real) { ++pairs; });
+        }
+        part.last_pairs = pairs;
+      }
+      const std::size_t room = part.last_pairs + part.last_pairs / 10 + 64;
+      if (part.j.capacity() < room) {
+        part.j.reserve(room);
+        part.g.reserve(room);
+      }
       // Eq. (n): n_i = sum_{j!=i} W(r_ij, r_e), and per pair j and W / r^2
       for (std::size_t k = part.first; k < part.last; ++k) {
         part.start[k - part.first] = part.j.size();
@@ -54,6 +71,7 @@ void PairList<D>::number_density_keeping_pairs(const CellGrid<D>& grid, std::spa
         n[i] = sum;
       }
       part.start[part.last - part.first] = part.j.size();
+      part.last_pairs = part.j.size();
     } catch (const std::bad_alloc&) {
 #pragma omp atomic write
       out_of_memory = true;

@@ -31,11 +31,6 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_block_sgs(std::span<const 
   const std::size_t blocks = (n + row_block - 1) / row_block;
   for (auto* v : {&x_, &rhs_, &r_, &z_, &p_, &q_, &t_}) v->resize(n);
   for (auto* v : {&partial_a_, &partial_b_, &partial_c_}) v->resize(blocks);
-  auto total = [](const std::vector<Vec<D>>& partial) {
-    Vec<D> sum = Vec<D>::Zero();
-    for (const auto& v : partial) sum += v;
-    return sum;
-  };
   auto all_below = [](const Vec<D>& value, const Vec<D>& bound) { return (value.array() <= bound.array()).all(); };
   // The sweeps of one block, forwards and backwards.
   auto forward = [](std::size_t lo, std::size_t hi, auto&& row) {
@@ -44,7 +39,7 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_block_sgs(std::span<const 
   auto backward = [](std::size_t lo, std::size_t hi, auto&& row) {
     for (std::size_t k = hi; k-- > lo;) row(k);
   };
-  ImplicitSolveReport report;
+  Index iterations_done = 0;
   Vec<D> res2 = Vec<D>::Zero(), target2 = Vec<D>::Zero();
   Real reference2 = 1e-300;
   const auto block_count = static_cast<Index>(blocks);
@@ -52,17 +47,7 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_block_sgs(std::span<const 
   {
     // The right-hand side and the guess, with ||rhs||^2.
 #pragma omp for schedule(static)
-    for (Index bl = 0; bl < block_count; ++bl) {
-      const auto [lo, hi] = rows_of_block(bl);
-      Vec<D> rr = Vec<D>::Zero();
-      for (std::size_t k = lo; k < hi; ++k) {
-        const auto i = static_cast<std::size_t>(particle_of_row_[k]);
-        x_[k] = u[i];
-        rhs_[k] = scale_[k] * b[i] + wall_term_[k];
-        rr += rhs_[k].cwiseAbs2();
-      }
-      partial_a_[static_cast<std::size_t>(bl)] = rr;
-    }
+    for (Index bl = 0; bl < block_count; ++bl) partial_a_[static_cast<std::size_t>(bl)] = load_block(bl, b, u);
     const Real ref2 = std::max(total(partial_a_).sum(), Real(1e-300));
     const Vec<D> tgt2 = Vec<D>::Constant(s.relative_tolerance * s.relative_tolerance * ref2);
     // r = rhs - A x and ||r||^2; then r^ = (D + L)^-1 r in place (row k reads r^ of the rows
@@ -159,23 +144,16 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_block_sgs(std::span<const 
     }
 #pragma omp single
     {
-      report.iterations = iterations;
+      iterations_done = iterations;
       res2 = r2;
       target2 = tgt2;
       reference2 = ref2;
     }
     // The solution back into particle indexing.
 #pragma omp for schedule(static)
-    for (Index bl = 0; bl < block_count; ++bl) {
-      const auto [lo, hi] = rows_of_block(bl);
-      for (std::size_t k = lo; k < hi; ++k) u[static_cast<std::size_t>(particle_of_row_[k])] = x_[k];
-    }
+    for (Index bl = 0; bl < block_count; ++bl) store_block(bl, u);
   }
-  report.converged = all_below(res2, target2);
-  Real worst = 0;
-  for (int a = 0; a < D; ++a) worst = std::max(worst, std::sqrt(res2[a] / reference2));
-  report.relative_residual = worst;
-  return report;
+  return report_of(iterations_done, res2, target2, reference2);
 }
 
 template ImplicitSolveReport ImplicitViscousOperator<2>::solve_block_sgs(std::span<const Vec<2>>, std::span<Vec<2>>,

@@ -169,6 +169,36 @@ Eigen::VectorXd ImplicitViscousOperator<D>::right_hand_side(std::span<const Vec<
 }
 
 template <int D>
+Vec<D> ImplicitViscousOperator<D>::load_block(Index block, std::span<const Vec<D>> b, std::span<const Vec<D>> u) {
+  const auto [lo, hi] = rows_of_block(block);
+  Vec<D> rr = Vec<D>::Zero();
+  for (std::size_t k = lo; k < hi; ++k) {
+    const auto i = static_cast<std::size_t>(particle_of_row_[k]);
+    x_[k] = u[i];
+    rhs_[k] = scale_[k] * b[i] + wall_term_[k];
+    rr += rhs_[k].cwiseAbs2();
+  }
+  return rr;
+}
+
+template <int D>
+void ImplicitViscousOperator<D>::store_block(Index block, std::span<Vec<D>> u) const {
+  const auto [lo, hi] = rows_of_block(block);
+  for (std::size_t k = lo; k < hi; ++k) u[static_cast<std::size_t>(particle_of_row_[k])] = x_[k];
+}
+
+template <int D>
+ImplicitSolveReport ImplicitViscousOperator<D>::report_of(Index iterations, const Vec<D>& residual2,
+                                                          const Vec<D>& target2, Real reference2) {
+  ImplicitSolveReport report;
+  report.iterations = iterations;
+  report.converged = (residual2.array() <= target2.array()).all();
+  for (int a = 0; a < D; ++a)
+    report.relative_residual = std::max(report.relative_residual, std::sqrt(residual2[a] / reference2));
+  return report;
+}
+
+template <int D>
 ImplicitSolveReport ImplicitViscousOperator<D>::solve(std::span<const Vec<D>> b, std::span<Vec<D>> u,
                                                       const ImplicitSolverSettings& s) {
   return s.preconditioner == ImplicitPreconditioner::block_sgs ? solve_block_sgs(b, u, s) : solve_jacobi(b, u, s);
@@ -187,13 +217,8 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_jacobi(std::span<const Vec
   const std::size_t blocks = (n + row_block - 1) / row_block;
   for (auto* v : {&x_, &rhs_, &r_, &z_, &p_, &q_}) v->resize(n);
   for (auto* v : {&partial_a_, &partial_b_, &partial_c_}) v->resize(blocks);
-  auto total = [](const std::vector<Vec<D>>& partial) {
-    Vec<D> t = Vec<D>::Zero();
-    for (const auto& v : partial) t += v;
-    return t;
-  };
   auto rows_of = [this](Index block) { return rows_of_block(block); };
-  ImplicitSolveReport report;
+  Index iterations_done = 0;
   Vec<D> res2 = Vec<D>::Zero(), target2 = Vec<D>::Zero();
   Real reference2 = 1e-300;
   const auto block_count = static_cast<Index>(blocks);
@@ -201,17 +226,7 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_jacobi(std::span<const Vec
   {
     // The right-hand side, the guess and r = rhs - A x, with ||rhs||^2.
 #pragma omp for schedule(static)
-    for (Index bl = 0; bl < block_count; ++bl) {
-      const auto [lo, hi] = rows_of(bl);
-      Vec<D> rr = Vec<D>::Zero();
-      for (std::size_t k = lo; k < hi; ++k) {
-        const auto i = static_cast<std::size_t>(particle_of_row_[k]);
-        x_[k] = u[i];
-        rhs_[k] = scale_[k] * b[i] + wall_term_[k];
-        rr += rhs_[k].cwiseAbs2();
-      }
-      partial_a_[static_cast<std::size_t>(bl)] = rr;
-    }
+    for (Index bl = 0; bl < block_count; ++bl) partial_a_[static_cast<std::size_t>(bl)] = load_block(bl, b, u);
     // Relative to the whole right-hand side: a component that is zero (flow along one axis) is
     // converged once its residual is small against the others, not against zero. Every thread
     // computes the same scalars from the same slots in the same order. A slot read after a
@@ -280,23 +295,16 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_jacobi(std::span<const Vec
     }
 #pragma omp single
     {
-      report.iterations = iterations;
+      iterations_done = iterations;
       res2 = r2;
       target2 = tgt2;
       reference2 = ref2;
     }
     // The solution back into particle indexing.
 #pragma omp for schedule(static)
-    for (Index bl = 0; bl < block_count; ++bl) {
-      const auto [lo, hi] = rows_of(bl);
-      for (std::size_t k = lo; k < hi; ++k) u[static_cast<std::size_t>(particle_of_row_[k])] = x_[k];
-    }
+    for (Index bl = 0; bl < block_count; ++bl) store_block(bl, u);
   }
-  report.converged = (res2.array() <= target2.array()).all();
-  Real worst = 0;
-  for (int a = 0; a < D; ++a) worst = std::max(worst, std::sqrt(res2[a] / reference2));
-  report.relative_residual = worst;
-  return report;
+  return report_of(iterations_done, res2, target2, reference2);
 }
 
 template class ImplicitViscousOperator<2>;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "support/thread_count.hpp"
 #include "wcmps/mps/cell_grid.hpp"
 #include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/mps/operators.hpp"
@@ -20,11 +21,6 @@ using wcmps::Vec;
 using namespace wcmps::mps;
 
 namespace {
-
-struct ThreadCountGuard {
-  int saved = omp_get_max_threads();
-  ~ThreadCountGuard() { omp_set_num_threads(saved); }
-};
 
 template <int D>
 struct Cloud {
@@ -91,7 +87,7 @@ TEST_CASE("pair list: the number density to the bit, the pressure gradient to ro
 }
 
 TEST_CASE("pair list: the same bits on 1, 2 and 3 threads, whichever count built the pairs") {
-  ThreadCountGuard guard;
+  const wcmps::testing::ThreadCount guard(omp_get_max_threads());  // restores the count at the end
   const std::size_t n = 20000;
   const Cloud<2> c = cloud<2>(n, 5);
   const Kernel w{KernelType::spiky, 0.02};

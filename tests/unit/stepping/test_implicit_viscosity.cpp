@@ -38,6 +38,17 @@ RandomSet random_set(std::size_t n, unsigned seed) {
   }
   return s;
 }
+/// The operator of Eq. (SS2) assembled on the set, with the spiky kernel of radius 3.1 dl.
+ImplicitViscousOperator<2> assembled(const RandomSet& s, Real dl, Real dt) {
+  const mps::Kernel kernel{mps::KernelType::spiky, 3.1 * dl};
+  const auto lc = mps::lattice_constants<2>(kernel, dl);
+  mps::CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), kernel.re);
+  grid.build(s.x);
+  const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
+  ImplicitViscousOperator<2> op;
+  op.assemble(in, s.rho, dt);
+  return op;
+}
 }  // namespace
 
 TEST_CASE("implicit viscosity: the matrix is symmetric positive definite and CG solves it") {
@@ -140,13 +151,7 @@ TEST_CASE("implicit viscosity: CG on several blocks gives the same bits on 1, 2 
     // CG loop at different iterations and wait for each other for ever (a hang the test's time
     // limit catches) or, had it not hung, would make the bits differ.
     RandomSet s = random_set(12000, 11);
-    const mps::Kernel kernel{mps::KernelType::spiky, 0.0155};
-    const auto lc = mps::lattice_constants<2>(kernel, 0.005);
-    mps::CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), kernel.re);
-    grid.build(s.x);
-    const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
-    ImplicitViscousOperator<2> op;
-    op.assemble(in, s.rho, 1e-2);
+    ImplicitViscousOperator<2> op = assembled(s, 0.005, 1e-2);
     REQUIRE(op.rows() > 8 * 1024);
     ImplicitSolverSettings settings;
     settings.relative_tolerance = 1e-10;
@@ -197,11 +202,11 @@ TEST_CASE("implicit viscosity: block Gauss-Seidel needs fewer iterations than Ja
   // block's rows are then neighbours. In random order a block holds few couplings of its own and
   // Gauss-Seidel within it does little more than Jacobi (measured: 91 against 97 iterations).
   RandomSet random = random_set(12000, 11);
-  const mps::Kernel kernel{mps::KernelType::spiky, 0.0155};
+  const Real re = 3.1 * 0.005;
   std::vector<std::size_t> order(random.x.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   auto cell_of = [&](std::size_t i) {
-    return std::pair{std::floor(random.x[i][1] / kernel.re), std::floor(random.x[i][0] / kernel.re)};
+    return std::pair{std::floor(random.x[i][1] / re), std::floor(random.x[i][0] / re)};
   };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell_of(a) < cell_of(b); });
   RandomSet s;
@@ -212,12 +217,7 @@ TEST_CASE("implicit viscosity: block Gauss-Seidel needs fewer iterations than Ja
     s.rho.push_back(random.rho[i]);
     s.wall.push_back(random.wall[i]);
   }
-  const auto lc = mps::lattice_constants<2>(kernel, 0.005);
-  mps::CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), kernel.re);
-  grid.build(s.x);
-  const ViscousInput<2> in{grid, s.x, s.u, s.eta, s.wall, kernel, lc.n0, lc.lambda};
-  ImplicitViscousOperator<2> op;
-  op.assemble(in, s.rho, 1e-2);
+  ImplicitViscousOperator<2> op = assembled(s, 0.005, 1e-2);
   std::vector<Vec<2>> jacobi(s.u.size(), Vec<2>::Zero()), sgs(s.u.size(), Vec<2>::Zero());
   ImplicitSolverSettings settings;
   settings.relative_tolerance = 1e-10;

@@ -48,7 +48,8 @@ class PairList {
     std::size_t first = 0, last = 0;  // the range [first, last) of the grid's sorted order
     std::vector<std::size_t> start;   // per position of the range: its first pair; one more at the end
     std::vector<std::int32_t> j;
-    std::vector<Real> g;  // W / r^2; 0 for a coincident pair (no direction)
+    std::vector<Real> g;         // W / r^2; 0 for a coincident pair (no direction)
+    std::size_t last_pairs = 0;  // the pairs of the last build (its room for the next)
   };
   std::vector<Part> parts_;
   std::vector<std::uint8_t> active_;  // the build's mask (empty: all)

@@ -68,6 +68,19 @@ class ImplicitViscousOperator {
     const std::size_t lo = static_cast<std::size_t>(block) * row_block;
     return {lo, std::min(diagonal_.size(), lo + row_block)};
   }
+  /// Block `block`'s rows of the guess x = u and of rhs = rho b / dt + wall terms; returns their ||rhs||^2.
+  Vec<D> load_block(Index block, std::span<const Vec<D>> b, std::span<const Vec<D>> u);
+  /// Block `block`'s rows of x back into particle indexing.
+  void store_block(Index block, std::span<Vec<D>> u) const;
+  /// The report from the last squared residual, the target and ||rhs||^2.
+  static ImplicitSolveReport report_of(Index iterations, const Vec<D>& residual2, const Vec<D>& target2,
+                                       Real reference2);
+  /// The sum of the per-block partial sums, in block order.
+  static Vec<D> total(const std::vector<Vec<D>>& partial) {
+    Vec<D> sum = Vec<D>::Zero();
+    for (const auto& v : partial) sum += v;
+    return sum;
+  }
   ImplicitSolveReport solve_jacobi(std::span<const Vec<D>> b, std::span<Vec<D>> u, const ImplicitSolverSettings& s);
   ImplicitSolveReport solve_block_sgs(std::span<const Vec<D>> b, std::span<Vec<D>> u, const ImplicitSolverSettings& s);
   /// Row k of A x (k a compact row).
