@@ -1,7 +1,8 @@
-// Jacobi against incomplete-Cholesky preconditioning of the implicit viscous system (Eq. SS2 by
-// backward Euler) on a real particle state: the scene is stepped a few times, then the system of
-// the next step is solved by wcmps's Jacobi CG and by Eigen's ConjugateGradient with the diagonal
-// and the IncompleteCholesky preconditioners. Prints iterations and seconds; asserts nothing.
+// The preconditioners of the implicit viscous system (Eq. SS2 by backward Euler) on a real particle
+// state: the scene is stepped a few times, then the system of the next step is solved by wcmps's
+// CG with Jacobi and with block symmetric Gauss-Seidel (in turn, repeated), and by Eigen's
+// ConjugateGradient with the diagonal and the IncompleteCholesky preconditioners. Prints
+// iterations and seconds; asserts nothing.
 //   wcmps_preconditioner_bench SCENE.json [--set PATH=JSON]... [--steps N] [--tolerance T] [--repeat R]
 #include "wcmps/plugin/loader.hpp"
 #include "wcmps/scene/scene_loader.hpp"

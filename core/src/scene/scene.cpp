@@ -94,9 +94,10 @@ std::map<std::string, ParameterTable> make_tables() {
               "where conjugate gradients start: extrapolated, u^t + dt a with a = (u* - u^t)/dt of the last step "
               "(fewer iterations where the flow changes smoothly); last_velocity, u^t")
       .choice(
-          "preconditioner", {"block_sgs", "jacobi"}, "block_sgs",
-          "the preconditioner of conjugate gradients: block_sgs, symmetric Gauss-Seidel within fixed blocks of "
-          "1024 rows (by Eisenstat's trick: fewer iterations at the cost of one product each); jacobi, the diagonal");
+          "preconditioner", {"jacobi", "block_sgs"}, "jacobi",
+          "the preconditioner of conjugate gradients: jacobi, the diagonal; block_sgs, symmetric Gauss-Seidel within "
+          "fixed blocks of 1024 rows by Eisenstat's trick (half the iterations, each about 1.7 times dearer: 7-17 % "
+          "faster on a single solve, no faster over a whole D1 run)");
   t["eos"]
       .real("gamma", "-", 7.0, Range::closed(1, 20), "Tait exponent gamma")
       .optional_real("sound_speed", "m/s", Range::positive(),
@@ -430,7 +431,7 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   s.numerics.implicit = {
       imp.real("tolerance"), imp.integer("max_iterations"), imp.integer("picard_iterations"),
       option_of(imp.string("initial_guess"), {InitialGuess::extrapolated, InitialGuess::last_velocity}),
-      option_of(imp.string("preconditioner"), {ImplicitPreconditioner::block_sgs, ImplicitPreconditioner::jacobi})};
+      option_of(imp.string("preconditioner"), {ImplicitPreconditioner::jacobi, ImplicitPreconditioner::block_sgs})};
   resolved["numerics"] = num.resolved();
   resolved["numerics"]["eos"] = eos.resolved();
   resolved["numerics"]["implicit"] = imp.resolved();

@@ -72,7 +72,7 @@ struct ImplicitSpec {
   Index max_iterations = 1000;
   Index picard_iterations = 0;
   InitialGuess initial_guess = InitialGuess::extrapolated;
-  ImplicitPreconditioner preconditioner = ImplicitPreconditioner::block_sgs;
+  ImplicitPreconditioner preconditioner = ImplicitPreconditioner::jacobi;
 };
 
 struct NumericsSpec {

@@ -25,7 +25,7 @@ namespace wcmps {
 struct ImplicitSolverSettings {
   Real relative_tolerance = 1e-8;  // ||r_a|| <= tol ||rhs|| for every component a (rhs: all components)
   Index max_iterations = 500;
-  ImplicitPreconditioner preconditioner = ImplicitPreconditioner::block_sgs;
+  ImplicitPreconditioner preconditioner = ImplicitPreconditioner::jacobi;
 };
 
 struct ImplicitSolveReport {
