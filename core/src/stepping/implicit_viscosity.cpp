@@ -100,7 +100,8 @@ void ImplicitViscousOperator<D>::assemble(const ViscousInput<D>& in, std::span<c
     const std::vector<Entry>& entries = thread_entries_[ut];
     std::size_t from = 0;
     for (std::size_t r = rows * ut / parts; r < rows * (ut + 1) / parts; ++r) {
-      const auto [lo, hi] = rows_of_block(static_cast<Index>(r / row_block));
+      const auto block = rows_of_block(static_cast<Index>(r / row_block));
+      const std::size_t lo = block.first, hi = block.second;  // named: clang 14 lambdas cannot capture bindings
       const std::size_t count = static_cast<std::size_t>(row_start_[r + 1] - row_start_[r]);
       auto pos = static_cast<std::size_t>(row_start_[r]);
       // Copies the row's entries that are in the run, in walk order or, for the sweeps, ordered
