@@ -99,6 +99,16 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
       static_cast<double>(s.steps) * static_cast<double>(sim.particles().size()) / std::max(s.wall_seconds, 1e-9),
       s.max_mach, s.max_density_error);
   spdlog::info("threads: {}", s.threads_used);
+  // What the run did, for scripts and `wcmps sweep` (written last: its presence means the run ended).
+  out.write_json("summary.json", {{"steps", s.steps},
+                                  {"time", s.time},
+                                  {"stopped_by", s.stopped_by},
+                                  {"wall_seconds", s.wall_seconds},
+                                  {"max_mach", s.max_mach},
+                                  {"max_density_error", s.max_density_error},
+                                  {"threads_used", s.threads_used},
+                                  {"phase_particles", sim.generation().phase_particles},
+                                  {"wall_particles", sim.generation().wall_particles}});
   std::string split;
   const StepTimers& t = sim.timers();
   const Real total = std::max(t.total(), 1e-12);

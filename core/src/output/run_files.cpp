@@ -39,9 +39,10 @@ bool numbered(std::string_view name, std::string_view prefix, std::string_view s
   return middle == "failure" || (middle.size() >= 6 && all_digits(middle));
 }
 
-constexpr std::array<std::string_view, 10> top_level_files{
+constexpr std::array<std::string_view, 11> top_level_files{
     "resolved_scene.json", "log.txt",     "particles.pvd",       "diagnostics.csv",   "front.csv",
-    "deposit.csv",         "profile.csv", "profile_history.csv", "profile_error.csv", "profile_summary.json"};
+    "deposit.csv",         "profile.csv", "profile_history.csv", "profile_error.csv", "profile_summary.json",
+    "summary.json"};
 
 constexpr std::array<std::string_view, 4> run_subfolders{"particles", "snapshots", "profiles", "checkpoints"};
 
