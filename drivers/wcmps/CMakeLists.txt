@@ -6,3 +6,7 @@ target_link_libraries(wcmps PRIVATE wcmps::core wcmps_warnings)
 set_target_properties(wcmps PROPERTIES INSTALL_RPATH "$ORIGIN/../lib" BUILD_RPATH "${PROJECT_BINARY_DIR}/lib"
   EXPORT_NAME wcmps)
 install(TARGETS wcmps EXPORT wcmpsTargets RUNTIME DESTINATION bin)
+# `wcmps sweep` draws pareto.png with scripts/sweep_pareto.py: installed beside the program
+# (share/wcmps/scripts), found in the source tree from a build tree.
+target_compile_definitions(wcmps PRIVATE WCMPS_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/sweep_pareto.py DESTINATION share/wcmps/scripts)

@@ -21,6 +21,9 @@ const char* usage() {
          "            [--log-level trace|debug|info|warn|error] [--quiet] [--overwrite] [--max-memory SIZE]\n"
          "            [--restart latest|CHECKPOINT] [--fixed-threads]\n"
          "  wcmps check SCENE.json [--set PATH=JSON]... [--max-memory SIZE]\n"
+         "  wcmps sweep SWEEP.json -o OUT [--jobs N] [--threads T] [--fixed-threads] [--max-memory SIZE] [--quiet]\n"
+         "  wcmps sweep SWEEP.json --check   (checks every run's scene and lists the runs)\n"
+         "            (runs a scene over a grid or a list of overrides; again on the same OUT: resumes)\n"
          "  wcmps plugins [NAME]\n"
          "  wcmps plugins --write-manifest PLUGIN.so   (what wcmps_add_plugin runs after a build)\n"
          "  wcmps plugins NAME --contract PARAMETERS_JSON   (checks a rheology model's contract)\n"
@@ -57,7 +60,8 @@ Options parse(int argc, char** argv) {
     o.command = "help";
     return o;
   }
-  if (first != "run" && first != "check" && first != "plugins") bad(fmt::format("unknown command '{}'", first));
+  if (first != "run" && first != "check" && first != "sweep" && first != "plugins")
+    bad(fmt::format("unknown command '{}'", first));
   o.command = first;
   std::vector<std::string> positional;
   for (int i = 2; i < argc; ++i) {
@@ -79,7 +83,15 @@ Options parse(int argc, char** argv) {
         bad(fmt::format("--threads {}: at most {} ({} per CPU this process may run on, of which there are {})", n, most,
                         threads_per_cpu_limit, cpus));
       o.threads = n;
-    } else if (a == "--fixed-threads" && o.command == "run") {
+    } else if (a == "--jobs" && o.command == "sweep") {
+      const int n = number<int>(a, value());
+      const int cpus = std::max(omp_get_num_procs(), 1), most = threads_per_cpu_limit * cpus;
+      if (n < 1 || n > most)
+        bad(fmt::format("--jobs: expected an integer from 1 to {} ({} per CPU)", most, threads_per_cpu_limit));
+      o.jobs = n;
+    } else if (a == "--check" && o.command == "sweep") {
+      o.check_only = true;
+    } else if (a == "--fixed-threads" && (o.command == "run" || o.command == "sweep")) {
       o.fixed_threads = true;
     } else if (a == "--t-end") {
       const double t = number<double>(a, value());
@@ -124,9 +136,14 @@ Options parse(int argc, char** argv) {
     if (!positional.empty()) o.plugin_name = positional[0];
     return o;
   }
-  if (positional.size() != 1) bad(fmt::format("{} needs exactly one scene file", o.command));
+  if (positional.size() != 1)
+    bad(fmt::format("{} needs exactly one {} file", o.command, o.command == "sweep" ? "sweep" : "scene"));
   o.scene = positional[0];
-  if (o.command == "run" && o.output.empty()) bad("run needs an output folder: -o OUT");
+  if ((o.command == "run" || (o.command == "sweep" && !o.check_only)) && o.output.empty())
+    bad(fmt::format("{} needs an output folder: -o OUT", o.command));
+  if (o.command == "sweep" && (!o.overrides.empty() || o.t_end || o.max_steps || o.overwrite))
+    bad("sweep takes its overrides, end time and step limit from the sweep file (set, max_steps); "
+        "--set, --t-end, --max-steps and --overwrite are for run");
   if (o.restart && o.overwrite) bad("--restart continues the run in OUT: it cannot be combined with --overwrite");
   return o;
 }

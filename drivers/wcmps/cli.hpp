@@ -9,14 +9,15 @@
 namespace wcmps::cli {
 
 struct Options {
-  std::string command;                  // run | check | plugins | version | help
-  std::string scene;                    // run, check
+  std::string command;                  // run | check | sweep | plugins | version | help
+  std::string scene;                    // run, check: the scene file; sweep: the sweep file
   std::string output;                   // run: -o OUT
   std::string plugin_name;              // plugins NAME
   std::string manifest_for;             // plugins --write-manifest PLUGIN.so
   std::optional<std::string> contract;  // plugins NAME --contract PARAMETERS_JSON
   std::vector<std::string> overrides;   // --set PATH=JSON
   std::optional<int> threads;
+  std::optional<int> jobs;  // sweep: runs at a time
   std::optional<double> t_end;
   std::optional<long long> max_steps;
   std::optional<double> max_memory;    // --max-memory SIZE [bytes]: replaces the machine's figure
@@ -25,6 +26,7 @@ struct Options {
   bool quiet = false;
   bool overwrite = false;
   bool fixed_threads = false;     // --fixed-threads: no fewer threads on a loaded machine
+  bool check_only = false;        // sweep --check: check every run's scene, list the runs, run none
   std::vector<std::string> argv;  // the whole command line, for the record
 };
 
@@ -45,6 +47,7 @@ CheckedRunSize check_run_size(const Options& options, const Scene& scene);
 int run_command(const Options& options);
 int check_command(const Options& options);
 int plugins_command(const Options& options);
+int sweep_command(const Options& options);
 int version_command();
 
 }  // namespace wcmps::cli

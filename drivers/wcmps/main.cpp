@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     if (o.command == "version") return cli::version_command();
     if (o.command == "plugins") return cli::plugins_command(o);
     if (o.command == "check") return cli::check_command(o);
+    if (o.command == "sweep") return cli::sweep_command(o);
     return cli::run_command(o);
   } catch (const InputError& e) {
     std::fprintf(stderr, "wcmps: error: %s\n", e.what());

@@ -1,6 +1,6 @@
 #pragma once
 // A small CSV reader for the tests: the files wcmps writes (front.csv, deposit.csv, snapshots,
-// diagnostics) have a header and no quoting.
+// diagnostics, sweep.csv) have a header row; a cell is quoted only where it holds a comma or a quote.
 #include <doctest/doctest.h>
 
 #include <cstddef>
@@ -12,7 +12,7 @@
 
 namespace wcmps::testing {
 
-/// A simple CSV file: header and rows of cells (no quoting is expected in these files).
+/// A simple CSV file: header and rows of cells.
 struct Csv {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
@@ -25,12 +25,33 @@ struct Csv {
   }
 };
 
+/// The cells of one line; a cell in double quotes may hold commas and doubled quotes (RFC 4180),
+/// as sweep.csv's reasons and overrides do.
 inline std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
-  std::istringstream ss(line);
-  while (std::getline(ss, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  bool quoted = false;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char c = line[k];
+    if (quoted) {
+      if (c == '"' && k + 1 < line.size() && line[k + 1] == '"') {
+        cell += '"';
+        ++k;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cell += c;
+      }
+    } else if (c == '"' && cell.empty()) {
+      quoted = true;
+    } else if (c == ',') {
+      cells.push_back(cell);
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  if (!line.empty()) cells.push_back(cell);
   return cells;
 }
 
