@@ -99,7 +99,7 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
       static_cast<double>(s.steps) * static_cast<double>(sim.particles().size()) / std::max(s.wall_seconds, 1e-9),
       s.max_mach, s.max_density_error);
   spdlog::info("threads: {}", s.threads_used);
-  // What the run did, for scripts and `wcmps sweep` (written last: its presence means the run ended).
+  // What the run did, for scripts and `wcmps sweep`: written when it ends without a fault (also on a stop by signal).
   out.write_json("summary.json", {{"steps", s.steps},
                                   {"time", s.time},
                                   {"stopped_by", s.stopped_by},

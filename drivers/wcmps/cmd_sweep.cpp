@@ -105,10 +105,12 @@ bool prepare_output(const fs::path& out, const SweepPlan& plan) {
                     out.string()));
   }
   const Json before = read_json_file(recorded);
+  if (!before.is_object() || !before.contains("scene") || !before["scene"].is_string())
+    throw InputError(fmt::format("{}: not the plan of a wcmps sweep; choose another folder", recorded.string()));
   const Json now = plan.as_json();
-  if (before.value("scene", std::string()) != now["scene"].get<std::string>())
+  if (before["scene"] != now["scene"])
     throw InputError(fmt::format("output folder {}: holds a sweep of another scene ({}); choose another folder",
-                                 out.string(), before.value("scene", std::string("?"))));
+                                 out.string(), before["scene"].get<std::string>()));
   if (!before.contains("runs") || before["runs"] != now["runs"] ||
       before.value("max_steps", Json()) != now["max_steps"]) {
     std::string which = "its list of runs";
@@ -181,9 +183,9 @@ int sweep_command(const Options& o) {
   add_log_file(out / "sweep_log.txt", resuming);
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw IoError(fmt::format("cannot find this program's file (/proc/self/exe): {}", ec.message()));
-  const std::string how_run =
-      fmt::format("{} at a time, {} thread{} each{}, on a machine of {} CPUs", jobs, threads, threads == 1 ? "" : "s",
-                  o.fixed_threads ? ", fixed" : "", omp_get_num_procs());
+  const std::string run_as = fmt::format("{} at a time, {} thread{} each{}", jobs, threads, threads == 1 ? "" : "s",
+                                         o.fixed_threads ? ", fixed" : "");
+  const std::string machine = fmt::format("this machine: {} CPUs", omp_get_num_procs());
 
   // What is known of each run: finished ones are kept, the others run (again).
   std::vector<SweepRow> rows;
@@ -206,10 +208,10 @@ int sweep_command(const Options& o) {
       pending.push_back(k);
     rows.push_back(std::move(row));
   }
-  spdlog::info("sweep {}: {} runs of {} ({}), {} to run{}", plan.file.string(), rows.size(), plan.scene.string(),
-               how_run, pending.size(),
+  spdlog::info("sweep {}: {} runs of {} ({}, {}), {} to run{}", plan.file.string(), rows.size(), plan.scene.string(),
+               run_as, machine, pending.size(),
                resuming ? fmt::format(", {} kept from before", rows.size() - pending.size()) : "");
-  write_sweep_results(plan, rows, out, how_run, "made when the sweep ends");
+  write_sweep_results(plan, rows, out, machine, "made when the sweep ends");
 
   install_stop_handlers();
   struct Running {
@@ -246,8 +248,10 @@ int sweep_command(const Options& o) {
       else if (fs::exists(dir, ec))
         args.emplace_back("--overwrite");  // begun, no checkpoint yet: from the start
       for (const std::string& a : row.run.overrides) args.insert(args.end(), {"--set", a});
+      fs::remove(dir / "summary.json", ec);  // an earlier attempt's: this attempt's outcome only
       const pid_t pid = start_child(exe, args, out / "runs" / (row.run.name + ".console.txt"));
       running[pid] = {k, Clock::now()};
+      row.record.status = "running";  // in sweep.csv while it runs; its record on disk keeps the last outcome
       spdlog::info("sweep: {} started{}", row.run.name, restart ? " (continues from its last checkpoint)" : "");
     }
     const auto ended = poll_children();
@@ -268,6 +272,7 @@ int sweep_command(const Options& o) {
     rec.cpu_seconds += ended->cpu_seconds;
     rec.peak_rss_kib = std::max(rec.peak_rss_kib, ended->peak_rss_kib);
     ++rec.attempts;
+    rec.run_as = run_as;
     row.figures = read_run_figures(dir);
     const bool graceful_stop = ended->exit_code == 129 || ended->exit_code == 130 || ended->exit_code == 143;
     if (ended->exit_code == 0) {
@@ -283,7 +288,7 @@ int sweep_command(const Options& o) {
                                  : failure_reason(out / "runs" / (row.run.name + ".console.txt"), ended->exit_code);
     }
     output::write_file_atomically(out / "runs" / (row.run.name + ".json"), rec.to_json().dump(2) + "\n");
-    write_sweep_results(plan, rows, out, how_run, "made when the sweep ends");
+    write_sweep_results(plan, rows, out, machine, "made when the sweep ends");
     if (rec.status != "interrupted") {
       ++done_count;
       ++finished_here;
@@ -301,7 +306,7 @@ int sweep_command(const Options& o) {
   }
 
   const std::string note = asked_to_stop ? std::string("not made: the sweep was stopped") : make_plot(out);
-  write_sweep_results(plan, rows, out, how_run, note);
+  write_sweep_results(plan, rows, out, machine, note);
   std::size_t failed = 0;
   for (const SweepRow& row : rows) failed += row.record.status == "failed" ? 1 : 0;
   if (asked_to_stop) {

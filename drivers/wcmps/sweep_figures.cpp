@@ -143,9 +143,12 @@ RunFigures read_run_figures(const std::filesystem::path& run) {
 double surface_rmse(const std::vector<std::pair<double, double>>& profile,
                     const std::vector<std::pair<double, double>>& reference) {
   if (profile.empty() || reference.empty()) return nan;
-  // h(x) of a profile (sorted by x), linear between its points, 0 beyond its ends.
+  // h(x) of a profile (sorted by x from the back of the column): linear between its points, its
+  // first height behind its first point (the columns' centres start half a spacing from the back,
+  // at a spacing of each run's own), 0 beyond its last (past the front).
   auto height_at = [](const std::vector<std::pair<double, double>>& p, double x) {
-    if (x < p.front().first || x > p.back().first) return 0.0;
+    if (x <= p.front().first) return p.front().second;
+    if (x > p.back().first) return 0.0;
     std::size_t k = 1;
     while (k < p.size() && p[k].first < x) ++k;
     if (k == p.size()) return p.back().second;

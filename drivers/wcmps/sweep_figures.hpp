@@ -26,8 +26,8 @@ const std::vector<std::string>& accuracy_figure_names();
 RunFigures read_run_figures(const std::filesystem::path& run);
 
 /// The RMSE of h(x) against a reference profile over the points of both, each profile linear
-/// between its points and 0 beyond its ends (a longer or shorter deposit counts); NaN when either
-/// is empty.
+/// between its points, its first height held behind its first point and 0 beyond its last (a
+/// longer or shorter deposit counts); NaN when either is empty.
 double surface_rmse(const std::vector<std::pair<double, double>>& profile,
                     const std::vector<std::pair<double, double>>& reference);
 

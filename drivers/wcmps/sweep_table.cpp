@@ -60,6 +60,7 @@ Json RunRecord::to_json() const {
           {"cpu_seconds", cpu_seconds},
           {"peak_rss_kib", peak_rss_kib},
           {"attempts", attempts},
+          {"run_as", run_as},
           {"overrides", overrides}};
 }
 
@@ -73,12 +74,13 @@ RunRecord RunRecord::from_json(const Json& j) {
   r.cpu_seconds = j.at("cpu_seconds").get<double>();
   r.peak_rss_kib = j.at("peak_rss_kib").get<long>();
   r.attempts = j.at("attempts").get<int>();
+  r.run_as = j.value("run_as", std::string());
   r.overrides = j.at("overrides").get<std::vector<std::string>>();
   return r;
 }
 
 SweepResults write_sweep_results(const SweepPlan& plan, const std::vector<SweepRow>& rows,
-                                 const std::filesystem::path& out, const std::string& how_run,
+                                 const std::filesystem::path& out, const std::string& machine,
                                  const std::string& plot_note) {
   SweepResults res;
   res.finest = finest_run(plan, rows);
@@ -116,13 +118,15 @@ SweepResults write_sweep_results(const SweepPlan& plan, const std::vector<SweepR
         if (std::isfinite(r.figures.values.at("rmse_u_over_u0"))) res.error = "rmse_u_over_u0";
   }
 
-  std::vector<std::string> columns{"name",        "knob",       "value",      "overrides", "status",
-                                   "exit_code",   "reason",     "stopped_by", "attempts",  "wall_seconds",
-                                   "cpu_seconds", "cores_used", "peak_rss_mb"};
+  std::vector<std::string> columns{"name",         "knob",        "value",      "overrides",  "status",
+                                   "exit_code",    "reason",      "stopped_by", "attempts",   "run_as",
+                                   "wall_seconds", "cpu_seconds", "cores_used", "peak_rss_mb"};
   for (const std::string& name : run_figure_names()) columns.push_back(name);
-  for (const std::string& name : compared) columns.push_back(name + "_vs_finest");
-  if (have_surface) columns.push_back("surface_rmse_vs_finest");
-  for (const std::string& name : referenced) columns.push_back(name + "_vs_reference");
+  std::vector<std::string> derived_columns;  // the comparisons, in this order after the figures
+  for (const std::string& name : compared) derived_columns.push_back(name + "_vs_finest");
+  if (have_surface) derived_columns.push_back("surface_rmse_vs_finest");
+  for (const std::string& name : referenced) derived_columns.push_back(name + "_vs_reference");
+  columns.insert(columns.end(), derived_columns.begin(), derived_columns.end());
   columns.push_back("error");
   columns.push_back("pareto");
 
@@ -169,12 +173,13 @@ SweepResults write_sweep_results(const SweepPlan& plan, const std::vector<SweepR
                                       r.record.reason,
                                       r.figures.stopped_by,
                                       static_cast<Index>(r.record.attempts),
+                                      r.record.run_as,
                                       r.record.wall_seconds,
                                       r.record.cpu_seconds,
                                       r.record.wall_seconds > 0 ? r.record.cpu_seconds / r.record.wall_seconds : nan,
                                       static_cast<double>(r.record.peak_rss_kib) / 1024.0};
     for (const std::string& name : run_figure_names()) row.emplace_back(r.figures.values.at(name));
-    for (std::size_t c = row.size(); c + 2 < columns.size(); ++c) row.emplace_back(derived[k][columns[c]]);
+    for (const std::string& name : derived_columns) row.emplace_back(derived[k][name]);
     row.emplace_back(res.error_of[k]);
     row.emplace_back(static_cast<Index>(res.on_front[k] ? 1 : 0));
     table.add_row(std::move(row));
@@ -184,7 +189,12 @@ SweepResults write_sweep_results(const SweepPlan& plan, const std::vector<SweepR
   // summary.md: what ran, the table, the front, the failures.
   std::string md = fmt::format("# Sweep {}\n\n", plan.file.filename().string());
   if (!plan.description.empty()) md += plan.description + "\n\n";
-  md += fmt::format("- scene: `{}`\n- runs: {} ({})\n", plan.scene.string(), rows.size(), how_run);
+  std::vector<std::string> ways;  // how the runs ran, each way once
+  for (const SweepRow& r : rows)
+    if (!r.record.run_as.empty() && std::find(ways.begin(), ways.end(), r.record.run_as) == ways.end())
+      ways.push_back(r.record.run_as);
+  md += fmt::format("- scene: `{}`\n- runs: {}, run {} ({})\n", plan.scene.string(), rows.size(),
+                    ways.empty() ? std::string("-") : join(ways, "; "), machine);
   md += finest
             ? fmt::format("- compared with: `{}` ({} phase particles){}\n", finest->run.name,
                           cell(finest->figures.values.at("phase_particles"), "{:.0f}"),

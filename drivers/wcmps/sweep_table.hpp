@@ -23,6 +23,7 @@ struct RunRecord {
   double cpu_seconds = 0;   // over every attempt
   long peak_rss_kib = 0;    // the largest of the attempts'
   int attempts = 0;
+  std::string run_as;                  // how its last attempt ran: "2 at a time, 1 thread each, fixed"
   std::vector<std::string> overrides;  // as run: a changed sweep file does not pass for this one
   Json to_json() const;
   static RunRecord from_json(const Json& j);  // std::exception on a malformed record
@@ -43,8 +44,9 @@ struct SweepResults {
 };
 
 /// Compares, finds the front and writes OUT/sweep.csv and OUT/summary.md (atomically; IoError).
+/// `machine`: the CPUs of this machine, for the summary; how each run ran is in its record.
 SweepResults write_sweep_results(const SweepPlan& plan, const std::vector<SweepRow>& rows,
-                                 const std::filesystem::path& out, const std::string& how_run,
+                                 const std::filesystem::path& out, const std::string& machine,
                                  const std::string& plot_note);
 
 }  // namespace wcmps::cli

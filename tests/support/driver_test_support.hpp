@@ -122,6 +122,26 @@ inline DriverResult run_driver(const std::vector<std::string>& args, const Drive
   return r;
 }
 
+/// Starts `WCMPS_DRIVER_EXE args...` in the background, its output to /dev/null, for a test that
+/// signals it; the caller waits for it (waitpid).
+inline pid_t start_driver(const std::vector<std::string>& args) {
+  std::vector<std::string> strings{WCMPS_DRIVER_EXE};
+  strings.insert(strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : strings) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
 /// A scene file of the test data.
 inline std::filesystem::path test_scene(const std::string& name) {
   return std::filesystem::path(WCMPS_TEST_DATA_DIR) / "scenes" / name;

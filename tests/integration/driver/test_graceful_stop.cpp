@@ -37,26 +37,9 @@ struct Stopped {
 
 Stopped run_and_signal(const fs::path& out, const std::vector<int>& signals, std::chrono::milliseconds gap,
                        bool held = false) {
-  const std::string exe = WCMPS_DRIVER_EXE, scene = test_scene("tiny_collapse.json").string();
-  std::vector<std::string> args{exe,          "run",
-                                scene,        "-o",
-                                out.string(), "--quiet",
-                                "--threads",  "1",
-                                "--set",      "time.t_end=100",
-                                "--set",      "output.interval=0.005",
-                                "--set",      "output.front={\"phase\":\"beads\"}"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = wcmps::testing::start_driver(
+      {"run", test_scene("tiny_collapse.json").string(), "-o", out.string(), "--quiet", "--threads", "1", "--set",
+       "time.t_end=100", "--set", "output.interval=0.005", "--set", "output.front={\"phase\":\"beads\"}"});
   const auto start = std::chrono::steady_clock::now();
   while (!fs::exists(out / "diagnostics.csv") && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -164,20 +164,7 @@ TEST_CASE("sweep: an interrupted run continues from its checkpoint to the same d
                               {"runs", {{{"name", "long"}}}}};
   write_json(file, sweep);
   // The sweep in a process of ours, stopped by SIGTERM once its run has written its diagnostics.
-  std::vector<std::string> args{WCMPS_DRIVER_EXE};
-  for (const auto& a : sweep_args(file, out)) args.push_back(a);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = wcmps::testing::start_driver(sweep_args(file, out));
   const fs::path run = out / "runs" / "000_long";
   const auto start = std::chrono::steady_clock::now();
   while (!fs::exists(run / "diagnostics.csv") && std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
