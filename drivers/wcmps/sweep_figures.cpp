@@ -134,36 +134,10 @@ RunFigures read_run_figures(const std::filesystem::path& run) {
     const Csv surface = read_csv(run / "profiles" / file);
     for (std::size_t r = 0; r < surface.rows.size(); ++r) {
       const double x = surface.number(r, "x"), h = surface.number(r, "h_smooth");
-      if (std::isfinite(x) && std::isfinite(h)) f.surface.emplace_back(x, h);
+      if (std::isfinite(x) && std::isfinite(h)) f.surface.push_back({x, h});
     }
   }
   return f;
-}
-
-double surface_rmse(const std::vector<std::pair<double, double>>& profile,
-                    const std::vector<std::pair<double, double>>& reference) {
-  if (profile.empty() || reference.empty()) return nan;
-  // h(x) of a profile (sorted by x from the back of the column): linear between its points, its
-  // first height behind its first point (the columns' centres start half a spacing from the back,
-  // at a spacing of each run's own), 0 beyond its last (past the front).
-  auto height_at = [](const std::vector<std::pair<double, double>>& p, double x) {
-    if (x <= p.front().first) return p.front().second;
-    if (x > p.back().first) return 0.0;
-    std::size_t k = 1;
-    while (k < p.size() && p[k].first < x) ++k;
-    if (k == p.size()) return p.back().second;
-    const auto& [x0, h0] = p[k - 1];
-    const auto& [x1, h1] = p[k];
-    return x1 > x0 ? h0 + (h1 - h0) * (x - x0) / (x1 - x0) : h1;
-  };
-  // Over the points of both, so that a deposit longer or shorter than the reference's counts.
-  double sum = 0;
-  for (const auto* points : {&reference, &profile})
-    for (const auto& point : *points) {
-      const double d = height_at(profile, point.first) - height_at(reference, point.first);
-      sum += d * d;
-    }
-  return std::sqrt(sum / static_cast<double>(reference.size() + profile.size()));
 }
 
 }  // namespace wcmps::cli

@@ -137,7 +137,7 @@ SweepResults write_sweep_results(const SweepPlan& plan, const std::vector<SweepR
     for (const std::string& name : compared)
       derived[k][name + "_vs_finest"] = finest ? relative(v.at(name), finest->figures.values.at(name)) : nan;
     if (have_surface)
-      derived[k]["surface_rmse_vs_finest"] = surface_rmse(rows[k].figures.surface, finest->figures.surface);
+      derived[k]["surface_rmse_vs_finest"] = profile_rmse(rows[k].figures.surface, finest->figures.surface);
     for (const auto& [name, ref] : plan.reference)
       derived[k][name + "_vs_reference"] = v.count(name) ? relative(v.at(name), ref) : nan;
     double e = nan;

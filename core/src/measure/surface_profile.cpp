@@ -58,4 +58,28 @@ template std::vector<SurfacePoint> surface_profile<2>(const ParticleSet<2>&, std
 template std::vector<SurfacePoint> surface_profile<3>(const ParticleSet<3>&, std::span<const std::size_t>, int, Real,
                                                       Real, Real);
 
+namespace {
+// h(x) of a profile: linear between its points, its first height behind the first, 0 past the last.
+Real height_at(const std::vector<SurfacePoint>& p, Real x) noexcept {
+  if (x <= p.front().x) return p.front().h;
+  if (x > p.back().x) return 0;
+  std::size_t k = 1;
+  while (k < p.size() && p[k].x < x) ++k;
+  if (k == p.size()) return p.back().h;
+  const SurfacePoint &a = p[k - 1], &b = p[k];
+  return b.x > a.x ? a.h + (b.h - a.h) * (x - a.x) / (b.x - a.x) : b.h;
+}
+}  // namespace
+
+Real profile_rmse(const std::vector<SurfacePoint>& profile, const std::vector<SurfacePoint>& reference) noexcept {
+  if (profile.empty() || reference.empty()) return std::numeric_limits<Real>::quiet_NaN();
+  Real sum = 0;
+  for (const auto* points : {&reference, &profile})
+    for (const SurfacePoint& point : *points) {
+      const Real d = height_at(profile, point.x) - height_at(reference, point.x);
+      sum += d * d;
+    }
+  return std::sqrt(sum / static_cast<Real>(reference.size() + profile.size()));
+}
+
 }  // namespace wcmps

@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <numeric>
 
 using namespace wcmps;
@@ -69,4 +70,24 @@ TEST_CASE("measure: the smoothed surface removes one-column teeth and keeps step
   CHECK(alone[1].h == doctest::Approx(4 * dl));  // {3, 9, 4}
   CHECK(alone[2].h == doctest::Approx(4 * dl));  // its own: one neighbour to the left, none within reach to the right
   CHECK(alone[3].h == doctest::Approx(1 * dl));
+}
+
+TEST_CASE("measure: the RMSE of one surface profile against another, over the points of both") {
+  // Against itself: 0; a profile raised by c everywhere on the same columns: c.
+  std::vector<SurfacePoint> flat;
+  for (int k = 0; k < 10; ++k) flat.push_back({k + 0.5, 1.0});
+  std::vector<SurfacePoint> raised = flat;
+  for (auto& p : raised) p.h += 0.25;
+  CHECK(profile_rmse(flat, flat) == 0);
+  CHECK(profile_rmse(raised, flat) == doctest::Approx(0.25));
+  // h = x sampled at x = 0..10 (11 points) against h = x at x = 0.5..9.5 (10): linear between the
+  // points, so they agree inside; at x = 0 the shorter one holds its first height 0.5 (d = 0.5),
+  // at x = 10 it has ended (h = 0, d = 10): sqrt((0.25 + 100) / 21).
+  std::vector<SurfacePoint> long_one, short_one;
+  for (int k = 0; k <= 10; ++k) long_one.push_back({Real(k), Real(k)});
+  for (int k = 0; k < 10; ++k) short_one.push_back({k + 0.5, k + 0.5});
+  CHECK(profile_rmse(short_one, long_one) == doctest::Approx(std::sqrt(100.25 / 21)));
+  CHECK(profile_rmse(long_one, short_one) == doctest::Approx(std::sqrt(100.25 / 21)));
+  CHECK(std::isnan(profile_rmse({}, flat)));
+  CHECK(std::isnan(profile_rmse(flat, {})));
 }

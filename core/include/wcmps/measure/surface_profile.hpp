@@ -35,6 +35,12 @@ inline constexpr int surface_smoothing_half_window = 2;
 /// The area under the profile, sum h dl (2-D: the body's area in the plane) [m^2].
 Real profile_area(const std::vector<SurfacePoint>& profile, Real spacing) noexcept;
 
+/// The RMSE of h(x) of `profile` against `reference` over the points of both (docs/sweep.md,
+/// surface_rmse_vs_finest): each profile (sorted by x from the back of the body) linear between its
+/// points, its first height held behind its first point (columns of another spacing start elsewhere)
+/// and 0 past its last (a longer or shorter deposit counts); NaN when either is empty.
+Real profile_rmse(const std::vector<SurfacePoint>& profile, const std::vector<SurfacePoint>& reference) noexcept;
+
 extern template std::vector<SurfacePoint> surface_profile<2>(const ParticleSet<2>&, std::span<const std::size_t>, int,
                                                              Real, Real, Real);
 extern template std::vector<SurfacePoint> surface_profile<3>(const ParticleSet<3>&, std::span<const std::size_t>, int,
