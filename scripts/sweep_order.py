@@ -1,0 +1,75 @@
+#!/usr/bin/python3
+"""The order of a figure's convergence in one knob of a `wcmps sweep` (docs/tradeoffs.md).
+
+Standard library only (any python3).
+
+Usage: scripts/sweep_order.py OUT [--knob particle_spacing] [--figure rmse_u_over_u0]
+
+Reads OUT/sweep.csv: the finished runs that vary KNOB, and the base run at the knob's value in its
+overrides (the sweep's `set`), and fits FIGURE = C * KNOB^p by least squares in log-log. Prints
+each run's (knob, figure), the slope between neighbours and p. A figure that does not fall with
+the knob gives p <= 0: no convergence, which the output says.
+
+Exit status: 0 printed; 1 bad input (missing sweep.csv, fewer than two usable runs).
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("out")
+    parser.add_argument("--knob", default="particle_spacing")
+    parser.add_argument("--figure", default="rmse_u_over_u0")
+    args = parser.parse_args()
+    try:
+        with open(os.path.join(args.out, "sweep.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, csv.Error) as e:
+        print(f"sweep_order.py: {e}", file=sys.stderr)
+        return 1
+    points = []
+    for r in rows:
+        if r.get("status") != "done":
+            continue
+        value = math.nan
+        if r["knob"] == args.knob:
+            value = number(r["value"])
+        elif r["knob"] == "base":
+            for assignment in r["overrides"].split():
+                key, _, v = assignment.partition("=")
+                if key == args.knob:
+                    value = number(v)
+        y = number(r.get(args.figure))
+        if math.isfinite(value) and value > 0 and math.isfinite(y) and y > 0:
+            points.append((value, y, r["name"]))
+    points.sort()
+    if len(points) < 2:
+        print(f"sweep_order.py: fewer than two finished runs give {args.knob} and {args.figure}", file=sys.stderr)
+        return 1
+    print(f"{args.knob:>20} {args.figure:>20}  run")
+    for x, y, name in points:
+        print(f"{x:20.6g} {y:20.6g}  {name}")
+    for (x0, y0, _), (x1, y1, _) in zip(points, points[1:]):
+        print(f"slope from {x0:g} to {x1:g}: {math.log(y1 / y0) / math.log(x1 / x0):+.2f}")
+    lx = [math.log(x) for x, _, _ in points]
+    ly = [math.log(y) for _, y, _ in points]
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    p = sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+    verdict = "" if p > 0 else " (no convergence: the figure does not fall with the knob)"
+    print(f"order p of {args.figure} ~ {args.knob}^p (least squares, {len(points)} runs): {p:+.2f}{verdict}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
