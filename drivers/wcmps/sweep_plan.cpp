@@ -1,12 +1,15 @@
 // The sweep file (see sweep_plan.hpp; its keys: docs/sweep.md).
 #include "sweep_plan.hpp"
 
+#include "sweep_figures.hpp"
+
 #include "wcmps/base/errors.hpp"
 #include "wcmps/scene/json_text.hpp"
 #include "wcmps/scene/scene_override.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <set>
@@ -50,6 +53,12 @@ std::string sanitised_name(std::string text) {
 }
 
 std::string assignment(const std::string& path, const Json& value) { return path + "=" + value.dump(); }
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
 
 // The sweep's common overrides without those of `path` (a run's own value replaces them), then its own.
 std::vector<std::string> with(std::vector<std::string> common, const std::string& path, const Json& value) {
@@ -129,6 +138,9 @@ SweepPlan read_sweep_plan(const std::filesystem::path& file) {
     const Json& ref = doc["reference"];
     if (!ref.is_object()) r.bad("reference", "expected an object of figure names and values, e.g. {\"runout\": 1.2}");
     for (const auto& [name, value] : ref.items()) {
+      const auto& figures = accuracy_figure_names();
+      if (std::find(figures.begin(), figures.end(), name) == figures.end())
+        r.bad("reference." + name, "not a figure a run gives; expected one of " + join_names(figures));
       if (!value.is_number() || !std::isfinite(value.get<double>()))
         r.bad("reference." + name, "expected a finite number");
       plan.reference[name] = value.get<double>();
@@ -142,6 +154,15 @@ SweepPlan read_sweep_plan(const std::filesystem::path& file) {
     if (doc.contains(key) && !doc[key].is_string()) r.bad(key, "expected a string");
   plan.finest = doc.value("finest", std::string());
   plan.error = doc.value("error", std::string());
+  if (!plan.error.empty()) {  // a figure of sweep.csv: a run's own, or a comparison
+    std::vector<std::string> errors = run_figure_names();
+    for (const std::string& name : accuracy_figure_names()) errors.push_back(name + "_vs_finest");
+    errors.push_back("surface_rmse_vs_finest");
+    for (const auto& [name, value] : plan.reference) errors.push_back(name + "_vs_reference");
+    if (std::find(errors.begin(), errors.end(), plan.error) == errors.end())
+      r.bad("error",
+            fmt::format("'{}' is not a figure of sweep.csv; expected one of {}", plan.error, join_names(errors)));
+  }
 
   const auto common =
       doc.contains("set") ? settings(r, doc["set"], "set") : std::vector<std::pair<std::string, Json>>{};

@@ -234,7 +234,11 @@ TEST_CASE("sweep: a bad sweep file is refused before any run starts, naming the 
       {{{"scene", "missing.json"}, {"runs", {{{"name", "a"}}}}}, "scene: "},
       {{{"scene", scene}, {"runs", {{{"name", "a"}}}}, {"finest", "b"}}, "finest: no run is named 'b'"},
       {{{"scene", scene}, {"runs", {{{"name", "a"}}}}, {"reference", {{"runout", "x"}}}}, "reference.runout"},
-      {{{"scene", scene}, {"vary", {{"time.cfl", {0.1}}}}, {"colour", 1}}, "colour: unknown key"}};
+      {{{"scene", scene}, {"vary", {{"time.cfl", {0.1}}}}, {"colour", 1}}, "colour: unknown key"},
+      {{{"scene", scene}, {"runs", {{{"name", "a"}}}}, {"reference", {{"runnout", 1.0}}}},
+       "reference.runnout: not a figure a run gives"},
+      {{{"scene", scene}, {"runs", {{{"name", "a"}}}}, {"error", "runout_vs_finets"}},
+       "error: 'runout_vs_finets' is not a figure of sweep.csv"}};
   for (const auto& [doc, expected] : cases) {
     CAPTURE(doc.dump());
     const fs::path file = tmp / "bad.json", out = tmp / "out";
