@@ -32,13 +32,6 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_block_sgs(std::span<const 
   for (auto* v : {&x_, &rhs_, &r_, &z_, &p_, &q_, &t_}) v->resize(n);
   for (auto* v : {&partial_a_, &partial_b_, &partial_c_}) v->resize(blocks);
   auto all_below = [](const Vec<D>& value, const Vec<D>& bound) { return (value.array() <= bound.array()).all(); };
-  // The sweeps of one block, forwards and backwards.
-  auto forward = [](std::size_t lo, std::size_t hi, auto&& row) {
-    for (std::size_t k = lo; k < hi; ++k) row(k);
-  };
-  auto backward = [](std::size_t lo, std::size_t hi, auto&& row) {
-    for (std::size_t k = hi; k-- > lo;) row(k);
-  };
   Index iterations_done = 0;
   Vec<D> res2 = Vec<D>::Zero(), target2 = Vec<D>::Zero();
   Real reference2 = 1e-300;
@@ -60,9 +53,8 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_block_sgs(std::span<const 
         r_[k] = rhs_[k] - product_row(x_, k);
         rr += r_[k].cwiseAbs2();
       }
-      forward(lo, hi, [&](std::size_t k) {
+      for (std::size_t k = lo; k < hi; ++k)  // forwards: row k reads r^ of the rows before it
         r_[k] = (r_[k] - coupling_sum(r_, row_start_[k], upper_begin_[k])) * inverse_diagonal_[k];
-      });
       for (std::size_t k = lo; k < hi; ++k) {
         z_[k] = diagonal_[k] * r_[k];
         p_[k] = z_[k];
@@ -84,9 +76,8 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_block_sgs(std::span<const 
           const auto [lo, hi] = rows_of_block(bl);
           if (iterations > 0)
             for (std::size_t k = lo; k < hi; ++k) p_[k] = z_[k] + beta.cwiseProduct(p_[k]);
-          backward(lo, hi, [&](std::size_t k) {
+          for (std::size_t k = hi; k-- > lo;)  // backwards: row k reads t of the rows after it
             t_[k] = (p_[k] - coupling_sum(t_, upper_begin_[k], outer_begin_[k])) * inverse_diagonal_[k];
-          });
         }
         // q^ = t + (D + L)^-1 (p^ - D t + R t) forwards (R t reads t of other blocks: after the
         // barrier above), and p^ . q^. q_ holds (D + L)^-1 (...) until the block is swept.
@@ -94,10 +85,10 @@ ImplicitSolveReport ImplicitViscousOperator<D>::solve_block_sgs(std::span<const 
         for (Index bl = 0; bl < block_count; ++bl) {
           const auto [lo, hi] = rows_of_block(bl);
           Vec<D> pq = Vec<D>::Zero();
-          forward(lo, hi, [&](std::size_t k) {
+          for (std::size_t k = lo; k < hi; ++k) {  // forwards
             const Vec<D> v = p_[k] - diagonal_[k] * t_[k] + coupling_sum(t_, outer_begin_[k], row_start_[k + 1]);
             q_[k] = (v - coupling_sum(q_, row_start_[k], upper_begin_[k])) * inverse_diagonal_[k];
-          });
+          }
           for (std::size_t k = lo; k < hi; ++k) {
             q_[k] += t_[k];
             pq += p_[k].cwiseProduct(q_[k]);
