@@ -23,7 +23,9 @@
 #include <chrono>
 #include <deque>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <optional>
 #include <thread>
 
 #ifndef WCMPS_SOURCE_SCRIPTS_DIR
@@ -74,19 +76,44 @@ bool has_checkpoint(const fs::path& run) {
   return false;
 }
 
-// Every run's scene through the loader and the size check before any run starts.
-void check_every_run(const Options& o, const SweepPlan& plan) {
+// Every run's scene through the loader and the size check before any run starts; each run's
+// estimated memory, in the plan's order.
+std::vector<double> check_every_run(const Options& o, const SweepPlan& plan) {
+  std::vector<double> bytes;
   for (const SweepRun& run : plan.runs) {
     try {
       Registry registry;
       PluginLoader loader(registry);
       const Scene scene = load_scene(plan.scene, run.overrides, registry, loader);
-      (void)check_run_size(o, scene);
+      bytes.push_back(check_run_size(o, scene).size.bytes);
     } catch (const InputError& e) {
       throw InputError(
           fmt::format("sweep file {}: {} (run {}): {}", plan.file.string(), run.origin, run.name, e.what()));
     }
   }
+  return bytes;
+}
+
+// The memory the runs running at once may use together: --max-memory, else the machine's.
+std::optional<MemoryLimit> sweep_memory_limit(const Options& o) {
+  if (o.max_memory) return MemoryLimit{*o.max_memory, "--max-memory"};
+  return available_memory();
+}
+
+// What the log says when the N largest runs would not fit together: the sweep then starts a run
+// only beside running ones it fits with (docs/sweep.md, "Running").
+void warn_if_jobs_do_not_fit(const std::vector<double>& bytes, int jobs, const std::optional<MemoryLimit>& limit) {
+  if (!limit || jobs < 2) return;
+  std::vector<double> largest = bytes;
+  std::sort(largest.begin(), largest.end(), std::greater<>());
+  largest.resize(std::min(largest.size(), static_cast<std::size_t>(jobs)));
+  double together = 0;
+  for (double b : largest) together += b;
+  if (together > limit->bytes)
+    spdlog::warn(
+        "sweep: --jobs {}: the {} largest runs need about {} together, more than the {} of {}; a run starts "
+        "only when its estimate fits beside those running, so fewer than {} may run at once",
+        jobs, largest.size(), format_bytes(together), format_bytes(limit->bytes), limit->source, jobs);
 }
 
 // OUT for this sweep: new, empty, or the folder of this same sweep (then it resumes). InputError
@@ -161,8 +188,9 @@ std::string make_plot(const fs::path& out) {
 int sweep_command(const Options& o) {
   setup_console_logging(o.log_level, o.quiet);
   const SweepPlan plan = read_sweep_plan(o.scene);
-  check_every_run(o, plan);
+  const std::vector<double> run_bytes = check_every_run(o, plan);
   if (o.check_only) {
+    warn_if_jobs_do_not_fit(run_bytes, o.jobs.value_or(1), sweep_memory_limit(o));
     for (const SweepRun& run : plan.runs) {
       std::string set;
       for (const std::string& a : run.overrides) set += " --set '" + a + "'";
@@ -176,11 +204,13 @@ int sweep_command(const Options& o) {
 
   const int jobs = o.jobs.value_or(1);
   const int threads = o.threads.value_or(std::max(1, omp_get_num_procs() / jobs));
+  const std::optional<MemoryLimit> memory = sweep_memory_limit(o);
   std::error_code ec;
   fs::create_directories(out / "runs", ec);
   if (ec) throw IoError(fmt::format("output folder {}: cannot be created: {}", (out / "runs").string(), ec.message()));
   output::write_file_atomically(out / "sweep_plan.json", plan.as_json().dump(2) + "\n");
   add_log_file(out / "sweep_log.txt", resuming);
+  warn_if_jobs_do_not_fit(run_bytes, jobs, memory);
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw IoError(fmt::format("cannot find this program's file (/proc/self/exe): {}", ec.message()));
   const std::string run_as = fmt::format("{} at a time, {} thread{} each{}", jobs, threads, threads == 1 ? "" : "s",
@@ -233,8 +263,15 @@ int sweep_command(const Options& o) {
       pending.clear();
     }
     while (!asked_to_stop && static_cast<int>(running.size()) < jobs && !pending.empty()) {
-      const std::size_t k = pending.front();
-      pending.pop_front();
+      // The first pending run whose estimate fits beside the running ones' (any run when none runs).
+      double in_use = 0;
+      for (const auto& [pid, r] : running) in_use += run_bytes[r.row];
+      const auto fits = std::find_if(pending.begin(), pending.end(), [&](std::size_t k) {
+        return running.empty() || !memory || in_use + run_bytes[k] <= memory->bytes;
+      });
+      if (fits == pending.end()) break;
+      const std::size_t k = *fits;
+      pending.erase(fits);
       SweepRow& row = rows[k];
       const fs::path dir = out / "runs" / row.run.name;
       std::vector<std::string> args{"run",       plan.scene.string(),    "-o", dir.string(), "--quiet",

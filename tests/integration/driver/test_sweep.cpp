@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -219,6 +220,70 @@ TEST_CASE("sweep: a grid runs every combination, with the step limit of the swee
     CHECK(rows.at(name).at("steps") == "3");
   }
   WCMPS_CHECK_CONTAINS(rows.at("002_cfl=0.2,m=5").at("overrides"), "time.cfl=0.2 phases[0].rheology.m=5");
+}
+
+// The order of the "started" and "finished" lines of a sweep's log: "s:NAME" and "f:NAME".
+std::vector<std::string> start_and_finish_order(const fs::path& log) {
+  std::vector<std::string> order;
+  std::istringstream in(slurp(log));
+  for (std::string line; std::getline(in, line);) {
+    if (const auto at = line.find("sweep: "); at != std::string::npos) {
+      const std::string rest = line.substr(at + 7);
+      if (const auto end = rest.find(" started"); end != std::string::npos && rest.rfind("0", 0) == 0)
+        order.push_back("s:" + rest.substr(0, end));
+      if (const auto f = rest.find(" finished, "); f != std::string::npos) {
+        const std::string after = rest.substr(rest.find("; ") + 2);
+        order.push_back("f:" + after.substr(0, after.find(' ')));
+      }
+    }
+  }
+  return order;
+}
+
+TEST_CASE("sweep: --jobs runs side by side only what fits in the memory limit together") {
+  // The tiny collapse is estimated at about 33 MiB (mostly the fixed part of the estimate): under
+  // --max-memory 50M each run fits alone, two do not.
+  const OutputTestFolder tmp("sweep_memory");
+  const fs::path file = tmp / "sweep.json";
+  write_json(file, {{"scene", test_scene("tiny_collapse.json").string()},
+                    {"max_steps", 20},
+                    {"runs", {{{"name", "a"}}, {{"name", "b"}, {"set", {{"time.cfl", 0.1}}}}}}});
+  const auto check = run_driver({"check", test_scene("tiny_collapse.json").string()});
+  REQUIRE(check.exit_code == 0);
+  WCMPS_CHECK_CONTAINS(check.err, "MiB of memory");
+  const double mib = number(check.err.substr(check.err.find("about ") + 6));
+  REQUIRE(mib > 25.0);  // the limits below assume it: 50M holds one run, not two
+  REQUIRE(mib < 50.0);
+
+  const fs::path tight = tmp / "tight";
+  auto args = sweep_args(file, tight);
+  args.insert(args.end(), {"--max-memory", "50M"});
+  const auto r = run_driver(args, long_run());
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string log = slurp(tight / "sweep_log.txt");  // the console's lines too (on stdout)
+  WCMPS_CHECK_CONTAINS(log, "--jobs 2: the 2 largest runs need about");
+  WCMPS_CHECK_CONTAINS(log, "of --max-memory");
+  CHECK(start_and_finish_order(tight / "sweep_log.txt") ==
+        std::vector<std::string>{"s:000_a", "f:000_a", "s:001_b", "f:001_b"});
+  const auto rows = sweep_rows(tight);
+  REQUIRE(rows.size() == 2);
+  for (const auto& entry : rows) {
+    CAPTURE(entry.first);
+    CHECK(entry.second.at("status") == "done");
+  }
+
+  const fs::path roomy = tmp / "roomy";
+  args = sweep_args(file, roomy);
+  args.insert(args.end(), {"--max-memory", "200M"});
+  const auto both = run_driver(args, long_run());
+  CAPTURE(both.err);
+  REQUIRE(both.exit_code == 0);
+  CHECK(slurp(roomy / "sweep_log.txt").find("largest runs need") == std::string::npos);
+  const auto order = start_and_finish_order(roomy / "sweep_log.txt");
+  REQUIRE(order.size() == 4);
+  CHECK(order[0] == "s:000_a");
+  CHECK(order[1] == "s:001_b");
 }
 
 TEST_CASE("sweep: a bad sweep file is refused before any run starts, naming the key's path") {
