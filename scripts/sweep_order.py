@@ -3,19 +3,23 @@
 
 Standard library only (any python3).
 
-Usage: scripts/sweep_order.py OUT [--knob particle_spacing] [--figure rmse_u_over_u0]
+Usage: scripts/sweep_order.py OUT [--knob particle_spacing] [--figure rmse_u_over_u0] [--runs REGEX]
 
-Reads OUT/sweep.csv: the finished runs that vary KNOB, and the base run at the knob's value in its
-overrides (the sweep's `set`), and fits FIGURE = C * KNOB^p by least squares in log-log. Prints
+Reads OUT/sweep.csv: the finished runs (those whose name matches REGEX, when given) that set KNOB,
+in the run's own value (a `vary` sweep) or in its overrides (the base run's `set`, a `grid` or a
+`runs` list: the last assignment of KNOB), and fits FIGURE = C * KNOB^p by least squares in
+log-log. Prints
 each run's (knob, figure), the slope between neighbours and p. A figure that does not fall with
 the knob gives p <= 0: no convergence, which the output says.
 
-Exit status: 0 printed; 1 bad input (missing sweep.csv, fewer than two usable runs).
+Exit status: 0 printed; 1 bad input (missing sweep.csv, fewer than two usable runs, two runs at one
+value of KNOB).
 """
 import argparse
 import csv
 import math
 import os
+import re
 import sys
 
 
@@ -31,6 +35,7 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--knob", default="particle_spacing")
     parser.add_argument("--figure", default="rmse_u_over_u0")
+    parser.add_argument("--runs", default="", help="only the runs whose name matches this regular expression")
     args = parser.parse_args()
     try:
         with open(os.path.join(args.out, "sweep.csv"), newline="") as f:
@@ -42,10 +47,12 @@ def main():
     for r in rows:
         if r.get("status") != "done":
             continue
+        if args.runs and not re.search(args.runs, r["name"]):
+            continue
         value = math.nan
         if r["knob"] == args.knob:
             value = number(r["value"])
-        elif r["knob"] == "base":
+        elif r["knob"] in ("base", "grid", "list"):  # a vary sweep's other knobs are left out
             for assignment in r["overrides"].split():
                 key, _, v = assignment.partition("=")
                 if key == args.knob:
@@ -54,6 +61,11 @@ def main():
         if math.isfinite(value) and value > 0 and math.isfinite(y) and y > 0:
             points.append((value, y, r["name"]))
     points.sort()
+    for (x0, _, a), (x1, _, b) in zip(points, points[1:]):
+        if x0 == x1:
+            print(f"sweep_order.py: runs {a} and {b} both have {args.knob} = {x0:g}; choose one with --runs REGEX",
+                  file=sys.stderr)
+            return 1
     if len(points) < 2:
         print(f"sweep_order.py: fewer than two finished runs give {args.knob} and {args.figure}", file=sys.stderr)
         return 1

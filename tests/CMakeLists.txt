@@ -88,6 +88,12 @@ set_tests_properties("fuzz: the scene and checkpoint readers survive a short lib
   PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT ${WCMPS_TEST_TIMEOUT_integration}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The sweep scripts (scripts/sweep_order.py, scripts/sweep_spread.py, any python3) on a synthetic sweep.csv.
+add_test(NAME "sweep scripts: the convergence order from a list sweep, the spread of repeated runs"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sweep_scripts.sh)
+set_tests_properties("sweep scripts: the convergence order from a list sweep, the spread of repeated runs" PROPERTIES
+  LABELS unit TIMEOUT ${WCMPS_TEST_TIMEOUT_unit} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Every script that docs/ quotes as a command parses (python3 -m py_compile, bash -n).
 add_test(NAME "scripts: every Python and shell script parses"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scripts_parse.sh)
