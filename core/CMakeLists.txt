@@ -10,9 +10,11 @@ target_include_directories(wcmps_core PUBLIC
 target_link_libraries(wcmps_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX
   PRIVATE wcmps_warnings ${CMAKE_DL_LIBS})
+# The version and the commit only where they are read: a re-configure after a commit (any edit of
+# a CMakeLists.txt) then rebuilds one file, not the whole core.
+set_source_files_properties(src/base/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "WCMPS_VERSION=\"${PROJECT_VERSION}\";WCMPS_GIT_REVISION=\"${WCMPS_GIT_REVISION}\"")
 target_compile_definitions(wcmps_core PRIVATE
-  WCMPS_VERSION="${PROJECT_VERSION}"
-  WCMPS_GIT_REVISION="${WCMPS_GIT_REVISION}"
   WCMPS_PLUGIN_SUBDIR="${WCMPS_PLUGIN_SUBDIR}"
   WCMPS_GRANULAR_PASSES=$<BOOL:${WCMPS_GRANULAR_PASSES}>)
 set_target_properties(wcmps_core PROPERTIES OUTPUT_NAME wcmps_core VERSION ${PROJECT_VERSION} EXPORT_NAME core)

@@ -16,18 +16,11 @@ Exit status: 0 printed; 1 bad input (missing sweep.csv, fewer than two usable ru
 value of KNOB).
 """
 import argparse
-import csv
 import math
-import os
 import re
 import sys
 
-
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return math.nan
+from sweep_csv import number, read_rows
 
 
 def main():
@@ -37,11 +30,8 @@ def main():
     parser.add_argument("--figure", default="rmse_u_over_u0")
     parser.add_argument("--runs", default="", help="only the runs whose name matches this regular expression")
     args = parser.parse_args()
-    try:
-        with open(os.path.join(args.out, "sweep.csv"), newline="") as f:
-            rows = list(csv.DictReader(f))
-    except (OSError, csv.Error) as e:
-        print(f"sweep_order.py: {e}", file=sys.stderr)
+    rows = read_rows(args.out, "sweep_order.py")
+    if rows is None:
         return 1
     points = []
     for r in rows:

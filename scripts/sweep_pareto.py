@@ -11,7 +11,8 @@ Usage: scripts/sweep_pareto.py OUT [-o FILE]
 Reads OUT/sweep.csv (its `error` column: the figure the sweep names in OUT/summary.md, as an
 absolute value; `pareto`: 1 for the runs on the front, as wcmps computed it) and OUT/sweep_plan.json,
 and writes FILE (default OUT/pareto.png): each finished run at (wall seconds, error), the runs of
-one knob and the base run joined in the order of their cost, the base run circled, the front drawn
+one knob and the base run joined in the order of their cost (the runs of a grid or a list, up to 24,
+named beside their points), the base run circled, the front drawn
 as a step line through its runs; an error of 0 (the finest run against itself) is drawn at a third
 of the smallest non-zero one, as the axis label says.
 
@@ -85,6 +86,10 @@ def main():
         ys = [y(r) for r in members]
         label = knob.split(".")[-1] if knob not in ("grid", "list") else knob
         ax.plot(xs, ys, "o-" if knob not in ("grid", "list") else "o", label=label, alpha=0.8)
+        if knob in ("grid", "list") and len(members) <= 24:  # no knob to read the points by: their names
+            for r, x, yy in zip(members, xs, ys):
+                ax.annotate(r["name"].split("_", 1)[-1], (x, yy), textcoords="offset points", xytext=(4, 3),
+                            fontsize=6.5, alpha=0.85)
     if base and not knobs:
         ax.plot([number(base[0]["wall_seconds"])], [y(base[0])], "o", label="base")
     if base:

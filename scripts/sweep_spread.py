@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The spread of repeated runs in a `wcmps sweep` (docs/tradeoffs.md section 4).
+"""The spread of repeated runs in a `wcmps sweep` (docs/tradeoffs.md section 1).
 
 Standard library only (any python3).
 
@@ -15,18 +15,11 @@ printed in mm, the *_vs_finest and *_vs_reference ratios (other than the surface
 Exit status: 0 printed; 1 bad input (no sweep.csv, an unknown figure, no finished run).
 """
 import argparse
-import csv
 import math
-import os
 import re
 import sys
 
-
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return math.nan
+from sweep_csv import number, read_rows
 
 
 def default_group(name):
@@ -49,11 +42,8 @@ def main():
     parser.add_argument("--figures", default="runout,H,surface_rmse_vs_finest")
     parser.add_argument("--group", default="", help="a regular expression whose first group names a run's group")
     args = parser.parse_args()
-    try:
-        with open(os.path.join(args.out, "sweep.csv"), newline="") as f:
-            rows = list(csv.DictReader(f))
-    except (OSError, csv.Error) as e:
-        print(f"sweep_spread.py: {e}", file=sys.stderr)
+    rows = read_rows(args.out, "sweep_spread.py")
+    if rows is None:
         return 1
     figures = [x for x in args.figures.split(",") if x]
     for figure in figures:

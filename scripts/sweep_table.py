@@ -22,12 +22,7 @@ import math
 import os
 import sys
 
-
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return math.nan
+from sweep_csv import number, read_rows
 
 
 def last_profile(out, name):
@@ -72,11 +67,8 @@ def main():
     parser.add_argument("--base", help="compare with this run instead of the finest")
     args = parser.parse_args()
     path = os.path.join(args.out, "sweep.csv")
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except (OSError, csv.Error) as e:
-        print(f"sweep_table.py: {e}", file=sys.stderr)
+    rows = read_rows(args.out, "sweep_table.py")
+    if rows is None:
         return 1
     if not rows or "name" not in rows[0]:
         print(f"sweep_table.py: {path}: no runs", file=sys.stderr)

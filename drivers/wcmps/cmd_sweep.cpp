@@ -14,6 +14,7 @@
 #include "wcmps/output/atomic_file.hpp"
 #include "wcmps/scene/json_text.hpp"
 #include "wcmps/scene/scene_loader.hpp"
+#include "wcmps/simulation/simulation.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -76,8 +77,9 @@ bool has_checkpoint(const fs::path& run) {
   return false;
 }
 
-// Every run's scene through the loader and the size check before any run starts; each run's
-// estimated memory, in the plan's order.
+// Every run's scene through the loader, the size check and the simulation's set-up (what only
+// the models and the particles can tell: a plugin's own requirements, bodies in the domain), as
+// `wcmps check` does, before any run starts; each run's estimated memory, in the plan's order.
 std::vector<double> check_every_run(const Options& o, const SweepPlan& plan) {
   std::vector<double> bytes;
   for (const SweepRun& run : plan.runs) {
@@ -86,6 +88,11 @@ std::vector<double> check_every_run(const Options& o, const SweepPlan& plan) {
       PluginLoader loader(registry);
       const Scene scene = load_scene(plan.scene, run.overrides, registry, loader);
       bytes.push_back(check_run_size(o, scene).size.bytes);
+      if (scene.dimension == 2) {
+        const Simulation<2> probe(scene, registry);
+      } else {
+        const Simulation<3> probe(scene, registry);
+      }
     } catch (const InputError& e) {
       throw InputError(
           fmt::format("sweep file {}: {} (run {}): {}", plan.file.string(), run.origin, run.name, e.what()));

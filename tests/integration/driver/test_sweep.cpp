@@ -303,7 +303,25 @@ TEST_CASE("sweep: a bad sweep file is refused before any run starts, naming the 
       {{{"scene", scene}, {"runs", {{{"name", "a"}}}}, {"reference", {{"runnout", 1.0}}}},
        "reference.runnout: not a figure a run gives"},
       {{{"scene", scene}, {"runs", {{{"name", "a"}}}}, {"error", "runout_vs_finets"}},
-       "error: 'runout_vs_finets' is not a figure of sweep.csv"}};
+       "error: 'runout_vs_finets' is not a figure of sweep.csv"},
+      // Valid keys and values, refused by a plugin when the simulation is set up.
+      {{{"scene", scene},
+        {"runs",
+         {{{"name", "a"}},
+          {{"name", "b"},
+           {"set",
+            {{"boundaries[0].friction", 0.375},
+             {"numerics.viscous_operator", "target_viscosity"},
+             {"numerics.viscous_integration", "explicit"}}}}}}},
+       "runs[1] (run 001_b): "},
+      {{{"scene", scene},
+        {"runs",
+         {{{"name", "b"},
+           {"set",
+            {{"boundaries[0].friction", 0.375},
+             {"numerics.viscous_operator", "target_viscosity"},
+             {"numerics.viscous_integration", "explicit"}}}}}}},
+       "a Coulomb wall needs numerics.viscous_operator"}};
   for (const auto& [doc, expected] : cases) {
     CAPTURE(doc.dump());
     const fs::path file = tmp / "bad.json", out = tmp / "out";
