@@ -21,7 +21,7 @@ const char* usage() {
          "            [--log-level trace|debug|info|warn|error] [--quiet] [--overwrite] [--max-memory SIZE]\n"
          "            [--restart latest|CHECKPOINT] [--fixed-threads]\n"
          "  wcmps check SCENE.json [--set PATH=JSON]... [--max-memory SIZE]\n"
-         "  wcmps sweep SWEEP.json -o OUT [--jobs N] [--threads T] [--fixed-threads] [--max-memory SIZE] [--quiet] [--check]\n"
+         "  wcmps sweep SWEEP.json -o OUT [--jobs N] [--threads T] [--fixed-threads] [--max-memory SIZE] [--quiet]\n"
          "            (a scene over a grid or a list of overrides; again on the same OUT: resumes)\n"
          "  wcmps sweep SWEEP.json --check   (checks every run's scene and lists the runs)\n"
          "  wcmps plugins [NAME]\n"
