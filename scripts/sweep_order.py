@@ -8,9 +8,8 @@ Usage: scripts/sweep_order.py OUT [--knob particle_spacing] [--figure rmse_u_ove
 Reads OUT/sweep.csv: the finished runs (those whose name matches REGEX, when given) that set KNOB,
 in the run's own value (a `vary` sweep) or in its overrides (the base run's `set`, a `grid` or a
 `runs` list: the last assignment of KNOB), and fits FIGURE = C * KNOB^p by least squares in
-log-log. Prints
-each run's (knob, figure), the slope between neighbours and p. A figure that does not fall with
-the knob gives p <= 0: no convergence, which the output says.
+log-log. Prints each run's (knob, figure), the slope between neighbours and p. A figure that does
+not fall with the knob gives p <= 0: no convergence, which the output says.
 
 Exit status: 0 printed; 1 bad input (missing sweep.csv, fewer than two usable runs, two runs at one
 value of KNOB).
