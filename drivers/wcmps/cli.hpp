@@ -42,6 +42,8 @@ struct CheckedRunSize {
   std::optional<MemoryLimit> limit;
   std::string describe() const;  // one line for the log and `check`
 };
+/// The memory limit a run is held to: --max-memory, else the machine's (available_memory()).
+std::optional<MemoryLimit> memory_limit(const Options& options);
 CheckedRunSize check_run_size(const Options& options, const Scene& scene);
 
 int run_command(const Options& options);

@@ -101,12 +101,6 @@ std::vector<double> check_every_run(const Options& o, const SweepPlan& plan) {
   return bytes;
 }
 
-// The memory the runs running at once may use together: --max-memory, else the machine's.
-std::optional<MemoryLimit> sweep_memory_limit(const Options& o) {
-  if (o.max_memory) return MemoryLimit{*o.max_memory, "--max-memory"};
-  return available_memory();
-}
-
 // What the log says when the N largest runs would not fit together: the sweep then starts a run
 // only beside running ones it fits with (docs/sweep.md, "Running").
 void warn_if_jobs_do_not_fit(const std::vector<double>& bytes, int jobs, const std::optional<MemoryLimit>& limit) {
@@ -197,7 +191,7 @@ int sweep_command(const Options& o) {
   const SweepPlan plan = read_sweep_plan(o.scene);
   const std::vector<double> run_bytes = check_every_run(o, plan);
   if (o.check_only) {
-    warn_if_jobs_do_not_fit(run_bytes, o.jobs.value_or(1), sweep_memory_limit(o));
+    warn_if_jobs_do_not_fit(run_bytes, o.jobs.value_or(1), memory_limit(o));
     for (const SweepRun& run : plan.runs) {
       std::string set;
       for (const std::string& a : run.overrides) set += " --set '" + a + "'";
@@ -211,7 +205,7 @@ int sweep_command(const Options& o) {
 
   const int jobs = o.jobs.value_or(1);
   const int threads = o.threads.value_or(std::max(1, omp_get_num_procs() / jobs));
-  const std::optional<MemoryLimit> memory = sweep_memory_limit(o);
+  const std::optional<MemoryLimit> memory = memory_limit(o);  // for the runs running at once, together
   std::error_code ec;
   fs::create_directories(out / "runs", ec);
   if (ec) throw IoError(fmt::format("output folder {}: cannot be created: {}", (out / "runs").string(), ec.message()));

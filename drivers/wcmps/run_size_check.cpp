@@ -6,10 +6,15 @@
 
 namespace wcmps::cli {
 
+std::optional<MemoryLimit> memory_limit(const Options& o) {
+  if (o.max_memory) return MemoryLimit{*o.max_memory, "--max-memory"};
+  return available_memory();
+}
+
 CheckedRunSize check_run_size(const Options& o, const Scene& scene) {
   CheckedRunSize c;
   c.size = estimate_run_size(scene);
-  c.limit = o.max_memory ? std::optional<MemoryLimit>(MemoryLimit{*o.max_memory, "--max-memory"}) : available_memory();
+  c.limit = memory_limit(o);
   wcmps::check_run_size(c.size, scene, c.limit);
   return c;
 }
