@@ -6,6 +6,8 @@
 #              suite (labels unit, integration, validation; `make test LABEL=unit` runs one)
 #   make sanitize  the same build with AddressSanitizer and UndefinedBehaviorSanitizer in
 #              build-sanitize/, then the unit tests under them
+#   make fuzz  the libFuzzer targets (clang++-14, libclang-rt-14-dev, libomp-14-dev) built in
+#              build/build-fuzz/ and run FUZZ_SECONDS (30) each over their seeds; not part of `make test`
 # CMAKE_ARGS passes options to CMake (.ci/run sets -DWCMPS_WERROR=ON).
 BUILD ?= build
 JOBS ?= $(shell nproc)
@@ -15,7 +17,7 @@ OUT ?= runs/default
 CMAKE_ARGS ?=
 LABEL ?=
 
-.PHONY: deps configure build build-run run test sanitize clean
+.PHONY: deps configure build build-run run test sanitize fuzz clean
 deps:
 	@bash scripts/install_deps.sh
 configure: deps
@@ -33,5 +35,7 @@ sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWCMPS_SANITIZE=ON $(CMAKE_ARGS) > /dev/null
 	@cmake --build build-sanitize -j $(JOBS) --target wcmps_unit_tests
 	cd build-sanitize && ctest --output-on-failure -j $(JOBS) -L unit
+fuzz: build-run
+	bash tests/scripts/test_fuzz.sh $(BUILD)
 clean:
 	rm -rf $(BUILD) build-sanitize

@@ -79,14 +79,9 @@ add_test(NAME "plugin SDK: the out-of-tree example builds against the installed 
 set_tests_properties("plugin SDK: the out-of-tree example builds against the installed wcmps and runs by the law"
   PROPERTIES LABELS integration TIMEOUT ${WCMPS_TEST_TIMEOUT_integration} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-# The libFuzzer targets of tests/fuzz/ built in a clang tree of their own (${PROJECT_BINARY_DIR}/build-fuzz,
-# with ASan and UBSan) and run 30 s each over the shipped scenes; exit 77 (no clang++-14, libFuzzer or
-# libomp) is a skip. FUZZ_SECONDS sets the seconds per target.
-add_test(NAME "fuzz: the scene and checkpoint readers survive a short libFuzzer run under ASan and UBSan"
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_fuzz.sh ${PROJECT_BINARY_DIR})
-set_tests_properties("fuzz: the scene and checkpoint readers survive a short libFuzzer run under ASan and UBSan"
-  PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT ${WCMPS_TEST_TIMEOUT_integration}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The libFuzzer targets of tests/fuzz/ are not in the suite: they need a clang tree of their own,
+# instrumented whole (minutes of building on two cores, which a loaded machine made 15), so they
+# have a command of their own, `make fuzz` (tests/scripts/test_fuzz.sh; docs/robustness.md, "Fuzzing").
 
 # The sweep scripts (scripts/sweep_order.py, scripts/sweep_spread.py, any python3) on a synthetic sweep.csv.
 add_test(NAME "sweep scripts: the convergence order from a list sweep, the spread of repeated runs"

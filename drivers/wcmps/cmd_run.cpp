@@ -34,10 +34,14 @@ std::string now_iso() {
 template <int D>
 int run_scene(const Options& o, const Scene& scene, const Registry& registry, const CheckedRunSize& size) {
   Simulation<D> sim(scene, registry);  // may throw InputError: OUT is still untouched
-  std::optional<std::filesystem::path> checkpoint;
-  if (o.restart) checkpoint = resolve_checkpoint(o.output, *o.restart);  // InputError: OUT still untouched
-  output::RunOutput out(o.output, o.overwrite, scene.output.formats, checkpoint.has_value());
-  add_log_file(out.dir() / "log.txt", checkpoint.has_value());
+  // A checkpoint is read, checked whole and restored into the simulation before OUT is touched:
+  // a refused restart leaves the folder as it was, its log included.
+  std::optional<RestoredCheckpoint> restored;
+  if (o.restart) restored = restore_checkpoint<D>(o.output, *o.restart, sim);
+  const std::optional<std::filesystem::path> checkpoint =
+      restored ? std::optional<std::filesystem::path>(restored->file) : std::nullopt;
+  output::RunOutput out(o.output, o.overwrite, scene.output.formats, restored.has_value());  // locks OUT
+  add_log_file(out.dir() / "log.txt", restored.has_value());
 
   spdlog::info("wcmps {} (git {}), {}, {} OpenMP threads at most, {}", version(), git_revision(),
                compiler_description(), omp_get_max_threads(), wait_policy_description());
@@ -54,6 +58,10 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
   const TimeStepLimit dt0 = sim.time_step_limit();
   spdlog::info("viscosity integrated {}; initial time step {:.4g} s, set by the {} limit",
                sim.implicit_viscosity() ? "implicitly (backward Euler, CG)" : "explicitly", dt0.dt, dt0.limiter);
+  if (scene.output.interval && *scene.output.interval < dt0.dt)
+    spdlog::warn(
+        "output.interval = {} s is below the initial time step ({:.4g} s): the run writes an output every step",
+        *scene.output.interval, dt0.dt);
 
   Json resolved = sim.scene().resolved;
   Json run = Json::object();
@@ -84,7 +92,7 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
   RunOptions options;
   options.progress = true;
   if (o.max_steps) options.max_steps = static_cast<Index>(*o.max_steps);
-  options.restart = checkpoint;
+  options.restart = restored ? &*restored : nullptr;
   options.stop_signal = &stop_signal();
   options.adapt_threads = !o.fixed_threads;
   // Written once the initial state is, or once the checkpoint has been restored: a checkpoint that
@@ -135,14 +143,10 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
 int run_command(const Options& o) {
   setup_console_logging(o.log_level, o.quiet);
   if (o.threads) omp_set_num_threads(*o.threads);
-  if (o.restart) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(o.output, ec))
-      throw InputError(
-          fmt::format("--restart: output folder {} does not exist; it is the folder of the run to continue", o.output));
-  } else {
+  if (o.restart)
+    output::RunOutput::check_resume_target(o.output);
+  else
     output::RunOutput::check_target(o.output, o.overwrite);
-  }
   Registry registry;
   PluginLoader loader(registry);
   // --t-end is the override time.t_end=T: validated, recorded and used like any other.

@@ -7,12 +7,16 @@
 
 #include <spdlog/spdlog.h>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
 int main(int argc, char** argv) {
   using namespace wcmps;
   cli::apply_wait_policy(argc, argv);  // before OpenMP runs anything (it may start the driver again)
+  // A file that reaches `ulimit -f` fails its write with EFBIG, an I/O failure (exit 4, the
+  // temporary file removed), instead of the silent SIGXFSZ that killed the run mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     const cli::Options o = cli::parse(argc, argv);
     if (o.command == "help") {

@@ -42,6 +42,7 @@ struct DriverOptions {
   std::filesystem::path cwd;                                            // empty: the test's
   std::vector<std::pair<std::string, std::optional<std::string>>> env;  // set (or unset: nullopt)
   double time_limit_s = 60;
+  std::optional<rlim_t> file_size_limit = std::nullopt;  // RLIMIT_FSIZE [bytes] of the child (`ulimit -f`)
 };
 
 inline std::string slurp(const std::filesystem::path& path) {
@@ -85,6 +86,10 @@ inline DriverResult run_driver(const std::vector<std::string>& args, const Drive
   if (pid == 0) {
     // Child: only async-signal-safe calls until exec.
     if (!options.cwd.empty() && ::chdir(options.cwd.c_str()) != 0) ::_exit(126);
+    if (options.file_size_limit) {
+      const rlimit limit{*options.file_size_limit, *options.file_size_limit};
+      if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(124);
+    }
     const int o = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int in = ::open("/dev/null", O_RDONLY);

@@ -9,6 +9,7 @@
 #include <bit>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <string_view>
 
 namespace wcmps::output {
@@ -89,13 +90,27 @@ void write_checkpoint_file(const std::filesystem::path& path, const std::vector<
   file.commit();
 }
 
-std::vector<CheckpointSection> read_checkpoint_file(const std::filesystem::path& path) {
+std::vector<CheckpointSection> read_checkpoint_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(fmt::format("checkpoint {}: not found (or not a regular file)", path.string()));
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw InputError(fmt::format("checkpoint {}: not found", path.string()));
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(fmt::format("checkpoint {}: not a regular file", path.string()));
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(fmt::format("checkpoint {}: cannot be read: {}", path.string(), ec.message()));
+  if (size > max_bytes)
+    throw InputError(
+        fmt::format("checkpoint {}: {} bytes, more than the {} bytes a checkpoint of this run can hold "
+                    "(its particle fields and at most 256 MiB of tables)",
+                    path.string(), size, max_bytes));
   std::ifstream in(path, std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(fmt::format("checkpoint {}: cannot be read", path.string()));
+  if (!in) throw InputError(fmt::format("checkpoint {}: cannot be opened", path.string()));
+  // Read what the size said, and no more: a file that grows meanwhile is not read past the limit.
+  std::string data(static_cast<std::size_t>(size), '\0');
+  in.read(data.data(), static_cast<std::streamsize>(size));
+  if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != size)
+    throw InputError(
+        fmt::format("checkpoint {}: cannot be read whole ({} of {} bytes)", path.string(), in.gcount(), size));
   if (data.size() < magic.size() || std::string_view(data).substr(0, magic.size()) != magic)
     throw InputError(fmt::format("checkpoint {}: not a wcmps checkpoint (no WCMPSCKP magic number)", path.string()));
   if (data.size() < magic.size() + 8 + 8)
@@ -116,10 +131,13 @@ std::vector<CheckpointSection> read_checkpoint_file(const std::filesystem::path&
         fmt::format("checkpoint {}: the checksum does not match: the file is corrupt or truncated", path.string()));
   const auto count = r.integer<std::uint32_t>("section count");
   std::vector<CheckpointSection> sections;
+  std::set<std::string> names;
   for (std::uint32_t k = 0; k < count; ++k) {
     CheckpointSection s;
     s.name = std::string(r.take(r.integer<std::uint32_t>("section name length"), "section name"));
     s.bytes = std::string(r.take(r.integer<std::uint64_t>("section length"), "section"));
+    if (!names.insert(s.name).second)
+      throw InputError(fmt::format("checkpoint {}: section '{}' appears twice", path.string(), s.name));
     sections.push_back(std::move(s));
   }
   if (r.position() != body)

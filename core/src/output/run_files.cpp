@@ -46,6 +46,10 @@ constexpr std::array<std::string_view, 11> top_level_files{
 
 constexpr std::array<std::string_view, 4> run_subfolders{"particles", "snapshots", "profiles", "checkpoints"};
 
+constexpr std::array<std::string_view, 7> run_tables{"diagnostics.csv",   "front.csv",           "deposit.csv",
+                                                     "profile.csv",       "profile_history.csv", "profile_error.csv",
+                                                     "profiles/index.csv"};
+
 }  // namespace
 
 bool is_run_file(const fs::path& relative) {
@@ -77,6 +81,47 @@ std::size_t remove_run_files(const fs::path& dir) {
     if (fs::is_empty(folder, ec)) fs::remove(folder, ec);
   }
   return removed;
+}
+
+bool is_run_table(std::string_view relative) {
+  return std::find(run_tables.begin(), run_tables.end(), relative) != run_tables.end();
+}
+
+std::size_t remove_temporary_files(const fs::path& dir) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  auto remove_if_temporary = [&](const fs::directory_entry& e, const fs::path& relative) {
+    const std::string name = e.path().filename().string();
+    if (without_temporary_suffix(name) != name && e.is_regular_file(ec) && !e.is_symlink(ec) && is_run_file(relative) &&
+        fs::remove(e.path(), ec))
+      ++removed;
+  };
+  for (const auto& e : fs::directory_iterator(dir, ec)) remove_if_temporary(e, e.path().filename());
+  for (const std::string_view sub : run_subfolders) {
+    const fs::path folder = dir / sub;
+    if (!fs::is_directory(fs::symlink_status(folder, ec))) continue;
+    for (const auto& e : fs::directory_iterator(folder, ec))
+      remove_if_temporary(e, fs::path(sub) / e.path().filename());
+  }
+  return removed;
+}
+
+std::vector<fs::path> links_in_run_folder(const fs::path& dir) {
+  std::vector<fs::path> links;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool subfolder = std::find(run_subfolders.begin(), run_subfolders.end(), name) != run_subfolders.end();
+    if (e.is_symlink(ec) && (subfolder || is_run_file(e.path().filename()))) links.push_back(e.path());
+  }
+  for (const std::string_view sub : run_subfolders) {
+    const fs::path folder = dir / sub;
+    if (!fs::is_directory(fs::symlink_status(folder, ec))) continue;
+    for (const auto& e : fs::directory_iterator(folder, ec))
+      if (e.is_symlink(ec) && is_run_file(fs::path(sub) / e.path().filename())) links.push_back(e.path());
+  }
+  std::sort(links.begin(), links.end());
+  return links;
 }
 
 }  // namespace wcmps::output

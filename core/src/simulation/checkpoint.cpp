@@ -9,7 +9,11 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <map>
+#include <set>
+#include <utility>
 
 namespace wcmps {
 
@@ -115,24 +119,6 @@ std::vector<fs::path> checkpoint_files(const fs::path& out_dir) {
   return out;
 }
 
-fs::path resolve_checkpoint(const fs::path& out_dir, const std::string& which) {
-  if (which != "latest") return which;
-  const auto files = checkpoint_files(out_dir);
-  if (files.empty())
-    throw InputError(fmt::format("--restart latest: {} holds no checkpoint (checkpoints/checkpoint_NNNNNN.wcp)",
-                                 (out_dir / "checkpoints").string()));
-  for (const auto& f : files) {
-    try {
-      (void)output::read_checkpoint_file(f);
-      return f;
-    } catch (const InputError& e) {
-      spdlog::warn("--restart latest: skipping {}", e.what());
-    }
-  }
-  throw InputError(fmt::format("--restart latest: none of the {} checkpoints in {} reads whole", files.size(),
-                               (out_dir / "checkpoints").string()));
-}
-
 template <int D>
 fs::path write_checkpoint(const Simulation<D>& sim, const output::RunOutput& out, const Recorders<D>& recorders,
                           const RunProgress& progress, Index keep) {
@@ -182,10 +168,135 @@ fs::path write_checkpoint(const Simulation<D>& sim, const output::RunOutput& out
 }
 
 template <int D>
-RunProgress restore_checkpoint(const fs::path& file, Simulation<D>& sim, output::RunOutput& out,
-                               Recorders<D>& recorders) {
+std::uint64_t checkpoint_size_limit(const Simulation<D>& sim) {
+  const ParticleSet<D>& ps = sim.particles();
+  std::uint64_t bytes = 8 + 4 + 4 + 8 + (std::uint64_t{256} << 20);
+  for (const auto& f : ps.fields()) bytes += 4 + 6 + f->name().size() + 8 + ps.size() * f->value_bytes();
+  return bytes;
+}
+
+namespace {
+
+// The checkpoint's particle fields, copied into the simulation's, then checked against what the
+// scene generated (the particles were just laid by it): the same count of each kind and phase (a
+// phase index out of range crashed the run), the same ids, every double finite, every phase
+// particle inside the domain. The particles' order is the checkpoint's own (the next sort starts
+// from it), so the comparison is by counts and sorted ids, not particle by particle.
+template <int D>
+void restore_fields(const Json& meta, const std::vector<output::CheckpointSection>& sections, const fs::path& file,
+                    Simulation<D>& sim) {
   const std::string src = file.string();
-  const auto sections = output::read_checkpoint_file(file);
+  ParticleSet<D>& ps = sim.particles();
+  const std::size_t n = ps.size();
+  if (n == 0) return;  // no scene generates none (bodies are required); nothing to restore
+  std::map<std::pair<int, std::int32_t>, std::size_t> generated;
+  for (std::size_t i = 0; i < n; ++i) ++generated[{ps.kind()[i], ps.phase()[i]}];
+  std::vector<Index> generated_ids = ps.id();
+  std::sort(generated_ids.begin(), generated_ids.end());
+
+  const Json& fields = meta.at("fields");
+  if (!fields.is_array() || fields.size() != ps.fields().size())
+    throw InputError(fmt::format("checkpoint {}: section 'meta': fields: {} particle fields, this run has {}", src,
+                                 fields.is_array() ? fields.size() : 0, ps.fields().size()));
+  std::set<std::string> restored;
+  for (const Json& f : fields) {
+    const std::string name = f.at("name").get<std::string>();
+    FieldBase* target = nullptr;
+    for (const auto& g : ps.fields())
+      if (g->name() == name) target = g.get();
+    if (!target || f.at("type").get<std::string>() != field_type_name(target->type()) ||
+        f.at("components").get<int>() != target->components() ||
+        f.at("value_bytes").get<std::size_t>() != target->value_bytes())
+      throw InputError(
+          fmt::format("checkpoint {}: section 'meta': particle field '{}' is not one of this run's, or "
+                      "of another type",
+                      src, name));
+    if (!restored.insert(name).second)
+      throw InputError(fmt::format("checkpoint {}: section 'meta': particle field '{}' is listed twice", src, name));
+    const std::string& bytes = output::checkpoint_section(sections, "field:" + name, file).bytes;
+    if (bytes.size() != n * target->value_bytes())
+      throw InputError(
+          fmt::format("checkpoint {}: section 'field:{}' holds {} bytes, expected {} ({} particles of {} "
+                      "bytes)",
+                      src, name, bytes.size(), n * target->value_bytes(), n, target->value_bytes()));
+    std::memcpy(target->raw_mutable(), bytes.data(), bytes.size());
+  }
+
+  auto refuse = [&](const std::string& field, std::size_t i, const std::string& what) {
+    throw InputError(fmt::format("checkpoint {}: section 'field:{}': particle {} {}", src, field, i, what));
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    if (ps.kind()[i] > static_cast<std::uint8_t>(ParticleKind::wall))
+      refuse("kind", i, fmt::format("has kind {}, expected 0 (phase) or 1 (wall)", ps.kind()[i]));
+  std::map<std::pair<int, std::int32_t>, std::size_t> found;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto key = std::pair<int, std::int32_t>{ps.kind()[i], ps.phase()[i]};
+    if (!generated.contains(key))
+      refuse("phase", i,
+             fmt::format("is a {} particle of {} {}, which the scene has not", ps.is_wall(i) ? "wall" : "phase",
+                         ps.is_wall(i) ? "boundary" : "phase", ps.phase()[i]));
+    ++found[key];
+  }
+  for (const auto& [key, count] : generated)
+    if (found[key] != count)
+      throw InputError(fmt::format(
+          "checkpoint {}: sections 'field:kind' and 'field:phase': {} {} particles of {} {}, "
+          "the scene generates {}",
+          src, found[key], key.first ? "wall" : "phase", key.first ? "boundary" : "phase", key.second, count));
+  std::vector<Index> ids = ps.id();
+  std::sort(ids.begin(), ids.end());
+  if (const auto d = std::mismatch(ids.begin(), ids.end(), generated_ids.begin()); d.first != ids.end())
+    throw InputError(fmt::format(
+        "checkpoint {}: section 'field:id': the ids are not the scene's particles' (id {} "
+        "where the scene has {}{})",
+        src, *d.first, *d.second, d.first != ids.begin() && *d.first == *(d.first - 1) ? ", a repeated id" : ""));
+  // The core's state finite where the guards require it (positions and velocities of every
+  // particle; pressure, number density, density of the phase particles). A model's own fields are
+  // the model's: a wall law's friction may be infinite on purpose.
+  auto finite = [&](const std::string& field, const Real* v, std::size_t per, bool phase_only) {
+    for (std::size_t k = 0; k < n * per; ++k)
+      if (!(phase_only && ps.is_wall(k / per)) && !std::isfinite(v[k]))
+        refuse(field, k / per, fmt::format("holds {}: the value must be finite", v[k]));
+  };
+  finite("position", ps.position().front().data(), D, false);
+  finite("velocity", ps.velocity().front().data(), D, false);
+  finite("pressure", ps.pressure().data(), 1, true);
+  finite("number_density", ps.number_density().data(), 1, true);
+  finite("density", ps.density().data(), 1, true);
+  const auto& context = sim.context();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.is_wall(i)) continue;
+    for (int a = 0; a < D; ++a)
+      if (!context.periodic[static_cast<std::size_t>(a)] &&
+          (ps.position()[i][a] < context.domain_min[a] || ps.position()[i][a] > context.domain_max[a]))
+        refuse("position", i,
+               fmt::format("lies at {} on axis {}, outside the domain [{}, {}]", ps.position()[i][a], a,
+                           context.domain_min[a], context.domain_max[a]));
+  }
+}
+
+// The run loop's progress: every figure finite, the output number a count.
+RunProgress run_progress(const Json& run, const std::string& src) {
+  const RunProgress p{run.at("output_index").get<Index>(), run.at("next_output").get<Real>(),
+                      run.at("last_output_time").get<Real>(), run.at("mach_warned").get<Real>(),
+                      run.at("density_warned").get<Real>()};
+  if (p.output_index < 0)
+    throw InputError(
+        fmt::format("checkpoint {}: section 'run': output_index is {}, expected a count (>= 0)", src, p.output_index));
+  for (const auto& [key, v] :
+       {std::pair{"next_output", p.next_output}, std::pair{"last_output_time", p.last_output_time},
+        std::pair{"mach_warned", p.mach_warned}, std::pair{"density_warned", p.density_warned}})
+    if (!std::isfinite(v))
+      throw InputError(fmt::format("checkpoint {}: section 'run': {} is {}, expected a finite number", src, key, v));
+  return p;
+}
+
+// Reads and checks the file, restores the simulation (fields, then its own state) and checks the
+// recorders' and the output's states against the run without touching the folder.
+template <int D>
+RestoredCheckpoint restore_from(const fs::path& file, const std::vector<output::CheckpointSection>& sections,
+                                const fs::path& out_dir, Simulation<D>& sim) {
+  const std::string src = file.string();
   auto json_of = [&](const char* name) {
     try {
       return Json::parse(output::checkpoint_section(sections, name, file).bytes);
@@ -193,9 +304,9 @@ RunProgress restore_checkpoint(const fs::path& file, Simulation<D>& sim, output:
       throw InputError(fmt::format("checkpoint {}: section '{}' is malformed: {}", src, name, e.what()));
     }
   };
-  const Json meta = json_of("meta");
-  ParticleSet<D>& ps = sim.particles();
+  const char* section = "meta";
   try {
+    const Json meta = json_of("meta");
     if (meta.at("dimension").get<int>() != D)
       throw InputError(
           fmt::format("checkpoint {}: a {}-D run, the scene is {}-D", src, meta.at("dimension").get<int>(), D));
@@ -210,49 +321,65 @@ RunProgress restore_checkpoint(const fs::path& file, Simulation<D>& sim, output:
       throw InputError(fmt::format("checkpoint {}: written with the plugins {}, this run has {}", src,
                                    show_value(meta.at("plugins")), show_value(plugins)));
     const auto n = meta.at("particles").get<std::size_t>();
-    if (n != ps.size())
-      throw InputError(fmt::format("checkpoint {}: {} particles, the scene generates {}", src, n, ps.size()));
-    const Json& fields = meta.at("fields");
-    if (fields.size() != ps.fields().size())
+    if (n != sim.particles().size())
       throw InputError(
-          fmt::format("checkpoint {}: {} particle fields, this run has {}", src, fields.size(), ps.fields().size()));
-    for (const Json& f : fields) {
-      const std::string name = f.at("name").get<std::string>();
-      FieldBase* target = nullptr;
-      for (const auto& g : ps.fields())
-        if (g->name() == name) target = g.get();
-      if (!target || f.at("type").get<std::string>() != field_type_name(target->type()) ||
-          f.at("components").get<int>() != target->components() ||
-          f.at("value_bytes").get<std::size_t>() != target->value_bytes())
-        throw InputError(
-            fmt::format("checkpoint {}: particle field '{}' is not one of this run's, or of another type", src, name));
-      const std::string& bytes = output::checkpoint_section(sections, "field:" + name, file).bytes;
-      if (bytes.size() != n * target->value_bytes())
-        throw InputError(fmt::format("checkpoint {}: particle field '{}' holds {} bytes, expected {}", src, name,
-                                     bytes.size(), n * target->value_bytes()));
-      std::memcpy(target->raw_mutable(), bytes.data(), bytes.size());
-    }
+          fmt::format("checkpoint {}: {} particles, the scene generates {}", src, n, sim.particles().size()));
+    restore_fields(meta, sections, file, sim);
+    section = "simulation";
     sim.restore_checkpoint_state(json_of("simulation"), src);
+    section = "run";
     const Json run = json_of("run");
-    const Json& states = run.at("recorders");
-    if (states.size() != recorders.size())
-      throw InputError(
-          fmt::format("checkpoint {}: {} recorders, the scene names {}", src, states.size(), recorders.size()));
-    for (std::size_t k = 0; k < recorders.size(); ++k) recorders[k]->restore_checkpoint_state(states[k]);
-    out.restore_checkpoint_state(run.at("output"));
-    return RunProgress{run.at("output_index").get<Index>(), run.at("next_output").get<Real>(),
-                       run.at("last_output_time").get<Real>(), run.at("mach_warned").get<Real>(),
-                       run.at("density_warned").get<Real>()};
+    RestoredCheckpoint r{file, run_progress(run, src), run.at("recorders"), run.at("output")};
+    // The recorders' states, tried on recorders of their own (the run's are made by the run loop).
+    auto recorders = make_recorders<D>(sim.scene(), sim.context());
+    if (!r.recorders.is_array() || r.recorders.size() != recorders.size())
+      throw InputError(fmt::format("checkpoint {}: section 'run': recorders: {} states, the scene names {} recorders",
+                                   src, r.recorders.is_array() ? r.recorders.size() : 0, recorders.size()));
+    for (std::size_t k = 0; k < recorders.size(); ++k) recorders[k]->restore_checkpoint_state(r.recorders[k]);
+    try {
+      output::RunOutput::check_checkpoint_state(r.output, out_dir, sim.scene().output.formats, r.progress.output_index);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("checkpoint {}: section 'run': {}", src, e.what()));
+    }
+    return r;
   } catch (const Json::exception& e) {
-    throw InputError(fmt::format("checkpoint {}: malformed: {}", src, e.what()));
+    throw InputError(fmt::format("checkpoint {}: section '{}' is malformed: {}", src, section, e.what()));
+  } catch (const std::invalid_argument& e) {  // a recorder's or a table's own check
+    throw InputError(fmt::format("checkpoint {}: section '{}': {}", src, section, e.what()));
   }
+}
+
+}  // namespace
+
+template <int D>
+RestoredCheckpoint restore_checkpoint(const fs::path& out_dir, const std::string& which, Simulation<D>& sim) {
+  const std::uint64_t limit = checkpoint_size_limit(sim);
+  if (which != "latest") return restore_from<D>(which, output::read_checkpoint_file(which, limit), out_dir, sim);
+  const auto files = checkpoint_files(out_dir);
+  if (files.empty())
+    throw InputError(fmt::format("--restart latest: {} holds no checkpoint (checkpoints/checkpoint_NNNNNN.wcp)",
+                                 (out_dir / "checkpoints").string()));
+  for (const auto& f : files) {
+    std::vector<output::CheckpointSection> sections;
+    try {
+      sections = output::read_checkpoint_file(f, limit);
+    } catch (const InputError& e) {
+      spdlog::warn("--restart latest: skipping {}", e.what());
+      continue;
+    }
+    return restore_from<D>(f, sections, out_dir, sim);
+  }
+  throw InputError(fmt::format("--restart latest: none of the {} checkpoints in {} reads whole", files.size(),
+                               (out_dir / "checkpoints").string()));
 }
 
 template fs::path write_checkpoint<2>(const Simulation<2>&, const output::RunOutput&, const Recorders<2>&,
                                       const RunProgress&, Index);
 template fs::path write_checkpoint<3>(const Simulation<3>&, const output::RunOutput&, const Recorders<3>&,
                                       const RunProgress&, Index);
-template RunProgress restore_checkpoint<2>(const fs::path&, Simulation<2>&, output::RunOutput&, Recorders<2>&);
-template RunProgress restore_checkpoint<3>(const fs::path&, Simulation<3>&, output::RunOutput&, Recorders<3>&);
+template RestoredCheckpoint restore_checkpoint<2>(const fs::path&, const std::string&, Simulation<2>&);
+template RestoredCheckpoint restore_checkpoint<3>(const fs::path&, const std::string&, Simulation<3>&);
+template std::uint64_t checkpoint_size_limit<2>(const Simulation<2>&);
+template std::uint64_t checkpoint_size_limit<3>(const Simulation<3>&);
 
 }  // namespace wcmps

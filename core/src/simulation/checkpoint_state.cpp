@@ -7,6 +7,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
+
 namespace wcmps {
 
 template <int D>
@@ -41,19 +44,47 @@ void Simulation<D>::restore_checkpoint_state(const Json& s, const std::string& s
       if (hooks[k].at("name").get<std::string>() != hook_names_[k])
         throw InputError(fmt::format("checkpoint {}: step hook {} is '{}', the scene's is '{}'", source, k,
                                      hooks[k].at("name").get<std::string>(), hook_names_[k]));
-      hooks_[k]->restore_checkpoint_state(hooks[k].at("state"));
+      try {
+        hooks_[k]->restore_checkpoint_state(hooks[k].at("state"));
+      } catch (const Json::exception&) {
+        throw;
+      } catch (const std::exception& e) {  // a plugin's own check of its state
+        throw InputError(fmt::format("checkpoint {}: section 'simulation': hooks[{}] ('{}'): {}", source, k,
+                                     hook_names_[k], e.what()));
+      }
     }
-    time_ = s.at("time").get<Real>();
-    steps_ = s.at("steps").get<Index>();
-    last_dt_ = {s.at("last_dt").get<Real>(), s.at("last_dt_limiter").get<std::string>()};
-    max_mach_ = s.at("max_mach").get<Real>();
-    last_mach_ = s.at("last_mach").get<Real>();
-    max_compression_ = s.at("max_compression").get<Real>();
-    last_compression_ = s.at("last_compression").get<Real>();
-    wall_crossings_ = s.at("wall_crossings").get<Index>();
-    last_step_crossings_ = s.at("last_step_crossings").get<Index>();
-    solver_stats_ = {s.at("solver_iterations").get<Index>(), s.at("solver_solves").get<Index>(),
-                     s.at("solver_max_residual").get<Real>()};
+    // Every figure a count or a finite number: the run loop compares and prints them, and a NaN
+    // time would never reach t_end.
+    auto finite = [&](const char* key, Real lower) {
+      const Real v = s.at(key).get<Real>();
+      if (!std::isfinite(v) || v < lower)
+        throw InputError(fmt::format("checkpoint {}: section 'simulation': {} is {}, expected a finite number >= {}",
+                                     source, key, v, lower));
+      return v;
+    };
+    auto count = [&](const char* key) {
+      const Index v = s.at(key).get<Index>();
+      if (v < 0)
+        throw InputError(
+            fmt::format("checkpoint {}: section 'simulation': {} is {}, expected a count (>= 0)", source, key, v));
+      return v;
+    };
+    const Real lowest = -std::numeric_limits<Real>::max();
+    time_ = finite("time", 0);
+    steps_ = count("steps");
+    last_dt_ = {finite("last_dt", 0), s.at("last_dt_limiter").get<std::string>()};
+    if (last_dt_.limiter.size() > 64)
+      throw InputError(
+          fmt::format("checkpoint {}: section 'simulation': last_dt_limiter is {} characters long, "
+                      "expected the name of a time-step limit",
+                      source, last_dt_.limiter.size()));
+    max_mach_ = finite("max_mach", 0);
+    last_mach_ = finite("last_mach", 0);
+    max_compression_ = finite("max_compression", lowest);
+    last_compression_ = finite("last_compression", lowest);
+    wall_crossings_ = count("wall_crossings");
+    last_step_crossings_ = count("last_step_crossings");
+    solver_stats_ = {count("solver_iterations"), count("solver_solves"), finite("solver_max_residual", 0)};
   } catch (const Json::exception& e) {
     throw InputError(fmt::format("checkpoint {}: the simulation's state is malformed: {}", source, e.what()));
   }

@@ -105,6 +105,20 @@ std::optional<std::string> compressibility_fault(const Simulation<D>& sim, Growi
   return std::nullopt;
 }
 
+// The first of next, next + interval, next + 2 interval, ... beyond t: the output times a long
+// step passed over are skipped in one jump, not one addition each (an interval of 1e-14 s, which
+// vanishes next to t, made that loop endless). The common case, a step or two, adds as it always
+// did. An interval below the rounding of t gives the time just after t: an output every step.
+Real next_beyond(Real next, Real interval, Real t) {
+  for (int k = 0; k < 4 && next <= t; ++k) next += interval;
+  if (next > t) return next;
+  const Real skipped = std::floor((t - next) / interval + 1);  // inf for an interval of 5e-324
+  if (std::isfinite(skipped)) next += interval * skipped;
+  if (next <= t) next += interval;
+  if (!(next > t) || !std::isfinite(next)) next = std::nextafter(t, std::numeric_limits<Real>::infinity());
+  return next;
+}
+
 template <int D>
 RecordInput<D> record_input(const Simulation<D>& sim) {
   return RecordInput<D>{sim.time(), sim.particles(), sim.context()};
@@ -133,13 +147,17 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
   Real next_output = sim.time() + interval;
   GrowingWarning mach_warning(scene.guards.warn_mach), density_warning(scene.guards.warn_density_error);
   if (options.restart) {
-    const RunProgress p = restore_checkpoint<D>(*options.restart, sim, out, recorders);
+    // Checked when it was read (restore_checkpoint): what is left is the recorders and the folder.
+    for (std::size_t k = 0; k < recorders.size(); ++k)
+      recorders[k]->restore_checkpoint_state(options.restart->recorders[k]);
+    out.restore_checkpoint_state(options.restart->output);
+    const RunProgress& p = options.restart->progress;
     output_index = p.output_index;
     next_output = p.next_output;
     last_output_time = p.last_output_time;
     mach_warning.restore(p.mach_warned);
     density_warning.restore(p.density_warned);
-    spdlog::info("restarted from {} at step {}, t = {} s", options.restart->string(), sim.steps(), sim.time());
+    spdlog::info("restarted from {} at step {}, t = {} s", options.restart->file.string(), sim.steps(), sim.time());
   } else {
     record();
   }
@@ -215,12 +233,12 @@ RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunO
     if (sim.time() >= next_output - eps) {
       record();
       last_output_time = sim.time();
-      while (next_output <= sim.time() + eps) next_output += interval;
+      next_output = next_beyond(next_output, interval, sim.time() + eps);
     }
     const Real w = wall();
     if (sim.time() >= next_checkpoint - eps || w >= next_checkpoint_wall) {
       checkpoint();
-      while (next_checkpoint <= sim.time() + eps) next_checkpoint += *cp.interval;
+      if (cp.interval) next_checkpoint = next_beyond(next_checkpoint, *cp.interval, sim.time() + eps);
       if (w >= next_checkpoint_wall) next_checkpoint_wall = w + cp.wall_interval;
     }
     if (options.progress && w >= next_progress) {

@@ -237,9 +237,19 @@ void Simulation<D>::build_models(const Registry& registry) {
       const ModelEntry& e = registry.find(ModelKind::step_hook, name, fmt::format("{}: {}", src, path));
       add_hook(e, e.parameters.validate(Json::object(), path, src, D), path);
     }
+  // A hook runs once a step: listed twice it would act twice (artificial viscosity doubled) or
+  // write its diagnostics column twice; one a boundary already asked for is not listed again.
   for (std::size_t k = 0; k < scene_.hooks.size(); ++k) {
     const ModelChoice& choice = scene_.hooks[k];
-    add_hook(registry.find(ModelKind::step_hook, choice.model), choice.parameters, fmt::format("hooks[{}]", k));
+    const ModelEntry& e = registry.find(ModelKind::step_hook, choice.model);
+    for (std::size_t j = 0; j < hook_names_.size(); ++j)
+      if (hook_names_[j] == e.name)
+        throw InputError(fmt::format(
+            "{}: hooks[{}].model: step hook \"{}\" is already in this run ({}{}); a hook runs once a step, so "
+            "name it once{}",
+            src, k, e.name, hook_paths_[j], hook_paths_[j].starts_with("boundaries") ? " asks for it" : "",
+            hook_paths_[j].starts_with("boundaries") ? " (its parameters are the boundary's)" : ""));
+    add_hook(e, choice.parameters, fmt::format("hooks[{}]", k));
   }
   for (std::size_t k = 0; k < hooks_.size(); ++k)
     for (const HookPoint point : hooks_[k]->points()) hooks_at_[static_cast<std::size_t>(point)].push_back(k);

@@ -23,9 +23,12 @@ struct CheckpointSection {
 /// Writes the sections to `path` atomically; throws IoError.
 void write_checkpoint_file(const std::filesystem::path& path, const std::vector<CheckpointSection>& sections);
 
-/// Reads the sections back. InputError naming the file and what is wrong: missing, not a wcmps
-/// checkpoint (magic), another format version, truncated, or a checksum that does not match.
-std::vector<CheckpointSection> read_checkpoint_file(const std::filesystem::path& path);
+/// Reads the sections back. InputError naming the file and what is wrong: missing, not a regular
+/// file, larger than `max_bytes` (checked before anything is read: a checkpoint is input, and a
+/// 20 GB file must not be read to learn that), not a wcmps checkpoint (magic), another format
+/// version, truncated, a checksum that does not match, or two sections of one name.
+std::vector<CheckpointSection> read_checkpoint_file(const std::filesystem::path& path,
+                                                    std::uint64_t max_bytes = UINT64_MAX);
 
 /// The section called `name`; InputError naming the file when there is none.
 const CheckpointSection& checkpoint_section(const std::vector<CheckpointSection>& sections, const std::string& name,

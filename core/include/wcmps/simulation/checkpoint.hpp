@@ -34,19 +34,35 @@ template <int D>
 std::filesystem::path write_checkpoint(const Simulation<D>& sim, const output::RunOutput& out,
                                        const Recorders<D>& recorders, const RunProgress& progress, Index keep);
 
-/// Restores the state of `file` into a simulation built from the same scene, its output and
-/// recorders; returns the run loop's progress. InputError naming the file and the mismatch: not a
-/// checkpoint, corrupt, another scene (the first key that differs; time.t_end and
-/// output.checkpoint may change), other plugins or plugin versions, other particle fields.
+/// A checkpoint read, checked and restored into the simulation; what the recorders and the output
+/// folder take from it later, once the run holds OUT (every value here is checked already).
+struct RestoredCheckpoint {
+  std::filesystem::path file;
+  RunProgress progress;
+  Json recorders;  // one state per recorder of the scene, in order
+  Json output;     // RunOutput::checkpoint_state()
+};
+
+/// Restores the checkpoint `which` names (a path, or "latest": the newest in out_dir/checkpoints
+/// that reads whole; a newer one that does not, or is larger than this run's checkpoint can be, is
+/// skipped with a warning) into a simulation built from the same scene. Nothing in out_dir is
+/// written. A checkpoint is input like a scene (docs/robustness.md, "Checkpoints"): InputError
+/// naming the file, the section and the value for anything that does not fit this run: not a
+/// checkpoint, corrupt, too large, another scene (the first key that differs; time.t_end and
+/// output.checkpoint may change), other plugins or versions, other particle fields, a particle
+/// kind, phase or id that the scene does not generate, a position outside the domain, a value that
+/// is not finite, a count or time out of range, a table the run does not write, an output the
+/// folder does not hold.
 template <int D>
-RunProgress restore_checkpoint(const std::filesystem::path& file, Simulation<D>& sim, output::RunOutput& out,
-                               Recorders<D>& recorders);
+RestoredCheckpoint restore_checkpoint(const std::filesystem::path& out_dir, const std::string& which,
+                                      Simulation<D>& sim);
+
+/// The largest checkpoint file a run of this simulation writes: its particle fields, the sections'
+/// framing and at most 256 MiB of documents (tables, histories, the scene).
+template <int D>
+std::uint64_t checkpoint_size_limit(const Simulation<D>& sim);
 
 /// The checkpoints in an output folder, newest (highest step) first.
 std::vector<std::filesystem::path> checkpoint_files(const std::filesystem::path& out_dir);
-
-/// The checkpoint `which` names: a path, or "latest", the newest in out_dir/checkpoints that reads
-/// whole (a corrupt newer one is skipped with a warning). InputError when there is none.
-std::filesystem::path resolve_checkpoint(const std::filesystem::path& out_dir, const std::string& which);
 
 }  // namespace wcmps

@@ -2,6 +2,7 @@
 // The run loop: steps a simulation to t_end, writes output every interval, logs progress,
 // runs the guards after every step and turns a fault into a written failure state.
 #include "wcmps/output/run_output.hpp"
+#include "wcmps/simulation/checkpoint.hpp"
 #include "wcmps/simulation/simulation.hpp"
 
 #include <atomic>
@@ -15,7 +16,7 @@ namespace wcmps {
 struct RunOptions {
   std::optional<Index> max_steps;                 // stop once the run has taken this many steps
   bool progress = true;                           // progress lines on the console
-  std::optional<std::filesystem::path> restart;   // continue from this checkpoint (simulation/checkpoint.hpp)
+  const RestoredCheckpoint* restart = nullptr;    // continue from this checkpoint, restored into the simulation
   const std::atomic<int>* stop_signal = nullptr;  // non-zero (a signal number): stop after the current step
   std::function<void()> started;                  // called once the initial state is written or restored
   // The thread count follows the time the steps take, up to OpenMP's count at the start
@@ -37,8 +38,7 @@ struct RunSummary {
 
 /// Runs to the end time (or to max_steps, or to a stop signal: then it finishes the step, writes
 /// the end-of-run files and a checkpoint). Throws NumericalError (after writing the state at
-/// failure, the diagnostics and the PVD) on a run-time fault, IoError on an output failure,
-/// InputError when the restart checkpoint does not fit the scene.
+/// failure, the diagnostics and the PVD) on a run-time fault, IoError on an output failure.
 template <int D>
 RunSummary run_simulation(Simulation<D>& sim, output::RunOutput& out, const RunOptions& options);
 
