@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace wcmps::cli {
 
 namespace {
@@ -47,9 +49,12 @@ int plugins_command(const Options& o) {
       fmt::print("{}: {} models, manifest {}\n", info.path, m.models.size(), manifest_path(info.path).string());
     return 0;
   }
-  loader.load_search_path(plugin_search_path({}));
+  // Manifests first: a model is looked up as a scene would, so a plugin without a manifest is
+  // opened only for a name no manifest lists, or for the full list.
+  loader.index_search_path(plugin_search_path({}));
   if (o.contract) return contract(registry, o.plugin_name, *o.contract);
   if (o.plugin_name.empty()) {
+    loader.open_unindexed();
     for (ModelKind kind : all_model_kinds) {
       fmt::print("{} models:\n", kind_name(kind));
       for (const auto& name : registry.names(kind)) {
@@ -62,17 +67,26 @@ int plugins_command(const Options& o) {
     return 0;
   }
   bool found = false;
-  for (ModelKind kind : all_model_kinds) {
-    const ModelEntry* e = registry.try_find(kind, o.plugin_name);
-    if (!e) continue;
-    found = true;
-    fmt::print("{} model '{}': {}\n  from plugin {} {} ({})\n\n{}", kind_name(kind), e->name, e->summary,
-               e->plugin.name, e->plugin.version, e->plugin.path, e->parameters.describe());
+  // The kinds that know the name already first: looking it up in another kind would open the
+  // plugins without a manifest, which a name that is known needs no more than a scene does.
+  for (const bool known_only : {true, false}) {
+    for (ModelKind kind : all_model_kinds) {
+      const auto names = registry.names(kind);
+      if (known_only && std::find(names.begin(), names.end(), o.plugin_name) == names.end()) continue;
+      const ModelEntry* e = registry.try_find(kind, o.plugin_name);
+      if (!e) continue;
+      found = true;
+      fmt::print("{} model '{}': {}\n  from plugin {} {} ({})\n\n{}", kind_name(kind), e->name, e->summary,
+                 e->plugin.name, e->plugin.version, e->plugin.path, e->parameters.describe());
+    }
+    if (found) break;
   }
   if (!found) {
     std::vector<std::string> all;
-    for (const auto* e : registry.all()) all.push_back(e->name);
+    for (ModelKind kind : all_model_kinds)
+      for (const auto& name : registry.names(kind)) all.push_back(name);
     std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
     const std::string guess = closest_match(o.plugin_name, all);
     throw InputError(fmt::format("no model named '{}'{}; known models: {}", o.plugin_name,
                                  guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess), join(all)));

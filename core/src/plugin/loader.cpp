@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -97,22 +98,41 @@ void PluginLoader::load_search_path(const std::vector<fs::path>& folders) {
 
 void PluginLoader::index_search_path(const std::vector<fs::path>& folders) {
   registry_.set_opener([this](const std::string& path) { load_file(path); });
+  registry_.set_fallback([this] { return open_next_unindexed(); });
   for (const auto& folder : folders)
     for (const auto& file : plugin_files(folder)) {
-      const auto manifest = read_matching_manifest(file);
-      if (!manifest) {
-        spdlog::debug("plugin {}: no manifest matches it; opened to learn its models", file.string());
-        load_file(file);
-        continue;
-      }
       std::error_code ec;
       const fs::path canonical = fs::canonical(file, ec);
-      const PluginInfo info{manifest->plugin, manifest->version, ec ? file.string() : canonical.string()};
+      const std::string path = ec ? file.string() : canonical.string();
       bool open = false;
-      for (const auto& p : loaded_) open = open || p.path == info.path;
+      for (const auto& p : loaded_) open = open || p.path == path;
       if (open) continue;  // its models are registered
+      const auto manifest = read_matching_manifest(file);
+      if (!manifest) {
+        // Not opened now: a plugin's constructors run at dlopen, and one that crashes must not
+        // take down a scene that never names its models.
+        if (std::find(unindexed_.begin(), unindexed_.end(), path) == unindexed_.end()) unindexed_.push_back(path);
+        continue;
+      }
+      const PluginInfo info{manifest->plugin, manifest->version, path};
       for (const auto& m : manifest->models) registry_.add_available(m.kind, m.name, m.summary, info);
     }
+}
+
+bool PluginLoader::open_next_unindexed() {
+  if (unindexed_.empty()) return false;
+  const std::string path = unindexed_.front();
+  unindexed_.erase(unindexed_.begin());
+  // On stderr, whatever the log level, and before dlopen: if the plugin's own code crashes the
+  // process, the last line names the file.
+  std::fprintf(stderr, "wcmps: opening plugin %s (no manifest)\n", path.c_str());
+  std::fflush(stderr);
+  load_file(path);
+  return true;
+}
+
+void PluginLoader::open_unindexed() {
+  while (open_next_unindexed()) {}
 }
 
 fs::path executable_dir() {

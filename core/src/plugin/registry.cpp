@@ -55,7 +55,16 @@ const ModelEntry* Registry::try_find(ModelKind kind, const std::string& name) co
   auto it = entries_.find({kind, name});
   if (it != entries_.end()) return &it->second;
   const PluginInfo* plugin = available(kind, name);
-  if (!plugin || !open_) return nullptr;
+  if (!plugin) {
+    // Known to no manifest: it may be in a plugin without one, each of which registers its
+    // models here when opened.
+    while (open_next_ && open_next_()) {
+      it = entries_.find({kind, name});
+      if (it != entries_.end()) return &it->second;
+    }
+    return nullptr;
+  }
+  if (!open_) return nullptr;
   const std::string path = plugin->path;
   open_(path);  // registers the plugin's models into this registry
   it = entries_.find({kind, name});

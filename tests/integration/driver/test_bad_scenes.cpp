@@ -134,26 +134,52 @@ TEST_CASE("driver bad scene: a plugin_paths folder that does not exist") {
                   (fs::path(WCMPS_TEST_DATA_DIR) / "bad_scenes" / "no_such_plugin_folder").string(), "does not exist"});
 }
 
+namespace {
+
+// `wcmps run` of a scene whose model no manifest lists, so that the plugin without one in its
+// search path is opened: named on stderr before it is opened, then refused (exit 2).
+void expect_refused_plugin(const fs::path& scene, const std::vector<std::string>& extra,
+                           const std::vector<std::string>& parts, const DriverOptions& options = {}) {
+  const OutputTestFolder tmp("bad_plugin_run");
+  std::vector<std::string> args{"run", scene.string(), "-o", (tmp / "out").string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const DriverResult r = run_driver(args, options);
+  CAPTURE(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind("wcmps: opening plugin ", 0) == 0);
+  WCMPS_CHECK_CONTAINS(r.err, "(no manifest)\nwcmps: error: ");
+  for (const auto& p : parts) WCMPS_CHECK_CONTAINS(r.err, p);
+  CHECK(tmp.entries().empty());
+}
+
+}  // namespace
+
 TEST_CASE("driver bad scene: a plugin_paths folder holding a junk libjunk.so") {
   const OutputTestFolder tmp("junk_plugin");
   wcmps::testing::write_text_file(tmp / "plugins" / "libjunk.so", wcmps::testing::garbage_bytes());
   Json scene = tiny();
   scene["plugin_paths"] = Json::array({"plugins"});
   wcmps::testing::write_json(tmp / "scene.json", scene);
-  expect_bad_run(tmp / "scene.json", {}, {"plugin ", (tmp / "plugins" / "libjunk.so").string(), "cannot be loaded"});
+  // Opened only for a model no manifest lists (test_hostile_run_input.cpp: a built-in scene runs).
+  scene["phases"][0]["rheology"] = Json{{"model", "user_constant"}};
+  wcmps::testing::write_json(tmp / "user_scene.json", scene);
+  expect_refused_plugin(tmp / "user_scene.json", {},
+                        {"plugin ", (tmp / "plugins" / "libjunk.so").string(), "cannot be loaded"});
   // The same junk in a WCMPS_PLUGIN_PATH folder.
-  expect_bad_run(test_scene("tiny_tank.json"), {}, {"libjunk.so", "cannot be loaded"},
-                 DriverOptions{{}, {{"WCMPS_PLUGIN_PATH", (tmp / "plugins").string()}}});
+  expect_refused_plugin(test_scene("tiny_tank.json"), {"--set", "phases[0].rheology.model=user_constant"},
+                        {"libjunk.so", "cannot be loaded"},
+                        DriverOptions{{}, {{"WCMPS_PLUGIN_PATH", (tmp / "plugins").string()}}});
 }
 
 TEST_CASE("driver bad scene: a plugin for another API version in plugin_paths is refused naming both versions") {
   const OutputTestFolder tmp("bad_api_plugin");
   Json scene = tiny();
   scene["plugin_paths"] = Json::array({wcmps::testing::test_plugin_dir("bad_api_version_plugin").string()});
+  scene["phases"][0]["rheology"] = Json{{"model", "user_constant"}};  // no manifest lists it: the plugin is opened
   wcmps::testing::write_json(tmp / "scene.json", scene);
-  expect_bad_run(tmp / "scene.json", {},
-                 {"libbad_api_version_plugin.so", "API version 999",
-                  fmt::format("this wcmps has API version {}", WCMPS_PLUGIN_API_VERSION)});
+  expect_refused_plugin(tmp / "scene.json", {},
+                        {"libbad_api_version_plugin.so", "API version 999",
+                         fmt::format("this wcmps has API version {}", WCMPS_PLUGIN_API_VERSION)});
 }
 
 TEST_CASE("driver bad scene: a typo in a model parameter and a choice") {

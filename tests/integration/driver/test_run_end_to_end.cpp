@@ -505,15 +505,36 @@ TEST_CASE("driver: a user plugin named by the scene's plugin_paths runs and is r
 
 TEST_CASE("driver: a model in a plugin_paths folder shadows the built-in model of the same name") {
   const OutputTestFolder tmp("e2e_shadow");
-  const fs::path scene =
-      scene_with_plugin_folder(tmp, "shadow_rheology_plugin", Json{{"model", "newtonian"}, {"viscosity", 0.001}});
-  const Run run({"--quiet", "--max-steps", "1"}, scene);
+  // The shadowing plugin with its manifest, as wcmps_add_plugin builds one: a copy, so that the
+  // test plugin's own folder keeps none.
+  const fs::path copy = tmp / "my_plugins" / "libshadow_rheology_plugin.so";
+  fs::create_directories(copy.parent_path());
+  fs::copy_file(wcmps::testing::test_plugin("shadow_rheology_plugin"), copy);
+  REQUIRE(run_driver({"plugins", "--write-manifest", copy.string(), "--quiet"}).exit_code == 0);
+  Json scene = read_json(test_scene("tiny_tank.json"));
+  scene["plugin_paths"] = Json::array({"my_plugins"});
+  scene["phases"][0]["rheology"] = Json{{"model", "newtonian"}, {"viscosity", 0.001}};
+  wcmps::testing::write_json(tmp / "scene.json", scene);
+  auto used = [](const fs::path& out) {
+    const Json r = read_json(out / "resolved_scene.json");
+    std::set<std::string> names;
+    for (const auto& p : r["run"]["plugins_used"]) names.insert(p["name"].get<std::string>());
+    return names;
+  };
+  const Run run({"--quiet", "--max-steps", "1"}, tmp / "scene.json");
   CAPTURE(run.result.err);
   REQUIRE(run.result.exit_code == 0);
-  const Json r = read_json(run.out / "resolved_scene.json");
-  std::set<std::string> names;
-  for (const auto& p : r["run"]["plugins_used"]) names.insert(p["name"].get<std::string>());
-  CHECK(names == std::set<std::string>{"shadow_rheology", "wall"});
+  CHECK(used(run.out) == std::set<std::string>{"shadow_rheology", "wall"});
+  // Without a manifest the plugin is opened only for names no manifest lists, so the built-in
+  // newtonian is used and the plugin's file is not opened.
+  const OutputTestFolder bare("e2e_shadow_bare");
+  const fs::path bare_scene =
+      scene_with_plugin_folder(bare, "shadow_rheology_plugin", Json{{"model", "newtonian"}, {"viscosity", 0.001}});
+  const Run plain({"--quiet", "--max-steps", "1"}, bare_scene);
+  CAPTURE(plain.result.err);
+  REQUIRE(plain.result.exit_code == 0);
+  CHECK(used(plain.out) == std::set<std::string>{"newtonian", "wall"});
+  WCMPS_CHECK_NOT_CONTAINS(plain.result.err, "libshadow_rheology_plugin.so");
 }
 
 TEST_CASE("driver: an output folder that cannot be created exits 4 with an I/O failure") {

@@ -23,11 +23,15 @@ class PluginLoader {
   /// Opens the folders of a search path in order (earlier folders take precedence for a name).
   void load_search_path(const std::vector<std::filesystem::path>& folders);
 
-  /// Lists the models of every lib*.so of the folders, in the same order and with the same
-  /// precedence, without opening the plugins that have a manifest matching them (those are
-  /// opened by the registry when one of their models is looked up); a plugin without one is
-  /// opened now. What `wcmps run` and `wcmps check` do: a scene opens only the plugins it names.
+  /// Lists the models of every lib*.so of the folders that has a manifest matching it, in the
+  /// same order and with the same precedence, without opening it (the registry opens it when one
+  /// of its models is looked up). A plugin without a manifest is not opened now either: only when
+  /// a name is looked up that no manifest lists (then one at a time, in search order, until one
+  /// registers it), or by open_unindexed. So its models never shadow those a manifest lists.
+  /// What `wcmps run` and `wcmps check` do: a scene opens only the plugins it names.
   void index_search_path(const std::vector<std::filesystem::path>& folders);
+  /// Opens every plugin index_search_path found without a manifest (`wcmps plugins` lists all).
+  void open_unindexed();
 
   /// The plugins opened so far, in the order they were opened.
   const std::vector<PluginInfo>& loaded() const { return loaded_; }
@@ -35,9 +39,12 @@ class PluginLoader {
  private:
   /// The lib*.so files of a folder in name order; InputError if it cannot be listed.
   static std::vector<std::filesystem::path> plugin_files(const std::filesystem::path& folder);
+  /// Opens the next plugin without a manifest, naming it on stderr first; false if none is left.
+  bool open_next_unindexed();
 
   Registry& registry_;
   std::vector<PluginInfo> loaded_;
+  std::vector<std::string> unindexed_;  // plugins without a manifest, not yet opened, in search order
 };
 
 /// The folder of the running executable (from /proc/self/exe).

@@ -111,6 +111,7 @@ struct ModelEntry {
 /// its models is looked up (find, try_find): the loader lists the models of a plugin from its
 /// manifest (plugin/manifest.hpp) as available, and the registry asks the loader to open the
 /// plugin the first time one of them is needed. So a scene pays only for the plugins it names.
+/// A plugin without a manifest is opened only for a name that no manifest lists.
 class Registry {
  public:
   /// Registers a model. A name already registered for the same kind, or already available from
@@ -123,6 +124,10 @@ class Registry {
   /// How a plugin that provides an available model is opened (the loader sets it); it must
   /// register the plugin's models here.
   void set_opener(std::function<void(const std::string& plugin_path)> open) { open_ = std::move(open); }
+  /// How the plugins no manifest describes are opened, one at a time in search order, while a
+  /// looked-up name is neither registered nor available (the loader sets it); it returns false
+  /// once none is left. So such a plugin is opened only when a scene needs what it may provide.
+  void set_fallback(std::function<bool()> open_next) { open_next_ = std::move(open_next); }
 
   /// Registers model class template M (M<2>, M<3>), of the kind its interface says.
   template <template <int> class M>
@@ -131,11 +136,13 @@ class Registry {
   template <class M>
   bool add(std::string name, std::string summary, ParameterTable table);
 
-  /// The model of that kind and name, its plugin opened if it was only available; throws
-  /// InputError with the sorted list of known names (or the plugin's failure to open).
+  /// The model of that kind and name, its plugin opened if it was only available (or, if no
+  /// manifest lists it, the plugins without one until one registers it); throws InputError with
+  /// the sorted list of known names (or the plugin's failure to open).
   const ModelEntry& find(ModelKind kind, const std::string& name, const std::string& where = "") const;
   const ModelEntry* try_find(ModelKind kind, const std::string& name) const;
-  /// Names of the models of a kind, registered or available, sorted.
+  /// Names of the models of a kind, registered or available, sorted (a plugin without a manifest
+  /// is not opened for this: its models are named once it is open).
   std::vector<std::string> names(ModelKind kind) const;
   /// Every registered model, by kind then name (available ones are not opened for this).
   std::vector<const ModelEntry*> all() const;
@@ -158,6 +165,7 @@ class Registry {
   std::map<std::pair<ModelKind, std::string>, ModelEntry> entries_;
   std::map<std::pair<ModelKind, std::string>, Available> available_;
   std::function<void(const std::string&)> open_;
+  std::function<bool()> open_next_;
   PluginInfo current_plugin_;
   std::vector<std::string> shadowed_;
 };
