@@ -603,11 +603,12 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
     PhaseSpec& ph = s.phases[i];
     if (!ph.pore_fluid.empty()) {
       const PhaseSpec* fluid = nullptr;
+      std::size_t fluid_index = 0;
       std::vector<std::string> fluids;
-      for (const auto& other : s.phases)
-        if (other.kind == PhaseKind::fluid) {
-          fluids.push_back(other.name);
-          if (other.name == ph.pore_fluid) fluid = &other;
+      for (std::size_t k = 0; k < s.phases.size(); ++k)
+        if (s.phases[k].kind == PhaseKind::fluid) {
+          fluids.push_back(s.phases[k].name);
+          if (s.phases[k].name == ph.pore_fluid) fluid = &s.phases[k], fluid_index = k;
         }
       if (!fluid) {
         const std::string guess = closest_match(ph.pore_fluid, fluids);
@@ -617,6 +618,16 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
                                      fluids.empty() ? std::string("none") : join(fluids)));
       }
       ph.pore_fluid_density = fluid->density;
+      // Grains lighter than their pore fluid float: the submerged weight, and with it p' and the
+      // granular friction, would be negative. Equal densities (neutral buoyancy) are allowed.
+      const bool bulk = ph.grain_density == 0;  // the bulk density given, rho_g not
+      const Real grains = bulk ? ph.density : ph.grain_density;
+      if (grains < fluid->density)
+        throw InputError(fmt::format(
+            "{}: {}.{}: {} kg/m^3 is less than the density of its pore fluid \"{}\" ({}.density = {} kg/m^3); "
+            "expected a {} density at least the pore fluid's (lighter grains would float, not settle)",
+            src, item("phases", i), bulk ? "density" : "grain_density", grains, fluid->name,
+            item("phases", fluid_index), fluid->density, bulk ? "bulk" : "grain"));
     }
     if (ph.kind == PhaseKind::granular && ph.density == 0)
       ph.density = ph.phi0 * ph.grain_density + (1 - ph.phi0) * ph.pore_fluid_density;

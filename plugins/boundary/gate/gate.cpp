@@ -18,6 +18,8 @@
 // constrains the flow.
 #include "wcmps/sdk.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -70,6 +72,7 @@ class Gate final : public BoundaryModel<D> {
                         "the domain; leave remove_after unset",
                         path_));
     }
+    check_floor(scene);
     // The lattice points of the box, as the wall plugin's solid box lays them; points deeper than
     // the layers (r_e) are never a neighbour of the flow and are left out.
     return solid_box_ghosts<D>(min_, max_, thickness_, scene.spacing);
@@ -152,6 +155,50 @@ class Gate final : public BoundaryModel<D> {
       path_t_.push_back(t);
       path_d_.push_back(d);
     }
+  }
+
+  // The plate may not move down through the floor (the domain's lower end along the axis it is
+  // parked along, the vertical): its ghosts would sink into the floor's and squeeze the flow under
+  // it out through the wall. A path or a velocity that takes it there while it acts is refused;
+  // a constant downward velocity never stopped reaches the floor only at a time the run may not
+  // reach, so that is a warning.
+  void check_floor(const SceneContext<D>& scene) const {
+    int v = D - 1;
+    while (v > 0 && scene.periodic[static_cast<std::size_t>(v)]) --v;
+    if (scene.periodic[static_cast<std::size_t>(v)]) return;  // no floor
+    const Real floor = scene.domain_min[v], eps = 1e-9 * scene.spacing;
+    const char axis = "xyz"[v];
+    auto below = [&](const Vec<D>& off) { return off[v] < 0 && min_[v] + off[v] < floor - eps; };
+    auto refuse = [&](const std::string& key, Real lower, const std::string& when) {
+      throw InputError(
+          fmt::format("{}: moves the plate down through the floor: its lower face reaches {} = {} m{}, below the "
+                      "floor at {} = {} m (domain.min); expected a motion that keeps the plate at or above the floor",
+                      key, axis, lower, when, axis, floor));
+    };
+    if (!path_t_.empty()) {
+      for (std::size_t k = 1; k < path_t_.size(); ++k) {
+        const bool cut = remove_after_ && start_ + path_t_[k] > *remove_after_;  // removed before point k
+        const Vec<D> off = cut ? offset(*remove_after_) : path_d_[k];
+        if (below(off))
+          refuse(fmt::format("{}.path[{}]", path_, k), min_[v] + off[v],
+                 cut ? fmt::format(" by remove_after = {} s", *remove_after_) : std::string());
+        if (cut) break;
+      }
+      return;
+    }
+    if (!(velocity_[v] < 0)) return;
+    if (remove_after_) {
+      if (*remove_after_ > start_ && below(offset(*remove_after_)))
+        refuse(path_ + ".velocity", min_[v] + offset(*remove_after_)[v],
+               fmt::format(" by remove_after = {} s", *remove_after_));
+      return;
+    }
+    if (min_[v] <= floor + eps)
+      refuse(path_ + ".velocity", min_[v], fmt::format(" and goes on down from start_time = {} s", start_));
+    spdlog::warn(
+        "{}.velocity: the plate moves down at {} m/s and reaches the floor ({} = {} m) at t = {} s, then goes through "
+        "it; set remove_after, or give a path that stops, if the run lasts that long",
+        path_, -velocity_[v], axis, floor, start_ + (min_[v] - floor) / -velocity_[v]);
   }
 
   // The plate's offset from its placement, and its velocity, at time t (before the removal).

@@ -41,6 +41,11 @@ class Wall final : public BoundaryModel<D> {
                         "wall normal into the flow: a tank's floor is \"+{}\")",
                         p.path(), k, faces[k], fmt::join(std::vector<std::string>(names, names + 2 * D), ", "),
                         D == 2 ? "y" : "z"));
+      // A face named twice is a slip of the pen (another face was likely meant): refused, not merged.
+      if (friction_faces_[static_cast<std::size_t>(face)])
+        throw InputError(
+            fmt::format("{}.friction_faces[{}]: face \"{}\" is named twice; expected each face at most once", p.path(),
+                        k, faces[k]));
       friction_faces_[static_cast<std::size_t>(face)] = true;
     }
     all_faces_ = faces.empty();

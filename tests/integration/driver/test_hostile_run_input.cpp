@@ -28,6 +28,8 @@ fs::path shipped(const std::string& name) { return fs::path(WCMPS_SOURCE_DIR) / 
 
 // A scene of built-in models only, quick to run: hydrostatic water in a tank.
 const std::string builtin_scene = shipped("hydrostatic.json").string();
+// The shipped submerged scene: water, beads with water as pore fluid, a wall with friction faces, a gate.
+const std::string submerged = shipped("submerged_collapse_s1.json").string();
 
 // The test plugin whose constructor aborts (tests/plugins/boom.cpp), and its folder.
 const fs::path boom_dir = wcmps::testing::test_plugin_dir("boom");
@@ -38,6 +40,22 @@ DriverOptions with_env(const std::string& plugin_path, const fs::path& cwd = {})
   o.cwd = cwd;
   o.env = {{"WCMPS_PLUGIN_PATH", plugin_path}};
   return o;
+}
+
+// The bad-input contract: exit 2, stderr starting "wcmps: error: " and naming every part.
+void expect_refused(const DriverResult& r, const std::vector<std::string>& parts) {
+  CAPTURE(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind("wcmps: error: ", 0) == 0);
+  CHECK(r.err.size() < 5000);
+  for (const auto& p : parts) WCMPS_CHECK_CONTAINS(r.err, p);
+}
+
+// `wcmps check args...` refused.
+void expect_check_refused(const std::vector<std::string>& args, const std::vector<std::string>& parts) {
+  std::vector<std::string> all{"check"};
+  all.insert(all.end(), args.begin(), args.end());
+  expect_refused(run_driver(all), parts);
 }
 
 }  // namespace
@@ -96,4 +114,67 @@ TEST_CASE("hostile run input: a model no manifest lists opens the plugin without
   const DriverResult listed = run_driver({"plugins"}, with_env(boom_dir.string(), tmp.path()));
   CHECK(listed.exit_code == 128 + SIGABRT);
   WCMPS_CHECK_CONTAINS(listed.err, named);
+}
+
+// Item 9: nonsense that ran.
+
+TEST_CASE("hostile run input: grains lighter than their pore fluid are refused, naming both densities") {
+  expect_check_refused({submerged, "--set", "phases[1].grain_density=500"},
+                       {"phases[1].grain_density: 500 kg/m^3 is less than the density of its pore fluid \"water\" "
+                        "(phases[0].density = 1000 kg/m^3)"});
+  // A bulk density given instead of grain_density and phi0.
+  const OutputTestFolder tmp("hostile_light_grains");
+  Json scene = wcmps::testing::read_json(submerged);
+  scene["phases"][1].erase("grain_density");
+  scene["phases"][1].erase("phi0");
+  scene["phases"][1]["density"] = 900.0;
+  wcmps::testing::write_json(tmp / "bulk.json", scene);
+  expect_check_refused(
+      {(tmp / "bulk.json").string()},
+      {"phases[1].density: 900 kg/m^3 is less than the density of its pore fluid \"water\" (phases[0].density"});
+  // As dense as the water (neutrally buoyant): accepted.
+  const DriverResult equal = run_driver({"check", submerged, "--set", "phases[1].grain_density=1000"});
+  CAPTURE(equal.err);
+  CHECK(equal.exit_code == 0);
+}
+
+TEST_CASE("hostile run input: a gate moving down through the floor is refused, naming the key") {
+  expect_check_refused({submerged, "--set", "boundaries[1].path=[[0, 0, 0], [0.12, 0, -0.12]]"},
+                       {"boundaries[1].path[1]: moves the plate down through the floor: its lower face reaches y = "
+                        "-0.12 m, below the floor at y = 0 m (domain.min)"});
+  // Stopped by remove_after before it gets there: the offset at that time counts.
+  expect_check_refused({submerged, "--set", "boundaries[1].path=[[0, 0, 0], [0.12, 0, -0.12]]", "--set",
+                        "boundaries[1].remove_after=0.06"},
+                       {"boundaries[1].path[1]: moves the plate down", " m by remove_after = 0.06 s"});
+  const OutputTestFolder tmp("hostile_gate");
+  Json scene = wcmps::testing::read_json(submerged);
+  Json& gate = scene["boundaries"][1];
+  gate.erase("path");
+  gate["velocity"] = Json::array({0.0, -1.0});
+  wcmps::testing::write_json(tmp / "down.json", scene);
+  expect_check_refused({(tmp / "down.json").string()},
+                       {"boundaries[1].velocity: moves the plate down through the floor", "by remove_after = 0.12 s"});
+  // A plate above the floor moving down with no end: it reaches the floor only at some time the
+  // run may not reach, so a warning with that time, not a refusal.
+  gate.erase("remove_after");
+  gate["min"] = Json::array({0.098, 0.2});
+  gate["max"] = Json::array({0.1044, 0.25});
+  gate["velocity"] = Json::array({0.0, -0.1});
+  wcmps::testing::write_json(tmp / "lowered.json", scene);
+  const DriverResult warned = run_driver({"check", (tmp / "lowered.json").string()});
+  CAPTURE(warned.err);
+  CHECK(warned.exit_code == 0);
+  WCMPS_CHECK_CONTAINS(warned.out,
+                       "boundaries[1].velocity: the plate moves down at 0.1 m/s and reaches the floor "
+                       "(y = 0 m) at t = 2 s");
+  // Up, as shipped: neither.
+  const DriverResult up = run_driver({"check", submerged});
+  CHECK(up.exit_code == 0);
+  WCMPS_CHECK_NOT_CONTAINS(up.out, "moves down");
+}
+
+TEST_CASE("hostile run input: a wall face named twice in friction_faces is refused, naming the face") {
+  expect_check_refused(
+      {submerged, "--set", "boundaries[0].friction_faces=[\"+x\", \"-x\", \"+x\"]"},
+      {"boundaries[0].friction_faces[2]: face \"+x\" is named twice; expected each face at most once"});
 }
