@@ -37,12 +37,17 @@ constexpr int threads_per_cpu_limit = 4;  // the largest oversubscription --thre
 
 [[noreturn]] void bad(const std::string& what) { throw InputError(fmt::format("command line: {}\n{}", what, usage())); }
 
+// The option's value as a T; `accepted` says what the option takes ("an integer from 1 to 64"),
+// for a number too large for T as for one out of the option's own range.
 template <class T>
-T number(const std::string& flag, const std::string& text) {
+T number(const std::string& flag, const std::string& text, const std::string& accepted) {
   T value{};
   const char* end = text.data() + text.size();
   auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end) bad(fmt::format("{}: expected a number, found '{}'", flag, text));
+  const std::string shown = text.size() <= 40 ? text : text.substr(0, 40) + "...";  // a bounded message
+  if (ec == std::errc::result_out_of_range && ptr == end)
+    bad(fmt::format("{} {}: the number is out of range; expected {}", flag, shown, accepted));
+  if (ec != std::errc() || ptr != end) bad(fmt::format("{}: expected {}, found '{}'", flag, accepted, shown));
   return value;
 }
 }  // namespace
@@ -75,30 +80,33 @@ Options parse(int argc, char** argv) {
     else if (a == "--set")
       o.overrides.push_back(value());
     else if (a == "--threads") {
-      const int n = number<int>(a, value());
-      if (n < 1) bad("--threads: expected an integer >= 1");
       // More threads than CPUs only slows a step; thousands exhaust the thread stacks' memory.
       const int cpus = std::max(omp_get_num_procs(), 1), most = threads_per_cpu_limit * cpus;
+      const int n = number<int>(a, value(),
+                                fmt::format("an integer from 1 to {} ({} per CPU this process may run on, of which "
+                                            "there are {})",
+                                            most, threads_per_cpu_limit, cpus));
+      if (n < 1) bad("--threads: expected an integer >= 1");
       if (n > most)
         bad(fmt::format("--threads {}: at most {} ({} per CPU this process may run on, of which there are {})", n, most,
                         threads_per_cpu_limit, cpus));
       o.threads = n;
     } else if (a == "--jobs" && o.command == "sweep") {
-      const int n = number<int>(a, value());
       const int cpus = std::max(omp_get_num_procs(), 1), most = threads_per_cpu_limit * cpus;
-      if (n < 1 || n > most)
-        bad(fmt::format("--jobs: expected an integer from 1 to {} ({} per CPU)", most, threads_per_cpu_limit));
+      const std::string accepted = fmt::format("an integer from 1 to {} ({} per CPU)", most, threads_per_cpu_limit);
+      const int n = number<int>(a, value(), accepted);
+      if (n < 1 || n > most) bad(fmt::format("--jobs: expected {}", accepted));
       o.jobs = n;
     } else if (a == "--check" && o.command == "sweep") {
       o.check_only = true;
     } else if (a == "--fixed-threads" && (o.command == "run" || o.command == "sweep")) {
       o.fixed_threads = true;
     } else if (a == "--t-end") {
-      const double t = number<double>(a, value());
+      const double t = number<double>(a, value(), "a time > 0 [s]");
       if (!(t > 0) || !std::isfinite(t)) bad("--t-end: expected a time > 0 [s]");
       o.t_end = t;
     } else if (a == "--max-steps") {
-      const long long n = number<long long>(a, value());
+      const long long n = number<long long>(a, value(), "an integer from 0 to 9223372036854775807");
       if (n < 0) bad("--max-steps: expected an integer >= 0");
       o.max_steps = n;
     } else if (a == "--restart" && o.command == "run") {

@@ -123,8 +123,18 @@ SweepPlan read_sweep_plan(const std::filesystem::path& file) {
   std::filesystem::path scene = doc["scene"].get<std::string>();
   if (scene.is_relative()) scene = std::filesystem::absolute(file).parent_path() / scene;
   plan.scene = scene.lexically_normal();
-  if (std::error_code ec; !std::filesystem::is_regular_file(plan.scene, ec))
+  // What the path is, said as the scene reader says it (json_text.cpp): "no such file" for a
+  // folder or a device sends the user looking for a file that is there.
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(plan.scene, ec);
+  if (ec || !std::filesystem::exists(status))
     r.bad("scene", fmt::format("{}: no such file (a path relative to the sweep file's folder)", plan.scene.string()));
+  if (std::filesystem::is_directory(status))
+    r.bad("scene", fmt::format("{}: is a folder; expected the base scene's file (JSON)", plan.scene.string()));
+  if (!std::filesystem::is_regular_file(status))
+    r.bad("scene", fmt::format("{}: is not a regular file (a FIFO, a device or a socket); expected the base scene's "
+                               "file (JSON)",
+                               plan.scene.string()));
   if (doc.contains("description")) {
     if (!doc["description"].is_string()) r.bad("description", "expected a string");
     plan.description = doc["description"].get<std::string>();
@@ -228,8 +238,13 @@ SweepPlan read_sweep_plan(const std::filesystem::path& file) {
       for (std::size_t k = 0; k < keys.size(); ++k) {
         const Json& v = keys[k].second[index[k]];
         o = with(std::move(o), keys[k].first, v);
-        label += (k ? "," : "") + short_key(keys[k].first) + "=" + label_of(v);
-        value += (k ? ", " : "") + keys[k].first + "=" + v.dump();
+        // Appended piecewise: `"," + std::string` here trips GCC 12's -Wrestrict (a false positive).
+        if (k) {
+          label += ",";
+          value += ", ";
+        }
+        label += short_key(keys[k].first) + "=" + label_of(v);
+        value += keys[k].first + "=" + v.dump();
       }
       add(label, "grid", value, std::move(o), fmt::format("grid (combination {})", c));
     }

@@ -159,8 +159,14 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& scene_path
       const std::string item = all.substr(start, end - start);
       if (!item.empty()) {
         std::error_code ec;
-        if (fs::is_directory(item, ec))
+        const fs::file_status status = fs::status(item, ec);
+        if (fs::is_directory(status))
           out.emplace_back(item);
+        else if (!ec && fs::exists(status))  // likely the plugin file itself: a mistake, not a stale entry
+          throw InputError(fmt::format(
+              "WCMPS_PLUGIN_PATH: {} exists and is not a folder; expected folders (of lib*.so plugins) separated "
+              "by ':'",
+              item));
         else
           spdlog::warn("WCMPS_PLUGIN_PATH: folder {} does not exist; skipped", item);
       }

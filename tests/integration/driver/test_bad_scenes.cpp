@@ -201,7 +201,8 @@ TEST_CASE("driver bad scene: a body outside the domain is named with its index a
 TEST_CASE("driver bad scene: a bad command line exits 2 with the usage") {
   const fs::path scene = test_scene("tiny_tank.json");
   expect_bad_run(scene, {"--threads", "0"}, {"--threads: expected an integer >= 1", "usage:"});
-  expect_bad_run(scene, {"--max-steps", "three"}, {"--max-steps: expected a number, found 'three'"});
+  expect_bad_run(scene, {"--max-steps", "three"},
+                 {"--max-steps: expected an integer from 0 to 9223372036854775807, found 'three'"});
   expect_bad_run(scene, {"--t-end", "-1"}, {"--t-end: expected a time > 0 [s]"});
   expect_bad_run(scene, {"--frobnicate"}, {"unknown option '--frobnicate'"});
   expect_bad_run(scene, {"--log-level", "loud"},

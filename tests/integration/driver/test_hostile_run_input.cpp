@@ -58,6 +58,17 @@ void expect_check_refused(const std::vector<std::string>& args, const std::vecto
   expect_refused(run_driver(all), parts);
 }
 
+// `wcmps run args... -o OUT` refused, with OUT not created.
+void expect_run_refused(const std::vector<std::string>& args, const std::vector<std::string>& parts,
+                        const DriverOptions& options = {}) {
+  const OutputTestFolder tmp("hostile_run");
+  std::vector<std::string> all{"run"};
+  all.insert(all.end(), args.begin(), args.end());
+  all.insert(all.end(), {"-o", (tmp / "out").string(), "--threads", "1"});
+  expect_refused(run_driver(all, options), parts);
+  CHECK(tmp.entries().empty());
+}
+
 }  // namespace
 
 // Item 7: a plugin folder is indexed, not opened.
@@ -177,4 +188,49 @@ TEST_CASE("hostile run input: a wall face named twice in friction_faces is refus
   expect_check_refused(
       {submerged, "--set", "boundaries[0].friction_faces=[\"+x\", \"-x\", \"+x\"]"},
       {"boundaries[0].friction_faces[2]: face \"+x\" is named twice; expected each face at most once"});
+}
+
+// Item 10: messages that said something else.
+
+TEST_CASE("hostile run input: --threads and --jobs past any integer say the number is out of range") {
+  expect_run_refused({builtin_scene, "--threads", "99999999999"},
+                     {"--threads 99999999999: the number is out of range; expected an integer from 1 to"});
+  const OutputTestFolder tmp("hostile_jobs");
+  wcmps::testing::write_json(tmp / "sweep.json", Json{{"scene", builtin_scene}, {"vary", {{"time.cfl", {0.1, 0.2}}}}});
+  const DriverResult r = run_driver(
+      {"sweep", (tmp / "sweep.json").string(), "-o", (tmp / "out").string(), "--jobs", "99999999999999999999"});
+  expect_refused(r, {"--jobs 99999999999999999999: the number is out of range; expected an integer from 1 to"});
+  CHECK_FALSE(fs::exists(tmp / "out"));
+  // Not a number at all: what is accepted, not "a number".
+  expect_run_refused({builtin_scene, "--threads", "1.5"}, {"--threads: expected an integer from 1 to", "found '1.5'"});
+}
+
+TEST_CASE("hostile run input: a sweep whose scene is a folder or a device says so") {
+  const OutputTestFolder tmp("hostile_sweep_scene");
+  fs::create_directories(tmp / "scenes");
+  auto refused = [&](const std::string& scene, const std::string& part) {
+    wcmps::testing::write_json(tmp / "sweep.json", Json{{"scene", scene}, {"vary", {{"time.cfl", {0.1, 0.2}}}}});
+    const DriverResult r = run_driver({"sweep", (tmp / "sweep.json").string(), "-o", (tmp / "out").string()});
+    expect_refused(r, {"sweep.json: scene: ", part});
+    WCMPS_CHECK_NOT_CONTAINS(r.err, "no such file");
+    CHECK_FALSE(fs::exists(tmp / "out"));
+  };
+  refused("scenes", (tmp / "scenes").string() + ": is a folder; expected the base scene's file (JSON)");
+  refused("/dev/zero", "/dev/zero: is not a regular file (a FIFO, a device or a socket)");
+  // The scene itself, given to run: the same words (json_text.cpp).
+  expect_run_refused({(tmp / "scenes").string()}, {": is a folder; expected a scene file (JSON)"});
+  expect_run_refused({"/dev/zero"}, {"/dev/zero: is not a regular file"});
+}
+
+TEST_CASE("hostile run input: a WCMPS_PLUGIN_PATH entry that is a file says it is not a folder") {
+  const OutputTestFolder tmp("hostile_env_path");
+  wcmps::testing::write_json(tmp / "hostname", Json::object());
+  const std::string file = (tmp / "hostname").string();
+  const std::string part = "WCMPS_PLUGIN_PATH: " + file + " exists and is not a folder";
+  expect_run_refused({builtin_scene}, {part}, with_env(file));
+  expect_refused(run_driver({"check", builtin_scene}, with_env(file)), {part});
+  expect_refused(run_driver({"plugins"}, with_env(file)), {part});
+  // A folder that does not exist is still skipped, with a warning that says so.
+  const DriverResult missing = run_driver({"check", builtin_scene}, with_env((tmp / "nowhere").string()));
+  CHECK(missing.exit_code == 0);
 }

@@ -54,7 +54,8 @@ std::filesystem::path builtin_plugin_dir();
 
 /// The plugin search path: the scene's plugin_paths (already made absolute), then the folders of
 /// WCMPS_PLUGIN_PATH (colon-separated, empty entries ignored), then the built-in folder.
-/// Scene folders must exist (InputError naming the entry); missing environment folders are skipped.
+/// Scene folders must exist (InputError naming the entry); missing environment folders are skipped,
+/// but an environment entry that exists and is not a folder is an InputError.
 std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::filesystem::path>& scene_paths);
 
 }  // namespace wcmps
