@@ -169,19 +169,22 @@ class Gate final : public BoundaryModel<D> {
     const Real floor = scene.domain_min[v], eps = 1e-9 * scene.spacing;
     const char axis = "xyz"[v];
     auto below = [&](const Vec<D>& off) { return off[v] < 0 && min_[v] + off[v] < floor - eps; };
-    auto refuse = [&](const std::string& key, Real lower, const std::string& when) {
-      throw InputError(
-          fmt::format("{}: moves the plate down through the floor: its lower face reaches {} = {} m{}, below the "
-                      "floor at {} = {} m (domain.min); expected a motion that keeps the plate at or above the floor",
-                      key, axis, lower, when, axis, floor));
+    auto refuse = [&](const std::string& key, const std::string& what) {
+      throw InputError(fmt::format(
+          "{}: moves the plate down through the floor ({} = {} m, domain.min): {}; expected a motion that keeps the "
+          "plate at or above the floor",
+          key, axis, floor, what));
+    };
+    auto reaches = [&](const Vec<D>& off, const std::string& when) {
+      return fmt::format("its lower face reaches {} = {} m{}", axis, min_[v] + off[v], when);
     };
     if (!path_t_.empty()) {
       for (std::size_t k = 1; k < path_t_.size(); ++k) {
         const bool cut = remove_after_ && start_ + path_t_[k] > *remove_after_;  // removed before point k
         const Vec<D> off = cut ? offset(*remove_after_) : path_d_[k];
         if (below(off))
-          refuse(fmt::format("{}.path[{}]", path_, k), min_[v] + off[v],
-                 cut ? fmt::format(" by remove_after = {} s", *remove_after_) : std::string());
+          refuse(fmt::format("{}.path[{}]", path_, k),
+                 reaches(off, cut ? fmt::format(" by remove_after = {} s", *remove_after_) : std::string()));
         if (cut) break;
       }
       return;
@@ -189,12 +192,13 @@ class Gate final : public BoundaryModel<D> {
     if (!(velocity_[v] < 0)) return;
     if (remove_after_) {
       if (*remove_after_ > start_ && below(offset(*remove_after_)))
-        refuse(path_ + ".velocity", min_[v] + offset(*remove_after_)[v],
-               fmt::format(" by remove_after = {} s", *remove_after_));
+        refuse(path_ + ".velocity",
+               reaches(offset(*remove_after_), fmt::format(" by remove_after = {} s", *remove_after_)));
       return;
     }
     if (min_[v] <= floor + eps)
-      refuse(path_ + ".velocity", min_[v], fmt::format(" and goes on down from start_time = {} s", start_));
+      refuse(path_ + ".velocity", fmt::format("its lower face is at {} = {} m when it starts down at start_time = {} s",
+                                              axis, min_[v], start_));
     spdlog::warn(
         "{}.velocity: the plate moves down at {} m/s and reaches the floor ({} = {} m) at t = {} s, then goes through "
         "it; set remove_after, or give a path that stops, if the run lasts that long",

@@ -150,9 +150,10 @@ TEST_CASE("hostile run input: grains lighter than their pore fluid are refused, 
 }
 
 TEST_CASE("hostile run input: a gate moving down through the floor is refused, naming the key") {
-  expect_check_refused({submerged, "--set", "boundaries[1].path=[[0, 0, 0], [0.12, 0, -0.12]]"},
-                       {"boundaries[1].path[1]: moves the plate down through the floor: its lower face reaches y = "
-                        "-0.12 m, below the floor at y = 0 m (domain.min)"});
+  expect_check_refused(
+      {submerged, "--set", "boundaries[1].path=[[0, 0, 0], [0.12, 0, -0.12]]"},
+      {"boundaries[1].path[1]: moves the plate down through the floor (y = 0 m, domain.min): its "
+       "lower face reaches y = -0.12 m; expected a motion that keeps the plate at or above the floor"});
   // Stopped by remove_after before it gets there: the offset at that time counts.
   expect_check_refused({submerged, "--set", "boundaries[1].path=[[0, 0, 0], [0.12, 0, -0.12]]", "--set",
                         "boundaries[1].remove_after=0.06"},
@@ -165,9 +166,14 @@ TEST_CASE("hostile run input: a gate moving down through the floor is refused, n
   wcmps::testing::write_json(tmp / "down.json", scene);
   expect_check_refused({(tmp / "down.json").string()},
                        {"boundaries[1].velocity: moves the plate down through the floor", "by remove_after = 0.12 s"});
+  // On the floor and moving down with no end: through it at once.
+  gate.erase("remove_after");
+  wcmps::testing::write_json(tmp / "sinking.json", scene);
+  expect_check_refused({(tmp / "sinking.json").string()},
+                       {"boundaries[1].velocity: moves the plate down through the floor (y = 0 m, domain.min): its "
+                        "lower face is at y = 0 m when it starts down at start_time = 0 s"});
   // A plate above the floor moving down with no end: it reaches the floor only at some time the
   // run may not reach, so a warning with that time, not a refusal.
-  gate.erase("remove_after");
   gate["min"] = Json::array({0.098, 0.2});
   gate["max"] = Json::array({0.1044, 0.25});
   gate["velocity"] = Json::array({0.0, -0.1});
