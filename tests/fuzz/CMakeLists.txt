@@ -57,6 +57,11 @@ target_compile_definitions(fuzz_scene PRIVATE
   WCMPS_FUZZ_PLUGIN_DIR="${WCMPS_PLUGIN_OUTPUT_DIR}"
   WCMPS_FUZZ_SCENE="${PROJECT_SOURCE_DIR}/configs/dam_break.json")
 add_dependencies(fuzz_scene ${fuzz_builtin_plugins})
+# fuzz_checkpoint's restore pass: a simulation of the tiny collapse with every built-in model.
+target_compile_definitions(fuzz_checkpoint PRIVATE
+  WCMPS_FUZZ_PLUGIN_DIR="${WCMPS_PLUGIN_OUTPUT_DIR}"
+  WCMPS_FUZZ_RESTART_SCENE="${PROJECT_SOURCE_DIR}/tests/data/scenes/tiny_collapse.json")
+add_dependencies(fuzz_checkpoint ${fuzz_builtin_plugins})
 # `cmake --build . --target wcmps_fuzz`: the two targets and what they need, nothing else.
 add_custom_target(wcmps_fuzz)
 add_dependencies(wcmps_fuzz fuzz_scene fuzz_checkpoint)

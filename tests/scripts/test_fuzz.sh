@@ -7,7 +7,10 @@
 #   2. each target run for FUZZ_SECONDS seconds (default 30, so 60 s in all) with
 #      -max_len=65536 -timeout=10 -rss_limit_mb=2048; fuzz_scene over configs/*.json,
 #      tests/data/scenes/*.json and the --set lines of tests/fuzz/seeds/scene, fuzz_checkpoint over a
-#      small valid checkpoint; what either finds new is kept in BUILD_DIR/build-fuzz/fuzz-corpus/.
+#      small valid container and a real checkpoint of the tiny collapse (written by the fuzz tree's
+#      driver, whose run folder is the one the target's restore pass checks against, -max_len 131072);
+#      what either finds new is kept in BUILD_DIR/build-fuzz/fuzz-corpus/.
+# Not part of `make test` (it builds a second tree): `make fuzz` runs it.
 # Usage: tests/scripts/test_fuzz.sh [BUILD_DIR]
 # Exit 0: no finding; 1: a finding (the reproducer's path printed, with the command that replays
 # it) or a failed build; 77: no clang++-14, no libFuzzer or no OpenMP for clang (skipped).
@@ -47,7 +50,7 @@ start=$SECONDS
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DWCMPS_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" >> "$log" 2>&1 ||
   { tail -n 40 "$log"; fail "the fuzz tree does not configure ($log)"; }
-cmake --build "$build" -j "$jobs" --target fuzz_scene fuzz_checkpoint >> "$log" 2>&1 ||
+cmake --build "$build" -j "$jobs" --target wcmps fuzz_scene fuzz_checkpoint >> "$log" 2>&1 ||
   { tail -n 60 "$log"; fail "the fuzz targets do not build ($log)"; }
 echo "ok: fuzz_scene and fuzz_checkpoint built in $build ($((SECONDS - start)) s)"
 
@@ -58,6 +61,16 @@ body='\x02\x00\x00\x00\x04\x00\x00\x00meta\x02\x00\x00\x00\x00\x00\x00\x00{}\x09
 printf "$body" > "$seeds/body.bin"
 printf 'WCMPSCKP\x01\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00' > "$seeds/empty_bad_checksum.wcp"
 
+# A real checkpoint: the tiny collapse, 4 steps, by the fuzz tree's driver; its run folder stays
+# for the restore pass of fuzz_checkpoint (WCMPS_FUZZ_RESTART_OUT).
+restart_run="$build/fuzz-seeds/restart_run"
+rm -rf "$restart_run"
+ASAN_OPTIONS=detect_leaks=0 OMP_NUM_THREADS=1 "$build/bin/wcmps" run "$root/tests/data/scenes/tiny_collapse.json" \
+  -o "$restart_run" --max-steps 4 --set output.checkpoint.at_end=true --quiet >> "$log" 2>&1 ||
+  { tail -n 20 "$log"; fail "the seed run for fuzz_checkpoint failed ($log)"; }
+cp "$restart_run/checkpoints/checkpoint_000004.wcp" "$seeds/tiny_collapse_000004.wcp"
+export WCMPS_FUZZ_RESTART_OUT="$restart_run"
+
 # The checkpoint target's files: in a folder of this run on a tmpfs where there is one.
 work="$(mktemp -d "$( [ -w /dev/shm ] && echo /dev/shm || echo "${TMPDIR:-/tmp}")/wcmps_fuzz.XXXXXX")"
 export WCMPS_FUZZ_TMPDIR="$work"
@@ -67,14 +80,14 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 symbolizer="$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true)"
 [ -n "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
 
-run_fuzzer() {  # name, seed folders...
-  local name="$1"
-  shift
+run_fuzzer() {  # name, max_len, seed folders...
+  local name="$1" max_len="$2"
+  shift 2
   local corpus="$build/fuzz-corpus/$name" findings="$build/fuzz-findings/$name"
   mkdir -p "$corpus" "$findings"
   local stamp="$work/$name.started" rc=0
   touch "$stamp"
-  "$build/bin/$name" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  "$build/bin/$name" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" "$@" > "$build/$name.log" 2>&1 || rc=$?
   local found  # the reproducers of this run (those of earlier runs stay beside them)
   found="$(find "$findings" -type f -newer "$stamp" | sort | head -n 1)"
@@ -91,6 +104,6 @@ run_fuzzer() {  # name, seed folders...
     "$build/$name.log" | grep -o '[0-9]*$' || echo '?') inputs, corpus $(find "$corpus" -type f | wc -l) files"
 }
 
-run_fuzzer fuzz_scene "$root/configs" "$root/tests/data/scenes" "$root/tests/fuzz/seeds/scene"
-run_fuzzer fuzz_checkpoint "$seeds"
+run_fuzzer fuzz_scene 65536 "$root/configs" "$root/tests/data/scenes" "$root/tests/fuzz/seeds/scene"
+run_fuzzer fuzz_checkpoint 131072 "$seeds"
 echo "ok: the fuzz targets built and ran without a finding ($((SECONDS - start)) s in all)"

@@ -52,14 +52,15 @@ inline std::string slurp(const std::filesystem::path& path) {
   return ss.str();
 }
 
-/// Runs `WCMPS_DRIVER_EXE args...`.
-inline DriverResult run_driver(const std::vector<std::string>& args, const DriverOptions& options = {}) {
+/// Runs `exe args...` (a driver of another build, say).
+inline DriverResult run_executable(const std::string& exe, const std::vector<std::string>& args,
+                                   const DriverOptions& options = {}) {
   static std::atomic<int> counter{0};
   const auto stem = std::filesystem::temp_directory_path() /
                     ("wcmps_driver_capture_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string out_file = stem.string() + ".out", err_file = stem.string() + ".err";
 
-  std::vector<std::string> argv_strings{WCMPS_DRIVER_EXE};
+  std::vector<std::string> argv_strings{exe};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_strings) argv.push_back(a.data());
@@ -125,6 +126,11 @@ inline DriverResult run_driver(const std::vector<std::string>& args, const Drive
   INFO("driver timed out: " << args.front());
   CHECK_FALSE(r.timed_out);
   return r;
+}
+
+/// Runs `WCMPS_DRIVER_EXE args...`.
+inline DriverResult run_driver(const std::vector<std::string>& args, const DriverOptions& options = {}) {
+  return run_executable(WCMPS_DRIVER_EXE, args, options);
 }
 
 /// Starts `WCMPS_DRIVER_EXE args...` in the background, its output to /dev/null, for a test that
