@@ -77,6 +77,12 @@ cp -r base b3 && $edit "$cp" --patch field:phase 0 ffffffff -o b3/phase.wcp
 attempt "3. field:phase of one particle 0xffffffff, valid checksum" "$W_EXE" run "$T/tiny_collapse.json" -o b3 --quiet \
   --max-steps 8 --set output.interval=0.0005 --set 'output.formats=["vtu","csv"]' --restart b3/phase.wcp
 outcome
+rm -rf b3a && cp -r base b3a
+bytes="$($edit "$cp" --get field:phase | wc -c)"
+$edit "$cp" --patch field:phase 0 "$(head -c "$bytes" /dev/zero | tr '\0' '\377' | od -An -v -tx1 | tr -d ' \n')" -o b3a/phase.wcp
+attempt "3. every byte of field:phase 0xff, valid checksum" "$W_EXE" run "$T/tiny_collapse.json" -o b3a --quiet \
+  --max-steps 8 --set output.interval=0.0005 --set 'output.formats=["vtu","csv"]' --restart b3a/phase.wcp
+outcome
 for name in "$work/escaped_abs.csv" "../escaped_rel.csv"; do
   rm -rf b3t && cp -r base b3t
   $edit "$cp" --get run | python3 -c "

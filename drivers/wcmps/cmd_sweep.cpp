@@ -12,6 +12,7 @@
 
 #include "wcmps/base/errors.hpp"
 #include "wcmps/output/atomic_file.hpp"
+#include "wcmps/output/run_lock.hpp"
 #include "wcmps/scene/json_text.hpp"
 #include "wcmps/scene/scene_loader.hpp"
 #include "wcmps/simulation/simulation.hpp"
@@ -209,6 +210,8 @@ int sweep_command(const Options& o) {
   std::error_code ec;
   fs::create_directories(out / "runs", ec);
   if (ec) throw IoError(fmt::format("output folder {}: cannot be created: {}", (out / "runs").string(), ec.message()));
+  // One sweep per folder, as one run per run folder (docs/robustness.md, "One run per output folder").
+  const output::RunLock lock(out);
   output::write_file_atomically(out / "sweep_plan.json", plan.as_json().dump(2) + "\n");
   add_log_file(out / "sweep_log.txt", resuming);
   warn_if_jobs_do_not_fit(run_bytes, jobs, memory);

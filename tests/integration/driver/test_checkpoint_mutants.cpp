@@ -12,7 +12,8 @@
 // driver (a build from before the checkpoint was checked, for the figures in docs/robustness.md):
 //   WCMPS_CHECKPOINT_MUTANTS=3000 [WCMPS_CHECKPOINT_MUTANTS_DRIVER=path/to/wcmps]
 //     build/bin/wcmps_integration_tests -tc='checkpoint mutants*'   (one command line)
-// prints the outcomes by class; WCMPS_CHECKPOINT_MUTANT_ONLY=K runs mutant K alone and keeps its folder.
+// prints the outcomes by class; WCMPS_CHECKPOINT_MUTANT_ONLY=K runs mutant K alone and keeps its folder;
+// WCMPS_CHECKPOINT_MUTANT_SECONDS (120) is the time after which a restart counts as a hang.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
@@ -281,7 +282,8 @@ TEST_CASE("checkpoint mutants: restarts from mutated real checkpoints exit 0, 2 
                                   "--max-steps", "8",   "--restart", (dir / checkpoint_rel).string()};
     args.insert(args.end(), sets.begin(), sets.end());
     DriverOptions o;
-    o.time_limit_s = 120;  // two steps of 144 grains: a fraction of a second unloaded
+    // Two steps of 144 grains: a fraction of a second unloaded; longer is a hang.
+    o.time_limit_s = static_cast<double>(env_count("WCMPS_CHECKPOINT_MUTANT_SECONDS", 120));
     const DriverResult r = wcmps::testing::run_executable(other_driver ? other_driver : WCMPS_DRIVER_EXE, args, o);
     std::string outcome;
     bool finding = false;

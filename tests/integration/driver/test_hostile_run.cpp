@@ -314,3 +314,24 @@ TEST_CASE("hostile run: a restart removes the temporary files a killed run left"
   CHECK(count_files(out, ".tmp.4242.") == 0);
   CHECK(fs::exists(out / "my_data.tmp.txt"));
 }
+
+TEST_CASE("hostile run: a second sweep on an output folder that a sweep is writing is refused") {
+  const OutputTestFolder tmp("hostile_sweep_lock");
+  const fs::path file = tmp / "sweep.json", out = tmp / "out";
+  wcmps::testing::write_json(file, {{"scene", test_scene("tiny_collapse.json").string()},
+                                    {"set", {{"time.t_end", 1000.0}}},
+                                    {"runs", {{{"name", "long"}}}}});
+  const pid_t first = wcmps::testing::start_driver({"sweep", file.string(), "-o", out.string(), "--quiet"});
+  const auto start = std::chrono::steady_clock::now();
+  while (!fs::exists(out / "runs" / "000_long" / "diagnostics.csv") &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string plan = slurp(out / "sweep_plan.json");
+  refused(run_driver({"sweep", file.string(), "-o", out.string(), "--quiet"}),
+          fmt::format("a run is writing it (process {}", first));
+  CHECK(slurp(out / "sweep_plan.json") == plan);
+  ::kill(first, SIGTERM);
+  int status = 0;
+  ::waitpid(first, &status, 0);
+  CHECK(WIFEXITED(status));
+}

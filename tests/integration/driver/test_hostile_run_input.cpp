@@ -1,8 +1,8 @@
-// Hostile or nonsensical run input through the real driver (issue «Reliability», items 7, 9 and
-// 10; docs/robustness.md): a plugin folder holding a library that crashes when opened, physically
-// meaningless scenes that once ran, and command-line or path errors that were reported as
-// something else. Each bad input exits 2 with "wcmps: error: " naming the key or file and what
-// was expected, and writes nothing.
+// Hostile or nonsensical run input through the real driver (docs/robustness.md, "A plugin
+// folder is indexed, not opened", "Nonsense a single key cannot show"): a plugin folder holding a
+// library that crashes when opened, physically meaningless scenes that once ran, and command-line
+// or path errors that were reported as something else. Each bad input exits 2 with
+// "wcmps: error: " naming the key or file and what was expected, and writes nothing.
 #include <doctest/doctest.h>
 #include <signal.h>
 
@@ -71,7 +71,7 @@ void expect_run_refused(const std::vector<std::string>& args, const std::vector<
 
 }  // namespace
 
-// Item 7: a plugin folder is indexed, not opened.
+// A plugin folder is indexed, not opened.
 
 TEST_CASE("hostile run input: a crashing plugin without a manifest is not opened for a scene of built-in models") {
   REQUIRE(fs::is_regular_file(boom));
@@ -127,7 +127,7 @@ TEST_CASE("hostile run input: a model no manifest lists opens the plugin without
   WCMPS_CHECK_CONTAINS(listed.err, named);
 }
 
-// Item 9: nonsense that ran.
+// Nonsense that ran.
 
 TEST_CASE("hostile run input: grains lighter than their pore fluid are refused, naming both densities") {
   expect_check_refused({submerged, "--set", "phases[1].grain_density=500"},
@@ -196,7 +196,7 @@ TEST_CASE("hostile run input: a wall face named twice in friction_faces is refus
       {"boundaries[0].friction_faces[2]: face \"+x\" is named twice; expected each face at most once"});
 }
 
-// Item 10: messages that said something else.
+// Messages that said something else.
 
 TEST_CASE("hostile run input: --threads and --jobs past any integer say the number is out of range") {
   expect_run_refused({builtin_scene, "--threads", "99999999999"},
