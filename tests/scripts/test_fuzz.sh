@@ -7,8 +7,9 @@
 #   2. each target run for FUZZ_SECONDS seconds (default 30, so 60 s in all) with
 #      -max_len=65536 -timeout=10 -rss_limit_mb=2048; fuzz_scene over configs/*.json,
 #      tests/data/scenes/*.json and the --set lines of tests/fuzz/seeds/scene, fuzz_checkpoint over a
-#      small valid container and a real checkpoint of the tiny collapse (written by the fuzz tree's
-#      driver, whose run folder is the one the target's restore pass checks against, -max_len 131072);
+#      small valid container and a real checkpoint of the tiny collapse, whole and as a body for the
+#      framing pass (written by the fuzz tree's driver, whose run folder is the one the target's
+#      restore pass checks against, -max_len 131072);
 #      what either finds new is kept in BUILD_DIR/build-fuzz/fuzz-corpus/.
 # Not part of `make test` (it builds a second tree): `make fuzz` runs it.
 # Usage: tests/scripts/test_fuzz.sh [BUILD_DIR]
@@ -69,6 +70,9 @@ ASAN_OPTIONS=detect_leaks=0 OMP_NUM_THREADS=1 "$build/bin/wcmps" run "$root/test
   -o "$restart_run" --max-steps 4 --set output.checkpoint.at_end=true --quiet >> "$log" 2>&1 ||
   { tail -n 20 "$log"; fail "the seed run for fuzz_checkpoint failed ($log)"; }
 cp "$restart_run/checkpoints/checkpoint_000004.wcp" "$seeds/tiny_collapse_000004.wcp"
+# Its body (less magic, version and checksum) for pass (b), which frames it with a valid checksum:
+# the mutants of this one reach the restore pass, where a mutant of the whole file fails its checksum.
+tail -c +13 "$seeds/tiny_collapse_000004.wcp" | head -c -8 > "$seeds/tiny_collapse_000004.body"
 export WCMPS_FUZZ_RESTART_OUT="$restart_run"
 
 # The checkpoint target's files: in a folder of this run on a tmpfs where there is one.
