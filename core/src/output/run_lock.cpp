@@ -32,6 +32,11 @@ RunLock::RunLock(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / file_name;
   // O_NOFOLLOW: a link in the lock's place is refused like any link among the run's files.
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd_ < 0 && errno == ELOOP)
+    throw InputError(
+        fmt::format("output folder {}: its lock file {} is a symbolic link; a run follows no link in its "
+                    "folder: remove it",
+                    dir.string(), path.string()));
   if (fd_ < 0)
     throw IoError(fmt::format("output folder {}: cannot open its lock file {}: {}", dir.string(), path.string(),
                               std::strerror(errno)));

@@ -35,8 +35,8 @@ void refuse_links(const fs::path& dir) {
   throw InputError(
       fmt::format("output folder {}: {} a symbolic link ({}); a run writes its files in the folder "
                   "itself and follows no link there: remove {} or choose another folder",
-                  dir.string(), links.size() == 1 ? "a run file is" : "run files are", fmt::join(names, ", "),
-                  links.size() == 1 ? "it" : "them"));
+                  dir.string(), links.size() == 1 ? "a run file or subfolder is" : "run files or subfolders are",
+                  fmt::join(names, ", "), links.size() == 1 ? "it" : "them"));
 }
 
 // Empty, but for the lock file an earlier run left.

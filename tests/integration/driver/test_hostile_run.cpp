@@ -239,8 +239,15 @@ TEST_CASE("hostile run: a run file or subfolder of OUT that is a symbolic link i
   fs::create_directory_symlink(tmp / "elsewhere", out / "snapshots");
   refused(run_driver(collapse(out, 2, {"--overwrite"})), (out / "snapshots").string());
   CHECK(fs::is_empty(tmp / "elsewhere"));
-  // A link beside the run's files that is not one of them is the user's: the run goes on.
+  // The lock file as a link: refused as bad input, the link's target untouched.
   fs::remove(out / "snapshots");
+  fs::rename(tmp / "old_snapshots", out / "snapshots");
+  fs::remove(out / "run.lock");
+  fs::create_symlink("../victim.txt", out / "run.lock");
+  refused(run_driver(collapse(out, 2, {"--overwrite"})), "its lock file");
+  CHECK(slurp(tmp / "victim.txt") == "the victim's text\n");
+  fs::remove(out / "run.lock");
+  // A link beside the run's files that is not one of them is the user's: the run goes on.
   fs::create_symlink("../victim.txt", out / "my_notes.txt");
   const DriverResult ok = run_driver(collapse(out, 2, {"--overwrite"}));
   CAPTURE(ok.err);
