@@ -1,8 +1,8 @@
 #!/bin/bash
 # Two builds of wcmps on the same cases, whole-process wall time, in turn (A B A B ...) after one
 # warm-up pair, so that a drift of the machine's speed falls on both: per case the median of each
-# and the median of the pair-by-pair ratios A / B (min-max). docs/benchmarks.md, "Issue 17 as a
-# whole".
+# and the median of the pair-by-pair ratios A / B (min-max). docs/benchmarks.md, "The first
+# performance pass as a whole".
 #
 # usage: bench/before_after.sh A_BUILD B_BUILD [PAIRS] [CASES...]
 #   A_BUILD, B_BUILD  build trees (each with bin/wcmps and its plugins)

@@ -76,18 +76,18 @@ REFERENCES = {
     ],
     # docs/reference_data.md section 3 (Lajeunesse): "stops at about 2.5 to 3 tau_c".
     "stop_T_lajeunesse": (2.5, 3.0),
-    # Issue 6's acceptance band for D1's stop time (2 to 4 tau_c), around Lajeunesse's 2.5 to 3.
+    # The project's acceptance band for D1's stop time (2 to 4 tau_c), around Lajeunesse's 2.5 to 3.
     "stop_T_acceptance": (2.0, 4.0),
     # docs/reference_data.md section 3: "Deposit area is within about 10 % of the initial column area".
     "area_ratio": (0.9, 1.1),
-    # docs/reference_data.md section 4: "the time scale is about 2.5 times longer" submerged; issue 6
+    # docs/reference_data.md section 4: "the time scale is about 2.5 times longer" submerged; the acceptance band
     # asks for a stop time at least twice the dry case's.
     "submerged_stop_factor": 2.0,
     # Not from docs/reference_data.md (the report's choice): a point law is met within +-20 % of its value.
     # docs/reference_data.md section 3 says to read the laws as a band; the band row is the criterion that
     # matters, the per-law rows say where the run sits among them.
     "point_law_tolerance": 0.20,
-    # Issue 6's acceptance: a truncated deposit's height H_inf = h0 is met within 5 % of h0.
+    # The acceptance: a truncated deposit's height H_inf = h0 is met within 5 % of h0.
     "truncated_height_tolerance_fraction": 0.05,
     # The paper's output times (Figs. of Sec. 4.2/4.4), in T = t / tau_c.
     "profile_times_T": (0, 1, 2, 3, 4, 5),
@@ -113,7 +113,7 @@ DEPOSIT_FRONT_STOP_COLUMNS = ["t_front_stop", "T_front_stop"]
 # The solver's rule (collapse_recorder.cpp): the front must rest half a tau_c to count as stopped.
 FRONT_MIN_REST_T = 0.5
 # The deposit-shape row: the top is "flat" where h is within 5 % of the highest point (the
-# truncated-height tolerance of issue 6 for D1).
+# truncated-height tolerance of the acceptance for D1).
 SHAPE_FLAT_FRACTION = 0.95
 # The peak grain speed is read after the gate has cleared: from T = 1 on.
 SPEED_FROM_T = 1.0
@@ -565,7 +565,7 @@ def build_rows(run, setup, m, dry_stop_T):
     if dry and ref["H_inf"] == "truncated":
         tol_h = REFERENCES["truncated_height_tolerance_fraction"]
         rows.append(("final height H/h0 (truncated deposit)", f"1 ± {fmt(tol_h)} (H_inf = h0)",
-                     "docs/reference_data.md §3 (a <~ 0.7); tolerance: issue 6", height_measured,
+                     "docs/reference_data.md §3 (a <~ 0.7); tolerance: acceptance band", height_measured,
                      f"difference {fmt(m.H / run.h0 - 1.0)}", verdict(in_band(m.H / run.h0, 1 - tol_h, 1 + tol_h), prov)))
     elif dry:
         lo, hi = (H / ref["h0"] for H in ref["H_inf"])
@@ -589,7 +589,7 @@ def build_rows(run, setup, m, dry_stop_T):
         if dry:
             for (lo, hi), against, source in ((REFERENCES["stop_T_lajeunesse"], "Lajeunesse", "docs/reference_data.md §3 (Lajeunesse)"),
                                               (REFERENCES["stop_T_acceptance"], "acceptance",
-                                               "issue 6 acceptance band" + (" (set for D1)" if setup != "D1" else ""))):
+                                               "acceptance band" + (" (set for D1)" if setup != "D1" else ""))):
                 rows.append((f"{name} vs {against}", f"{lo:g} to {hi:g}", source, stop_text(m, st),
                              stop_comparison(st.T, lo, hi), stop_verdict(m, st, lo, hi)))
             continue
@@ -598,7 +598,7 @@ def build_rows(run, setup, m, dry_stop_T):
         option = "--dry-front-stop-T" if st.key == "front" else "--dry-stop-T"
         if dry_T is None:
             rows.append((f"{name} vs {factor:g} x dry ({ref['dry']})", f"not compared (no {option})",
-                         "docs/reference_data.md §4; issue 6", stop_text(m, st), "—", "not compared"))
+                         "docs/reference_data.md §4; acceptance band", stop_text(m, st), "—", "not compared"))
             continue
         need = factor * dry_T
         if math.isfinite(st.T):
@@ -608,7 +608,7 @@ def build_rows(run, setup, m, dry_stop_T):
         else:
             v, comp = "undetermined (run too short)", "—"
         rows.append((f"{name} vs {factor:g} x dry ({ref['dry']})", f">= {fmt(need)} ({factor:g} x {fmt(dry_T)})",
-                     "docs/reference_data.md §4 (about 2.5 x); issue 6", stop_text(m, st), comp, v))
+                     "docs/reference_data.md §4 (about 2.5 x); acceptance band", stop_text(m, st), comp, v))
     # Deposit area.
     lo, hi = REFERENCES["area_ratio"]
     if m.from_deposit:

@@ -96,12 +96,12 @@ if grep -F "| stop time" "$tmp/nostop.report/report.md" | grep -q "from deposit.
 
 # Without deposit.csv both stop times come from front.csv: the fixture's front stops at T = 2.6.
 d=$(variant nodepfull); rm "$d/deposit.csv"; expect_ok nodepfull "$d"
-has nodepfull "| stop time T_front_stop (front within one spacing of its final place) [tau_c] vs acceptance | 2 to 4 | issue 6 acceptance band | 2.6 (from front.csv"
+has nodepfull "| stop time T_front_stop (front within one spacing of its final place) [tau_c] vs acceptance | 2 to 4 | acceptance band | 2.6 (from front.csv"
 
 # A deposit.csv written before the front's stop was added: computed from front.csv, with a note.
 d=$(variant olddep); cut -d, -f1-3,6- "$fixture/deposit.csv" >"$d/deposit.csv"
 expect_ok olddep "$d"; has olddep "deposit.csv has no front stop time"
-has olddep "| stop time T_front_stop (front within one spacing of its final place) [tau_c] vs acceptance | 2 to 4 | issue 6 acceptance band | 2.6 (from front.csv) | inside | pass |"
+has olddep "| stop time T_front_stop (front within one spacing of its final place) [tau_c] vs acceptance | 2 to 4 | acceptance band | 2.6 (from front.csv) | inside | pass |"
 
 d=$(variant single); printf 'file,t,T\nsurface_000012.csv,0.473131,6\n' >"$d/profiles/index.csv"
 expect_ok single "$d"; has single "Only one surface profile"; png_ok "$tmp/single.report/surface_profiles.png"
@@ -111,7 +111,7 @@ expect_ok noscene "$d"; has noscene "resolved_scene.json\` is missing"; has nosc
 
 expect_ok s1 "$fixture" --setup S1; has s1 "not compared (no --dry-stop-T)"; has s1 "not compared (no --dry-front-stop-T)"
 expect_ok s1dry "$fixture" --setup s1 --dry-stop-T 1.2 --dry-front-stop-T 1.0
-has s1dry "| >= 2.4 (2 x 1.2) |"; has s1dry "| >= 2 (2 x 1) | docs/reference_data.md §4 (about 2.5 x); issue 6 | 2.6 (from deposit.csv) | 2.6 x dry | pass |"
+has s1dry "| >= 2.4 (2 x 1.2) |"; has s1dry "| >= 2 (2 x 1) | docs/reference_data.md §4 (about 2.5 x); acceptance band | 2.6 (from deposit.csv) | 2.6 x dry | pass |"
 
 # A submerged run that left no deposit.csv: its verdicts are provisional.
 d=$(variant s1nodep); rm "$d/deposit.csv"

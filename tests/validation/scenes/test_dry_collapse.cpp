@@ -2,8 +2,8 @@
 // d_p = 1.5 d_g = 1.725 mm, the middle one of the paper's particle sizes (its Sec. "Scalability":
 // 1.0, 1.5 and 2.0 d_g give the same profiles), so that it runs in CI (about 2 minutes on one
 // core). Run through the driver's run loop to t = 5 tau_c, it writes front.csv and deposit.csv,
-// whose figures are checked against docs/reference_data.md section 3 with the tolerances of issue 6's
-// acceptance (the same as at d_p = d_g; docs/validation.md section 5 gives both resolutions).
+// whose figures are checked against docs/reference_data.md section 3 with the project's acceptance
+// tolerances (the same as at d_p = d_g; docs/validation.md section 5 gives both resolutions).
 #include "support/csv_reader.hpp"
 #include "support/thread_count.hpp"
 #include "wcmps/measure/surface_profile.hpp"
@@ -65,7 +65,7 @@ TEST_CASE(
   // 1.08 (1.8 a). Measured 0.81 (Lube's 1.2 a = 0.715).
   CHECK(d("runout") >= 0.6);
   CHECK(d("runout") <= 1.08);
-  // A truncated deposit (a <~ 0.7): the final height within 5 % of h0 (issue 6). Measured 0.975.
+  // A truncated deposit (a <~ 0.7): the final height within 5 % of h0 (the acceptance tolerance). Measured 0.975.
   CHECK(d("H") >= 0.95 * h0);
   CHECK(d("H") <= 1.05 * h0);
   // The flow stops within 2 to 4 tau_c (Lajeunesse: 2.5 to 3), timed by the front as in the
