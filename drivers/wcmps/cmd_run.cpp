@@ -38,8 +38,6 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
   // a refused restart leaves the folder as it was, its log included.
   std::optional<RestoredCheckpoint> restored;
   if (o.restart) restored = restore_checkpoint<D>(o.output, *o.restart, sim);
-  const std::optional<std::filesystem::path> checkpoint =
-      restored ? std::optional<std::filesystem::path>(restored->file) : std::nullopt;
   output::RunOutput out(o.output, o.overwrite, scene.output.formats, restored.has_value());  // locks OUT
   add_log_file(out.dir() / "log.txt", restored.has_value());
 
@@ -86,7 +84,7 @@ int run_scene(const Options& o, const Scene& scene, const Registry& registry, co
     spdlog::info("plugin {} {} from {}", p.name, p.version, p.path);
   }
   run["plugins_used"] = plugins;
-  if (checkpoint) run["restarted_from"] = std::filesystem::absolute(*checkpoint).string();
+  if (restored) run["restarted_from"] = std::filesystem::absolute(restored->file).string();
   resolved["run"] = run;
 
   RunOptions options;

@@ -67,19 +67,39 @@ bool is_run_file(const fs::path& relative) {
   return false;
 }
 
-std::size_t remove_run_files(const fs::path& dir) {
-  std::size_t removed = 0;
+namespace {
+
+// Calls f(entry, path relative to dir) for every entry at the top of dir and inside each run
+// subfolder that is a real folder (a linked one is not entered); then done(subfolder) for each.
+template <class F, class Done>
+void walk_run_folder(const fs::path& dir, F&& f, Done&& done) {
   std::error_code ec;
-  auto remove_if_run_file = [&](const fs::directory_entry& e, const fs::path& relative) {
-    if (e.is_regular_file(ec) && !e.is_symlink(ec) && is_run_file(relative) && fs::remove(e.path(), ec)) ++removed;
-  };
-  for (const auto& e : fs::directory_iterator(dir, ec)) remove_if_run_file(e, e.path().filename());
+  for (const auto& e : fs::directory_iterator(dir, ec)) f(e, e.path().filename());
   for (const std::string_view sub : run_subfolders) {
     const fs::path folder = dir / sub;
     if (!fs::is_directory(fs::symlink_status(folder, ec))) continue;
-    for (const auto& e : fs::directory_iterator(folder, ec)) remove_if_run_file(e, fs::path(sub) / e.path().filename());
-    if (fs::is_empty(folder, ec)) fs::remove(folder, ec);
+    for (const auto& e : fs::directory_iterator(folder, ec)) f(e, fs::path(sub) / e.path().filename());
+    done(folder);
   }
+}
+
+bool is_run_subfolder(const fs::path& relative) {
+  return std::find(run_subfolders.begin(), run_subfolders.end(), relative.string()) != run_subfolders.end();
+}
+
+}  // namespace
+
+std::size_t remove_run_files(const fs::path& dir) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  walk_run_folder(
+      dir,
+      [&](const fs::directory_entry& e, const fs::path& relative) {
+        if (e.is_regular_file(ec) && !e.is_symlink(ec) && is_run_file(relative) && fs::remove(e.path(), ec)) ++removed;
+      },
+      [&](const fs::path& folder) {
+        if (fs::is_empty(folder, ec)) fs::remove(folder, ec);
+      });
   return removed;
 }
 
@@ -90,36 +110,27 @@ bool is_run_table(std::string_view relative) {
 std::size_t remove_temporary_files(const fs::path& dir) {
   std::size_t removed = 0;
   std::error_code ec;
-  auto remove_if_temporary = [&](const fs::directory_entry& e, const fs::path& relative) {
-    const std::string name = e.path().filename().string();
-    if (without_temporary_suffix(name) != name && e.is_regular_file(ec) && !e.is_symlink(ec) && is_run_file(relative) &&
-        fs::remove(e.path(), ec))
-      ++removed;
-  };
-  for (const auto& e : fs::directory_iterator(dir, ec)) remove_if_temporary(e, e.path().filename());
-  for (const std::string_view sub : run_subfolders) {
-    const fs::path folder = dir / sub;
-    if (!fs::is_directory(fs::symlink_status(folder, ec))) continue;
-    for (const auto& e : fs::directory_iterator(folder, ec))
-      remove_if_temporary(e, fs::path(sub) / e.path().filename());
-  }
+  walk_run_folder(
+      dir,
+      [&](const fs::directory_entry& e, const fs::path& relative) {
+        const std::string name = relative.filename().string();
+        if (without_temporary_suffix(name) != name && e.is_regular_file(ec) && !e.is_symlink(ec) &&
+            is_run_file(relative) && fs::remove(e.path(), ec))
+          ++removed;
+      },
+      [](const fs::path&) {});
   return removed;
 }
 
 std::vector<fs::path> links_in_run_folder(const fs::path& dir) {
   std::vector<fs::path> links;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    const bool subfolder = std::find(run_subfolders.begin(), run_subfolders.end(), name) != run_subfolders.end();
-    if (e.is_symlink(ec) && (subfolder || is_run_file(e.path().filename()))) links.push_back(e.path());
-  }
-  for (const std::string_view sub : run_subfolders) {
-    const fs::path folder = dir / sub;
-    if (!fs::is_directory(fs::symlink_status(folder, ec))) continue;
-    for (const auto& e : fs::directory_iterator(folder, ec))
-      if (e.is_symlink(ec) && is_run_file(fs::path(sub) / e.path().filename())) links.push_back(e.path());
-  }
+  walk_run_folder(
+      dir,
+      [&](const fs::directory_entry& e, const fs::path& relative) {
+        if (e.is_symlink(ec) && (is_run_file(relative) || is_run_subfolder(relative))) links.push_back(e.path());
+      },
+      [](const fs::path&) {});
   std::sort(links.begin(), links.end());
   return links;
 }

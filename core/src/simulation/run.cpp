@@ -106,7 +106,7 @@ std::optional<std::string> compressibility_fault(const Simulation<D>& sim, Growi
 }
 
 // The first of next, next + interval, next + 2 interval, ... beyond t: the output times a long
-// step passed over are skipped in one jump, not one addition each (an interval of 1e-14 s, which
+// step passed over are skipped in one jump, not one addition each (an interval of 1e-30 s, which
 // vanishes next to t, made that loop endless). The common case, a step or two, adds as it always
 // did. An interval below the rounding of t gives the time just after t: an output every step.
 Real next_beyond(Real next, Real interval, Real t) {

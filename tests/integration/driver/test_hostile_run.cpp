@@ -202,7 +202,7 @@ TEST_CASE("hostile run: a checkpoint's table named outside OUT, a 20 GB checkpoi
   }
   fs::resize_file(huge, std::uintmax_t{20} << 30);
   DriverOptions quick;
-  quick.time_limit_s = 30;  // reading 20 GB took 20-46 s before it failed; the size check takes none
+  quick.time_limit_s = 30;  // the whole file was still being read after 20 s; the size check reads none
   auto a = collapse(out, 10);
   a.insert(a.end(), {"--restart", huge.string()});
   const DriverResult as_path = run_driver(a, quick);
