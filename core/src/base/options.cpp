@@ -43,6 +43,16 @@ std::string_view option_name(ImplicitPreconditioner v) noexcept {
 
 std::string_view option_name(PhaseKind v) noexcept { return v == PhaseKind::granular ? "granular" : "fluid"; }
 
-std::string_view option_name(BodyShape v) noexcept { return v == BodyShape::polygon ? "polygon" : "box"; }
+std::string_view option_name(BodyShape v) noexcept {
+  switch (v) {
+    case BodyShape::box: return "box";
+    case BodyShape::polygon: return "polygon";
+    case BodyShape::sphere: return "sphere";
+    case BodyShape::cylinder: return "cylinder";
+    case BodyShape::extruded_polygon: return "extruded_polygon";
+    case BodyShape::stl: return "stl";
+  }
+  return "box";
+}
 
 }  // namespace wcmps

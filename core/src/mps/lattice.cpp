@@ -50,6 +50,7 @@ std::vector<Vec<2>> lattice_points_in_polygon(const std::vector<std::vector<Real
   return out;
 }
 
+template std::vector<Vec<1>> lattice_points_in_box<1>(const Vec<1>&, const Vec<1>&, Real);
 template std::vector<Vec<2>> lattice_points_in_box<2>(const Vec<2>&, const Vec<2>&, Real);
 template std::vector<Vec<3>> lattice_points_in_box<3>(const Vec<3>&, const Vec<3>&, Real);
 

@@ -157,6 +157,11 @@ ParameterTable& ParameterTable::choice(std::string name, std::vector<std::string
   return add(std::move(s));
 }
 
+ParameterTable& ParameterTable::optional_string(std::string name, std::string doc) {
+  ParameterSpec s{std::move(name), ParameterType::string, "", Json(), {}, {}, 0, std::move(doc)};
+  return add(std::move(s));
+}
+
 ParameterTable& ParameterTable::optional_choice(std::string name, std::vector<std::string> choices, std::string doc) {
   ParameterSpec s{std::move(name), ParameterType::choice, "", Json(), {}, std::move(choices), 0, std::move(doc)};
   return add(std::move(s));

@@ -3,7 +3,9 @@
 #include "wcmps/scene/scene.hpp"
 
 #include "wcmps/base/errors.hpp"
+#include "wcmps/geometry/stl_file.hpp"
 #include "wcmps/plugin/registry.hpp"
+#include "wcmps/scene/body_geometry.hpp"
 
 #include <fmt/format.h>
 
@@ -180,10 +182,45 @@ std::map<std::string, ParameterTable> make_tables() {
       .object("rheology", true, "rheology model {model, ...parameters}");
   t["body"]
       .string("phase", std::nullopt, "name of the phase the body is made of")
-      .choice("shape", {"box", "polygon"}, std::nullopt, "box {min, max} or polygon {vertices} (2-D)")
+      .choice("shape", {"box", "polygon", "sphere", "cylinder", "extruded_polygon", "stl"}, std::nullopt,
+              "box {min, max}; polygon {vertices} (2-D); sphere {centre, radius} (a disc in 2-D); cylinder {centre, "
+              "axis, radius, height} (3-D); extruded_polygon {vertices, extrude_axis, extrude} (3-D); stl {file, "
+              "scale, shift}: a closed triangulated surface (3-D) (docs/geometry.md)")
       .optional_vector("min", "m", -1, Range::any(), "box: lower corner")
       .optional_vector("max", "m", -1, Range::any(), "box: upper corner")
-      .array("vertices", false, "polygon: vertices [[x, y], ...] in order")
+      .array("vertices", false,
+             "polygon: vertices [[x, y], ...] in order; extruded_polygon: the same in the plane of the two other "
+             "axes, in their order (extrude_axis y: [[x, z], ...])")
+      .optional_vector("centre", "m", -1, Range::any(), "sphere: the centre; cylinder: the centre of its base")
+      .optional_real("radius", "m", Range::positive(), "sphere, cylinder: the radius")
+      .optional_real("height", "m", Range::positive(), "cylinder: its length along axis from the base")
+      .optional_vector("axis", "-", 3, Range::any(), "cylinder: the direction from its base to its top (unset: up, +z)")
+      .optional_choice("extrude_axis", {"x", "y", "z"}, "extruded_polygon: the axis the polygon is extruded along")
+      .optional_vector("extrude", "m", 2, Range::any(), "extruded_polygon: [from, to] along extrude_axis")
+      .optional_string("file",
+                       "stl: the STL file (binary or ASCII; relative to the scene's folder), a closed surface with "
+                       "outward normals")
+      .optional_real("scale", "-", Range::positive(),
+                     "stl: the file's coordinates times this are metres (0.001 for mm; unset: 1)")
+      .optional_vector("shift", "m", 3, Range::any(), "stl: added to the scaled coordinates (unset: none)")
+      .required_if("centre", "shape", {"sphere", "cylinder"})
+      .only_if("centre", "shape", {"sphere", "cylinder"})
+      .required_if("radius", "shape", {"sphere", "cylinder"})
+      .only_if("radius", "shape", {"sphere", "cylinder"})
+      .required_if("height", "shape", {"cylinder"})
+      .only_if("height", "shape", {"cylinder"})
+      .only_if("axis", "shape", {"cylinder"})
+      .required_if("extrude_axis", "shape", {"extruded_polygon"})
+      .only_if("extrude_axis", "shape", {"extruded_polygon"})
+      .required_if("extrude", "shape", {"extruded_polygon"})
+      .only_if("extrude", "shape", {"extruded_polygon"})
+      .only_if("min", "shape", {"box"})
+      .only_if("max", "shape", {"box"})
+      .only_if("vertices", "shape", {"polygon", "extruded_polygon"})
+      .required_if("file", "shape", {"stl"})
+      .only_if("file", "shape", {"stl"})
+      .only_if("scale", "shape", {"stl"})
+      .only_if("shift", "shape", {"stl"})
       .optional_vector("velocity", "m/s", -1, Range::any(), "initial velocity (unset: at rest)")
       .object("velocity_profile", false,
               "shape the initial velocity across the body: {shape: parabolic, axis, centre, half_width}, the "
@@ -343,6 +380,101 @@ void check_simple_polygon(const std::vector<std::vector<Real>>& v, const std::st
           "touching: {}",
           src, path, c->crossing ? "crosses" : "touches", edge(i), edge(j), c->at[0], c->at[1], fix));
     }
+}
+
+// The polygon of a polygon or extruded_polygon body: at least 3 vertices [a, b], simple.
+std::vector<std::vector<Real>> read_vertices(const ParameterValues& b, const std::string& p, const std::string& src) {
+  const Json& v = b.json("vertices");
+  if (!v.is_array() || v.size() < 3)
+    throw InputError(
+        fmt::format("{}: {}.vertices: expected at least 3 vertices [[a, b], ...], found {}", src, p, show_value(v)));
+  std::vector<std::vector<Real>> out;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!v[k].is_array() || v[k].size() != 2 || !v[k][0].is_number() || !v[k][1].is_number() ||
+        !std::isfinite(v[k][0].get<Real>()) || !std::isfinite(v[k][1].get<Real>()))
+      throw InputError(fmt::format("{}: {}.vertices[{}]: expected [a, b] (2 real numbers) [m], found {}", src, p, k,
+                                   show_value(v[k])));
+    out.push_back(v[k].get<std::vector<Real>>());
+  }
+  check_simple_polygon(out, p, src);
+  return out;
+}
+
+// The shape keys of one body (docs/geometry.md, "Bodies"); the table has checked which are given.
+void read_body_shape(const ParameterValues& b, BodySpec& body, const std::string& p, const std::string& src, int D,
+                     const fs::path& base_folder) {
+  auto three_d = [&](const char* what) {
+    if (D != 3)
+      throw InputError(
+          fmt::format("{}: {}.shape: {} bodies are 3-D; in 2-D use {}", src, p, option_name(body.shape), what));
+  };
+  switch (body.shape) {
+    case BodyShape::box:
+      for (const char* key : {"min", "max"})
+        if (b.json(key).is_null())
+          throw InputError(
+              fmt::format("{}: {}.{}: missing required key for shape \"box\": expected an array of {} real numbers [m]",
+                          src, p, key, D));
+      body.min = b.vector("min");
+      body.max = b.vector("max");
+      for (int k = 0; k < D; ++k)
+        if (!(body.max[k] > body.min[k]))
+          throw InputError(fmt::format("{}: {}: expected max > min on every axis, found min {} and max {} on axis {}",
+                                       src, p, body.min[k], body.max[k], k));
+      return;
+    case BodyShape::polygon:
+      if (D != 2)
+        throw InputError(
+            fmt::format("{}: {}.shape: polygon bodies are 2-D; in 3-D use extruded_polygon (the polygon extruded "
+                        "along an axis)",
+                        src, p));
+      body.vertices = read_vertices(b, p, src);
+      return;
+    case BodyShape::sphere:
+      body.centre = b.vector("centre");
+      body.radius = *b.optional_real("radius");
+      return;
+    case BodyShape::cylinder: {
+      three_d("a box or a polygon");
+      body.centre = b.vector("centre");
+      body.radius = *b.optional_real("radius");
+      body.height = *b.optional_real("height");
+      body.axis = b.json("axis").is_null() ? std::vector<Real>{0, 0, 1} : b.vector("axis");
+      const Real n = std::sqrt(body.axis[0] * body.axis[0] + body.axis[1] * body.axis[1] + body.axis[2] * body.axis[2]);
+      if (!(n > 0) || !std::isfinite(n))
+        throw InputError(fmt::format("{}: {}.axis: expected a direction (a vector of non-zero length), found ({})", src,
+                                     p, fmt::join(body.axis, ", ")));
+      for (Real& c : body.axis) c /= n;
+      return;
+    }
+    case BodyShape::extruded_polygon: {
+      three_d("polygon");
+      const std::string axis = b.json("extrude_axis").get<std::string>();
+      body.extrude_axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+      const std::vector<Real> range = b.vector("extrude");
+      body.extrude_from = range[0];
+      body.extrude_to = range[1];
+      if (!(body.extrude_to > body.extrude_from))
+        throw InputError(fmt::format("{}: {}.extrude: expected [from, to] with to > from, found [{}, {}]", src, p,
+                                     range[0], range[1]));
+      body.vertices = read_vertices(b, p, src);
+      return;
+    }
+    case BodyShape::stl: {
+      three_d("polygon");
+      const std::string key = p + ".file";
+      fs::path file(b.json("file").get<std::string>());
+      if (file.empty()) throw InputError(fmt::format("{}: {}: expected the path of an STL file, found \"\"", src, key));
+      if (file.is_relative()) file = base_folder / file;
+      geometry::TriangleMesh mesh = geometry::read_stl(file.lexically_normal(), fmt::format("{}: {}", src, key));
+      const Real scale = b.optional_real("scale").value_or(1);
+      const std::vector<Real> shift = b.json("shift").is_null() ? std::vector<Real>{0, 0, 0} : b.vector("shift");
+      mesh.transform(scale, Vec<3>(shift[0], shift[1], shift[2]));
+      geometry::check_closed_surface(mesh, fmt::format("{}: {}", src, key));
+      body.mesh = std::make_shared<const geometry::TriangleMesh>(std::move(mesh));
+      return;
+    }
+  }
 }
 
 }  // namespace
@@ -655,12 +787,14 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   if (bodies.empty())
     throw InputError(fmt::format("{}: bodies: expected at least one body of particles, found []", src));
   resolved["bodies"] = Json::array();
+  const fs::path base_folder = fs::absolute(source).parent_path();  // a body's file is relative to the scene's folder
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const std::string p = item("bodies", i);
     ParameterValues b = scene_table("body").validate(bodies[i], p, src, D);
     BodySpec body;
     body.phase = b.string("phase");
-    body.shape = option_of(b.string("shape"), {BodyShape::box, BodyShape::polygon});
+    body.shape = option_of(b.string("shape"), {BodyShape::box, BodyShape::polygon, BodyShape::sphere,
+                                               BodyShape::cylinder, BodyShape::extruded_polygon, BodyShape::stl});
     bool found = false;
     std::vector<std::string> names;
     for (std::size_t k = 0; k < s.phases.size(); ++k) {
@@ -703,49 +837,21 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
       body.velocity_profile = prof;
       profile_resolved = vp.resolved();
     }
-    if (body.shape == BodyShape::box) {
-      for (const char* key : {"min", "max"})
-        if (b.json(key).is_null())
-          throw InputError(
-              fmt::format("{}: {}.{}: missing required key for shape \"box\": expected an array of {} real numbers [m]",
-                          src, p, key, D));
-      body.min = b.vector("min");
-      body.max = b.vector("max");
-      for (int k = 0; k < D; ++k)
-        if (!(body.max[k] > body.min[k]))
-          throw InputError(fmt::format("{}: {}: expected max > min on every axis, found min {} and max {} on axis {}",
-                                       src, p, body.min[k], body.max[k], k));
-    } else {
-      if (D != 2) throw InputError(fmt::format("{}: {}.shape: polygon bodies are 2-D only; use box in 3-D", src, p));
-      const Json& v = b.json("vertices");
-      if (v.size() < 3)
-        throw InputError(fmt::format("{}: {}.vertices: expected at least 3 vertices [[x, y], ...], found {}", src, p,
-                                     show_value(v)));
-      for (std::size_t k = 0; k < v.size(); ++k) {
-        if (!v[k].is_array() || v[k].size() != 2 || !v[k][0].is_number() || !v[k][1].is_number() ||
-            !std::isfinite(v[k][0].get<Real>()) || !std::isfinite(v[k][1].get<Real>()))
-          throw InputError(fmt::format("{}: {}.vertices[{}]: expected [x, y] (2 real numbers) [m], found {}", src, p, k,
-                                       show_value(v[k])));
-        body.vertices.push_back(v[k].get<std::vector<Real>>());
-      }
-      check_simple_polygon(body.vertices, p, src);
-    }
+    read_body_shape(b, body, p, src, D, base_folder);
     // The body must lie inside the domain (particles outside it would be faults at step 0).
-    std::vector<std::vector<Real>> corners;
-    if (body.shape == BodyShape::box)
-      corners = {body.min, body.max};
-    else
-      corners = body.vertices;
-    for (const auto& c : corners)
-      for (int k = 0; k < D; ++k)
-        if (c[static_cast<std::size_t>(k)] < s.domain_min[static_cast<std::size_t>(k)] ||
-            c[static_cast<std::size_t>(k)] > s.domain_max[static_cast<std::size_t>(k)])
-          throw InputError(
-              fmt::format("{}: {}: expected the body inside the domain, min ({}) max ({}) [m], found a "
-                          "corner at ({})",
-                          src, p, fmt::join(s.domain_min, ", "), fmt::join(s.domain_max, ", "), fmt::join(c, ", ")));
+    const BodyExtent extent = body_extent(body, D);
+    for (int k = 0; k < D; ++k) {
+      const auto a = static_cast<std::size_t>(k);
+      if (extent.lower[a] < s.domain_min[a] || extent.upper[a] > s.domain_max[a])
+        throw InputError(fmt::format(
+            "{}: {}: expected the body inside the domain, min ({}) max ({}) [m], found it spanning [{:.6g}, {:.6g}] "
+            "along {}",
+            src, p, fmt::join(s.domain_min, ", "), fmt::join(s.domain_max, ", "), extent.lower[a], extent.upper[a],
+            "xyz"[k]));
+    }
     Json r = b.resolved();
     r["velocity"] = body.velocity;
+    if (body.mesh) r["file"] = body.mesh->source;  // the path read, so that the resolved scene stands anywhere
     if (body.velocity_profile)
       r["velocity_profile"] = profile_resolved;
     else

@@ -1,7 +1,7 @@
-// The rules across two boundaries (see boundary_conflicts.hpp). Two built-in models are known here
-// by name, as the scene spells them: the wall plugin's `wall` (its faces, from the normals of the
-// ghosts it lays) and the gate plugin's `gate` (its plate, the box [min, max] at its placement).
-// A boundary's ghosts are laid here a first time, before generate_particles lays them again and
+// The rules across two boundaries (see boundary_conflicts.hpp). No model is known here by name:
+// a boundary's faces are the normals of the ghosts it lays, the region it keeps clear is its
+// clear_region() (a gate's plate at its placement), so that a user's boundary plugin gets the
+// same checks as the built-in ones. A boundary's ghosts are laid here a first time, before generate_particles lays them again and
 // gives a lattice point shared by two boundaries to the first: the check needs each layer whole.
 #include "wcmps/simulation/boundary_conflicts.hpp"
 
@@ -86,15 +86,14 @@ std::array<std::optional<std::size_t>, D> periodic_axes_once(
   return by;
 }
 
-// Rule: a wall has no face on a periodic axis (its ghosts there would meet the flow's periodic
+// Rule: a boundary's ghosts have no face on a periodic axis (they would meet the flow's periodic
 // images); a wall with faces on the other axes only, the floor and roof of a channel, is fine. A
-// wall's faces are the directions of its ghosts' normals.
+// boundary's faces are the directions of its ghosts' normals.
 template <int D>
 void walls_off_periodic_axes(const Scene& scene, const SceneContext<D>& context,
                              const std::array<std::optional<std::size_t>, D>& periodic_by, Layers<D>& layers) {
   const std::string src = scene.source.string();
   for (std::size_t b = 0; b < scene.boundaries.size(); ++b) {
-    if (scene.boundaries[b].model != "wall") continue;
     for (int a = 0; a < D; ++a) {
       const auto& by = periodic_by[static_cast<std::size_t>(a)];
       if (!by) continue;
@@ -110,33 +109,33 @@ void walls_off_periodic_axes(const Scene& scene, const SceneContext<D>& context,
       if (plus) faces.push_back(fmt::format("+{} ({} ghosts)", name, plus));
       if (minus) faces.push_back(fmt::format("-{} ({} ghosts)", name, minus));
       const ParameterValues& p = scene.boundaries[b].parameters;
-      const std::string shape = p.has("shape") ? fmt::format(", shape \"{}\"", p.string("shape")) : "";
+      const std::string shape = p.has("shape") && p.json("shape").is_string()
+                                    ? fmt::format(", shape \"{}\"", p.json("shape").get<std::string>())
+                                    : "";
       throw InputError(fmt::format(
-          "{}: {} (wall{}): has faces on the {} axis, {}, which {} makes periodic: ghosts on a periodic axis meet "
+          "{}: {} ({}{}): has faces on the {} axis, {}, which {} makes periodic: ghosts on a periodic axis meet "
           "the periodic images of the flow; expected a wall with no face on {}: a box spanning the period, "
           "{}.min[{}] = domain.min[{}] = {} and {}.max[{}] = domain.max[{}] = {} (as the floor and roof of a "
           "periodic channel), or no periodic boundary on {}",
-          src, boundary_key(b), shape, name, fmt::join(faces, " and "), axis_key(scene, *by), name, boundary_key(b), a,
-          a, context.domain_min[a], boundary_key(b), a, a, context.domain_max[a], name));
+          src, boundary_key(b), scene.boundaries[b].model, shape, name, fmt::join(faces, " and "), axis_key(scene, *by),
+          name, boundary_key(b), a, a, context.domain_min[a], boundary_key(b), a, a, context.domain_max[a], name));
     }
   }
 }
 
-// Rule (README, "Built-in boundary models"): a gate's box, at its placement, does not overlap
-// another boundary's ghosts, i.e. no ghost's lattice cell (the ghost +- dl/2 on every axis) reaches
-// into the open box; touching a face is fine (a gate standing on a tank's floor).
+// Rule (README, "Built-in boundary models"): the region a boundary keeps clear (a gate's plate at
+// its placement) does not overlap another boundary's ghosts, i.e. no ghost's lattice cell (the
+// ghost +- dl/2 on every axis) reaches into the open box; touching a face is fine (a gate standing
+// on a tank's floor).
 template <int D>
-void gates_clear_of_ghosts(const Scene& scene, const SceneContext<D>& context, Layers<D>& layers) {
+void regions_clear_of_ghosts(const Scene& scene, const SceneContext<D>& context,
+                             const std::vector<std::unique_ptr<BoundaryModel<D>>>& boundaries, Layers<D>& layers) {
   const std::string src = scene.source.string();
   const Real dl = context.spacing, eps = 1e-9 * dl;
-  for (std::size_t g = 0; g < scene.boundaries.size(); ++g) {
-    const ParameterValues& p = scene.boundaries[g].parameters;
-    if (scene.boundaries[g].model != "gate" || !p.has("min") || !p.has("max") || p.json("min").is_null() ||
-        p.json("max").is_null())
-      continue;
-    Vec<D> lo, hi;
-    const std::vector<Real> pmin = p.vector("min"), pmax = p.vector("max");
-    for (int a = 0; a < D; ++a) lo[a] = pmin[static_cast<std::size_t>(a)], hi[a] = pmax[static_cast<std::size_t>(a)];
+  for (std::size_t g = 0; g < boundaries.size(); ++g) {
+    const std::optional<ClearRegion<D>> region = boundaries[g]->clear_region();
+    if (!region) continue;
+    const Vec<D> lo = region->min, hi = region->max;
     for (std::size_t b = 0; b < scene.boundaries.size(); ++b) {
       if (b == g) continue;
       const GhostLayer<D>& layer = layers[b];
@@ -168,16 +167,18 @@ void gates_clear_of_ghosts(const Scene& scene, const SceneContext<D>& context, L
           axis = a, upper = true, best = hi[a] - cells_lo[a], target = cells_lo[a];
       }
       const std::string gate = boundary_key(g), other = boundary_key(b);
-      const std::string key = axis < 0 ? gate : gate + (upper ? ".max" : ".min");
-      const std::string fix = axis < 0
-                                  ? fmt::format("expected the gate's box clear of {}'s ghosts, which fill it", other)
-                                  : fmt::format("expected {}[{}] {} {:.6g} (where the ghosts of {} {})", key, axis,
-                                                upper ? "<=" : ">=", target, other, upper ? "begin" : "end");
+      const std::string& corner_key = upper ? region->max_key : region->min_key;
+      if (corner_key.empty()) axis = -1;  // no key places that face: say what to clear, not which key
+      const std::string key = axis < 0 ? gate : gate + "." + corner_key;
+      const std::string fix =
+          axis < 0 ? fmt::format("expected the {}'s box clear of {}'s ghosts", scene.boundaries[g].model, other)
+                   : fmt::format("expected {}[{}] {} {:.6g} (where the ghosts of {} {})", key, axis,
+                                 upper ? "<=" : ">=", target, other, upper ? "begin" : "end");
       throw InputError(fmt::format(
-          "{}: {}: the gate's box [min, max] = [{}, {}] reaches into the ghost particles of {} ({}): {} of them "
-          "lie in it, their cells spanning {} to {}; a gate must not overlap another boundary's ghosts; {}",
-          src, key, show<D>(lo), show<D>(hi), other, scene.boundaries[b].model, count, show<D>(cells_lo),
-          show<D>(cells_hi), fix));
+          "{}: {}: the {}'s box [min, max] = [{}, {}] reaches into the ghost particles of {} ({}): {} of them "
+          "lie in it, their cells spanning {} to {}; a {} must not overlap another boundary's ghosts; {}",
+          src, key, scene.boundaries[g].model, show<D>(lo), show<D>(hi), other, scene.boundaries[b].model, count,
+          show<D>(cells_lo), show<D>(cells_hi), scene.boundaries[g].model, fix));
     }
   }
 }
@@ -190,7 +191,7 @@ void check_boundary_conflicts(const Scene& scene, const SceneContext<D>& context
   Layers<D> layers(scene, context, boundaries);
   const auto periodic_by = periodic_axes_once<D>(scene, boundaries);
   walls_off_periodic_axes<D>(scene, context, periodic_by, layers);
-  gates_clear_of_ghosts<D>(scene, context, layers);
+  regions_clear_of_ghosts<D>(scene, context, boundaries, layers);
 }
 
 template void check_boundary_conflicts<2>(const Scene&, const SceneContext<2>&,

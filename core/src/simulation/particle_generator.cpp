@@ -2,8 +2,8 @@
 #include "wcmps/simulation/particle_generator.hpp"
 
 #include "wcmps/measure/herschel_bulkley_poiseuille.hpp"
-#include "wcmps/mps/lattice.hpp"
 #include "wcmps/particles/field_names.hpp"
+#include "wcmps/simulation/body_points.hpp"
 
 #include <algorithm>
 #include <array>
@@ -75,19 +75,16 @@ GenerationReport generate_particles(const Scene& scene, const SceneContext<D>& c
   std::vector<Vec<D>> phase_x, phase_u;
   std::vector<std::int32_t> phase_of;
   for (const BodySpec& body : scene.bodies) {
-    std::vector<Vec<D>> pts;
-    if (body.shape == BodyShape::box) {
-      Vec<D> lo, hi;
-      for (int a = 0; a < D; ++a) lo[a] = body.min[a], hi[a] = body.max[a];
-      pts = mps::lattice_points_in_box<D>(lo, hi, dl);
-    } else if constexpr (D == 2) {
-      pts = mps::lattice_points_in_polygon(body.vertices, dl);
-    }
+    const std::vector<Vec<D>> pts = body_lattice_points<D>(body, dl);
     Vec<D> u;
     for (int a = 0; a < D; ++a) u[a] = body.velocity[a];
     for (const Vec<D>& x : pts) {
       const auto key = lattice_key<D>(x, dl);
-      if (ghost_keys.count(key)) {
+      // On a ghost's lattice point, or inside a boundary's solid deeper than its ghosts (below a terrain).
+      const bool in_solid =
+          ghost_keys.count(key) ||
+          std::any_of(boundaries.begin(), boundaries.end(), [&](const auto& b) { return b->solid_at(context, x); });
+      if (in_solid) {
         ++report.removed_inside_walls;
         continue;
       }

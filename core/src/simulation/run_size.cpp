@@ -2,6 +2,7 @@
 #include "wcmps/simulation/run_size.hpp"
 
 #include "wcmps/base/errors.hpp"
+#include "wcmps/scene/body_geometry.hpp"
 
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -44,29 +45,35 @@ double box_points(const std::vector<Real>& lo, const std::vector<Real>& hi, cons
   return n;
 }
 
-// A polygon's lattice points: its area over dl^2, and one point per spacing of its perimeter.
-double polygon_points(const std::vector<std::vector<Real>>& v, double dl) {
-  double twice_area = 0, perimeter = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const auto& p = v[i];
-    const auto& q = v[(i + 1) % v.size()];
-    twice_area += p[0] * q[1] - q[0] * p[1];
-    perimeter += std::hypot(q[0] - p[0], q[1] - p[1]);
-  }
-  return std::abs(twice_area) / 2 / (dl * dl) + perimeter / dl;
+// A body's lattice points: its volume over dl^D, and one point per dl^(D-1) of its surface (the
+// lattice points on the surface's near side).
+double body_points(const BodySpec& b, const Scene& s) {
+  const int dim = s.dimension;
+  return body_volume(b, dim) / std::pow(s.spacing, dim) + body_surface(b, dim) / std::pow(s.spacing, dim - 1);
 }
 
 // A boundary with a box (min, max): its ghosts lie in the shell `layers` spacings thick on both
 // sides of the box's faces (outside for a tank, inside for a solid box).
+// A boundary with a radius and a height (a round tank, a tube): the shell of its mantle and
+// floor; one with a file (a terrain): a layer under the whole domain's footprint.
 double boundary_shell_points(const ModelChoice& b, const Scene& s) {
   const ParameterValues& p = b.parameters;
-  if (!p.has("min") || !p.has("max") || !p.json("min").is_array() || !p.json("max").is_array()) return 0;
-  const std::vector<Real> lo = p.vector("min"), hi = p.vector("max");
-  if (lo.size() != static_cast<std::size_t>(s.dimension) || hi.size() != lo.size()) return 0;
   const double layers = p.has("layers") && p.json("layers").is_number_integer() && p.integer("layers") > 0
                             ? static_cast<double>(p.integer("layers"))
                             : std::ceil(s.numerics.re_over_spacing - 1e-9);
   const double t = layers * s.spacing;
+  if (p.has("radius") && p.has("height") && p.json("radius").is_number() && p.json("height").is_number()) {
+    const double r = p.json("radius").get<double>() + t, h = p.json("height").get<double>() + t;
+    return (2 * std::numbers::pi * r * h + std::numbers::pi * r * r) * t / std::pow(s.spacing, 3);
+  }
+  if (p.has("file") && p.json("file").is_string() && s.dimension == 3) {
+    double area = 1;
+    for (std::size_t a = 0; a < 2; ++a) area *= (s.domain_max[a] - s.domain_min[a]) / s.spacing;
+    return area * (layers + 1);
+  }
+  if (!p.has("min") || !p.has("max") || !p.json("min").is_array() || !p.json("max").is_array()) return 0;
+  const std::vector<Real> lo = p.vector("min"), hi = p.vector("max");
+  if (lo.size() != static_cast<std::size_t>(s.dimension) || hi.size() != lo.size()) return 0;
   double outer = 1, inner = 1;
   for (std::size_t a = 0; a < lo.size(); ++a) {
     outer *= (hi[a] - lo[a] + 2 * t) / s.spacing;
@@ -93,7 +100,7 @@ RunSize estimate_run_size(const Scene& s) {
   RunSize r;
   const double dl = s.spacing;
   for (const BodySpec& b : s.bodies)
-    r.phase_particles += b.shape == BodyShape::polygon ? polygon_points(b.vertices, dl) : box_points(b.min, b.max, s);
+    r.phase_particles += b.shape == BodyShape::box ? box_points(b.min, b.max, s) : body_points(b, s);
   for (const ModelChoice& b : s.boundaries) r.wall_particles += boundary_shell_points(b, s);
   const double re = s.numerics.re_over_spacing * dl;
   r.cells = 1;

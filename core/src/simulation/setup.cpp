@@ -143,6 +143,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   context_.clamp_negative_pressure = scene.numerics.eos.clamp_negative_pressure;
   context_.kernel = scene.numerics.kernel;
   context_.viscous_operator = scene.numerics.viscous_operator;
+  context_.scene_folder = std::filesystem::absolute(scene.source).parent_path();
 
   build_models(registry);
   check_boundary_conflicts<D>(scene_, context_, boundaries_);  // rules across two boundaries

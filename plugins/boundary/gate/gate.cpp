@@ -11,6 +11,9 @@
 // generated lattice position, kept in a particle field of this boundary ("gate_origin_<b>", b the
 // boundary's index, added at set-up) that moves with the particles through every reordering, so
 // there is no drift.
+// A 3-D gate may instead be a lifted cylinder (shape "cylinder", the tube of the axisymmetric
+// collapses): a vertical tube of inner radius `radius` from `centre` (its base) up by `height`,
+// its wall the layers' thickness; its box [min, max] is then the tube's bounding box.
 // Phase particles are kept out of the plate's current region (pushed to the nearest face, no
 // velocity into the plate relative to the plate's velocity). With `remove_after`, the plate is
 // parked, from that time on, more than 2 r_e beyond the neighbour grid along the vertical axis
@@ -40,12 +43,29 @@ class Gate final : public BoundaryModel<D> {
     clamp_ = scene.clamp_negative_pressure;
     start_ = p.real("start_time");
     remove_after_ = p.optional_real("remove_after");
-    const auto lo = p.vector("min"), hi = p.vector("max");
-    for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
-    for (int a = 0; a < D; ++a)
-      if (!(max_[a] > min_[a]))
-        throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", path_, min_[a],
-                                     max_[a], a));
+    const Index layers = p.integer("layers");
+    layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
+    thickness_ = static_cast<Real>(layers_) * scene.spacing;
+    cylinder_ = p.string("shape") == "cylinder";
+    if (cylinder_) {
+      if (D != 3)
+        throw InputError(fmt::format("{}.shape: a cylinder gate is 3-D; in 2-D use a box (the plate)", path_));
+      const auto c = p.vector("centre");
+      radius_ = *p.optional_real("radius");
+      const Real height = *p.optional_real("height");
+      for (int a = 0; a < D; ++a) base_[a] = c[static_cast<std::size_t>(a)];
+      min_ = base_ - Vec<D>::Constant(radius_ + thickness_);
+      max_ = base_ + Vec<D>::Constant(radius_ + thickness_);
+      min_[D - 1] = base_[D - 1];
+      max_[D - 1] = base_[D - 1] + height;
+    } else {
+      const auto lo = p.vector("min"), hi = p.vector("max");
+      for (int a = 0; a < D; ++a) min_[a] = lo[static_cast<std::size_t>(a)], max_[a] = hi[static_cast<std::size_t>(a)];
+      for (int a = 0; a < D; ++a)
+        if (!(max_[a] > min_[a]))
+          throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", path_,
+                                       min_[a], max_[a], a));
+    }
 
     const Json& v = p.json("velocity");
     const Json& path = p.json("path");  // velocity or path: the table's rule
@@ -55,10 +75,6 @@ class Gate final : public BoundaryModel<D> {
       for (int a = 0; a < D; ++a) velocity_[a] = vel[static_cast<std::size_t>(a)];
     }
     if (!path.is_null()) read_path(path);
-
-    const Index layers = p.integer("layers");
-    layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
-    thickness_ = static_cast<Real>(layers_) * scene.spacing;
     set_state(0);
   }
 
@@ -73,9 +89,17 @@ class Gate final : public BoundaryModel<D> {
                         path_));
     }
     check_floor(scene);
+    if (cylinder_) return tube_ghosts(scene.spacing);
     // The lattice points of the box, as the wall plugin's solid box lays them; points deeper than
-    // the layers (r_e) are never a neighbour of the flow and are left out.
-    return solid_box_ghosts<D>(min_, max_, thickness_, scene.spacing);
+    // the layers (r_e) are never a neighbour of the flow and are left out. No face where the box
+    // spans a periodic axis (a plate across a periodic slab joins its own images there).
+    seam_ = seam_axes(scene);
+    return solid_box_ghosts<D>(min_, max_, thickness_, scene.spacing, seam_);
+  }
+
+  std::optional<ClearRegion<D>> clear_region() const override {
+    if (cylinder_) return ClearRegion<D>{min_, max_, "", ""};
+    return ClearRegion<D>{min_, max_, "min", "max"};
   }
 
   // The ghosts' initial positions, a particle field of this boundary that is permuted with the
@@ -112,8 +136,9 @@ class Gate final : public BoundaryModel<D> {
     // Inside the plate: out through the nearest face, no velocity into it relative to the plate.
     Index crossed = 0;
     for (std::size_t i = block.begin; i < block.end; ++i)
-      if (block.is_phase[i] &&
-          !push_out_of_box<D>(block.position[i], block.velocity[i], state_.lo, state_.hi, state_.velocity))
+      if (block.is_phase[i] && !(cylinder_ ? push_out_of_tube(block.position[i], block.velocity[i])
+                                           : push_out_of_box<D>(block.position[i], block.velocity[i], state_.lo,
+                                                                state_.hi, state_.velocity, seam_)))
         ++crossed;
     return crossed;
   }
@@ -124,6 +149,70 @@ class Gate final : public BoundaryModel<D> {
     Vec<D> lo, hi, velocity;
     bool removed = false;
   };
+
+  // Axes along which the plate spans the whole period (see the wall plugin's solid box).
+  std::array<bool, D> seam_axes(const SceneContext<D>& scene) const {
+    std::array<bool, D> seam{};
+    const Real eps = 1e-9 * scene.spacing;
+    for (int a = 0; a < D; ++a)
+      seam[static_cast<std::size_t>(a)] = scene.periodic[static_cast<std::size_t>(a)] &&
+                                          min_[a] <= scene.domain_min[a] + eps && max_[a] >= scene.domain_max[a] - eps;
+    return seam;
+  }
+
+  // The tube's radial distance and radial unit vector of x (the tube's axis through its base now).
+  Real tube_radius(const Vec<D>& x, Vec<D>& radial) const noexcept {
+    radial = x - (state_.lo + (base_ - min_));
+    radial[D - 1] = 0;
+    const Real r = radial.norm();
+    if (r > 0) radial /= r;
+    return r;
+  }
+
+  // The lattice points of the tube's wall, radius <= r < radius + thickness, each with the normal of
+  // its nearest face: inward (towards the axis), outward, down or up.
+  GhostLayer<D> tube_ghosts(Real dl) const {
+    GhostLayer<D> out;
+    for (const Vec<D>& x : mps::lattice_points_in_box<D>(min_, max_, dl)) {
+      Vec<D> radial;
+      const Real r = tube_radius(x, radial);
+      if (r < radius_ || r >= radius_ + thickness_) continue;
+      const Real faces[4] = {r - radius_, radius_ + thickness_ - r, x[D - 1] - min_[D - 1], max_[D - 1] - x[D - 1]};
+      const int k = static_cast<int>(std::min_element(faces, faces + 4) - faces);
+      Vec<D> n = Vec<D>::Zero();
+      if (k == 0) n = -radial;
+      if (k == 1) n = radial;
+      if (k == 2) n[D - 1] = -1;
+      if (k == 3) n[D - 1] = 1;
+      out.position.push_back(x);
+      out.normal.push_back(n);
+    }
+    return out;
+  }
+
+  // Keeps a particle out of the tube's wall: onto the nearest of its four faces, no velocity into
+  // it relative to the tube. False when it had reached into the wall.
+  bool push_out_of_tube(Vec<D>& x, Vec<D>& u) const noexcept {
+    if (!(x[D - 1] > state_.lo[D - 1] && x[D - 1] < state_.hi[D - 1])) return true;
+    Vec<D> radial;
+    const Real r = tube_radius(x, radial);
+    if (!(r > radius_ && r < radius_ + thickness_)) return true;
+    const Real faces[4] = {r - radius_, radius_ + thickness_ - r, x[D - 1] - state_.lo[D - 1],
+                           state_.hi[D - 1] - x[D - 1]};
+    const int k = static_cast<int>(std::min_element(faces, faces + 4) - faces);
+    const Vec<D> rel = u - state_.velocity;
+    if (k < 2) {
+      const Vec<D> n = k == 0 ? Vec<D>(-radial) : radial;  // out of the wall
+      x += faces[k] * n;
+      const Real un = rel.dot(n);
+      if (un < 0) u -= un * n;
+    } else {
+      const Real sign = k == 2 ? -1 : 1;
+      x[D - 1] = k == 2 ? state_.lo[D - 1] : state_.hi[D - 1];
+      if (sign * rel[D - 1] < 0) u[D - 1] = state_.velocity[D - 1];
+    }
+    return false;
+  }
 
   void read_path(const Json& path) {
     const std::string key = path_ + ".path";
@@ -281,6 +370,10 @@ class Gate final : public BoundaryModel<D> {
   bool clamp_ = true;
   Index layers_ = 0;
   Real thickness_ = 0;
+  bool cylinder_ = false;
+  Vec<D> base_ = Vec<D>::Zero();        // cylinder: the centre of its base at its placement
+  Real radius_ = 0;                     // cylinder: inner radius
+  mutable std::array<bool, D> seam_{};  // box: the axes along which it joins its periodic images (set by generate)
   std::string origin_name_;
   FieldHandle<Vec<D>> origin_;
   // The plate at the time of the last move/update_ghosts call (serial, before the core's
@@ -300,9 +393,14 @@ void register_models(Registry& registry) {
                      "piecewise-linear motion [[t, dx, dy(, dz)], ...]: the plate's offset [m] from its placement at "
                      "time t [s] after start_time; t increasing from >= 0, the first offset zero, constant after the "
                      "last point (unset: constant velocity)"};
-  t.choice("shape", {"box"}, "box", "box: the plate is the block [min, max] (flow outside)")
-      .optional_vector("min", "m", -1, Range::any(), "lower corner of the plate at its placement")
-      .optional_vector("max", "m", -1, Range::any(), "upper corner of the plate at its placement")
+  t.choice("shape", {"box", "cylinder"}, "box",
+           "box: the plate is the block [min, max] (flow outside); cylinder (3-D): a vertical tube {centre, radius, "
+           "height}, its wall the layers thick (the lifted cylinder of the axisymmetric collapses)")
+      .optional_vector("min", "m", -1, Range::any(), "box: lower corner of the plate at its placement")
+      .optional_vector("max", "m", -1, Range::any(), "box: upper corner of the plate at its placement")
+      .optional_vector("centre", "m", -1, Range::any(), "cylinder: the centre of the tube's base at its placement")
+      .optional_real("radius", "m", Range::positive(), "cylinder: the tube's inner radius")
+      .optional_real("height", "m", Range::positive(), "cylinder: the tube's height")
       .optional_vector("velocity", "m/s", -1, Range::any(),
                        "constant velocity of the plate from start_time on (unset: at rest, or the path)")
       .add(std::move(path))
@@ -313,10 +411,20 @@ void register_models(Registry& registry) {
           "from this time on the plate is parked outside the domain and no longer acts on the flow (unset: never)")
       .choice("slip", {"no_slip", "free_slip"}, "no_slip",
               "tangential condition relative to the plate: mirrored (no-slip) or copied (free-slip)")
-      .integer("layers", 0, Range::closed(0, 20),
-               "ghost layers kept inside the plate from each face (0: enough to fill r_e, ceil(r_e / dl))")
+      .integer(
+          "layers", 0, Range::closed(0, 20),
+          "ghost layers kept inside the plate from each face, or the tube's wall thickness in layers (0: enough to "
+          "fill r_e, ceil(r_e / dl))")
       .required_if("min", "shape", {"box"})
       .required_if("max", "shape", {"box"})
+      .only_if("min", "shape", {"box"})
+      .only_if("max", "shape", {"box"})
+      .required_if("centre", "shape", {"cylinder"})
+      .only_if("centre", "shape", {"cylinder"})
+      .required_if("radius", "shape", {"cylinder"})
+      .only_if("radius", "shape", {"cylinder"})
+      .required_if("height", "shape", {"cylinder"})
+      .only_if("height", "shape", {"cylinder"})
       .one_of({"velocity", "path"}, false, "a constant velocity, or a piecewise-linear motion");
   registry.add<Gate>("gate", "moving plate of ghost particles (constant velocity or piecewise-linear path)",
                      std::move(t));

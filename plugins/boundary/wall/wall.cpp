@@ -1,18 +1,21 @@
 // Solid walls of fixed ghost (dummy) particles (Sec. 3.3.3): a tank (the walls around an
-// interior box, top open by default), a solid box, or (2-D) a straight segment with the flow on
-// its left (from start to end). Ghosts sit on the particle lattice outside
+// interior box, top open by default), a solid box, (2-D) a straight segment with the flow on
+// its left (from start to end), or (3-D) a round tank or pipe and a terrain from a height map
+// (wall_shape.hpp). Ghosts sit on the particle lattice outside
 // the flow, enough layers to fill r_e; their pressure is extrapolated hydrostatically from the
 // flow and their velocity mirrors (no-slip) or copies (free-slip) the tangential flow velocity
 // with zero normal component. Phase particles are never allowed inside the wall. A no-slip wall
 // may have a Coulomb friction coefficient: its shear stress on grains is then at most mu_w p'
 // (coulomb_friction.hpp; the wall gives its ghosts mu_w and asks for the hook that applies it).
 #include "wall_plugin.hpp"
+#include "wall_shape.hpp"
 
 #include "wcmps/sdk.hpp"
 
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 namespace wcmps::wall {
@@ -50,6 +53,18 @@ class Wall final : public BoundaryModel<D> {
     }
     all_faces_ = faces.empty();
     clamp_ = scene.clamp_negative_pressure;
+    const Index layers = p.integer("layers");
+    layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
+    thickness_ = static_cast<Real>(layers_) * scene.spacing;
+    if (shape == "cylinder" || shape == "height_map") {
+      if constexpr (D == 3) {
+        shape_ = shape == "cylinder" ? make_cylinder_wall(p, scene) : make_terrain_wall(p, scene);
+      } else {
+        throw InputError(
+            fmt::format("{}.shape: {} walls are 3-D; in 2-D use a tank, a box or a segment", p.path(), shape));
+      }
+      return;
+    }
     if (segment_) {
       if (D != 2)
         throw InputError(fmt::format("{}.shape: segment walls are 2-D; use a box or a tank in 3-D", p.path()));
@@ -69,14 +84,16 @@ class Wall final : public BoundaryModel<D> {
           throw InputError(fmt::format("{}: expected max > min on every axis, found {} and {} on axis {}", p.path(),
                                        min_[a], max_[a], a));
     }
-    const Index layers = p.integer("layers");
-    layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
-    thickness_ = static_cast<Real>(layers_) * scene.spacing;
   }
 
   GhostLayer<D> generate(const SceneContext<D>& scene) const override {
     GhostLayer<D> out;
     const Real dl = scene.spacing;
+    if (shape_) {
+      out = shape_->ghosts(scene, thickness_);
+      add_friction(out);
+      return out;
+    }
     if (segment_) {
       // Lattice points behind the segment (right side), within the wall thickness, along the
       // segment extended by the thickness at both ends so that corners with other walls close.
@@ -117,6 +134,8 @@ class Wall final : public BoundaryModel<D> {
     extrapolate_ghosts<D>(ctx, ghosts, slip_, Vec<D>::Zero(), clamp_);
   }
 
+  bool solid_at(const SceneContext<D>&, const Vec<D>& x) const override { return shape_ && shape_->solid_at(x); }
+
   bool constrains() const override { return true; }
 
   Index constrain(const SceneContext<D>& scene, const ConstrainBlock<D>& block) const noexcept override {
@@ -130,6 +149,7 @@ class Wall final : public BoundaryModel<D> {
   // Keeps one phase particle out of the wall; false when it had crossed into it.
   bool constrain(const SceneContext<D>& scene, Vec<D>& x, Vec<D>& u) const noexcept {
     bool ok = true;
+    if (shape_) return shape_->keep_out(x, u);
     if (segment_) {
       // Behind the segment (within the wall's band): back onto the line, no velocity into the wall.
       const Real depth = -(x - start_).dot(inward_);
@@ -203,15 +223,18 @@ class Wall final : public BoundaryModel<D> {
   Vec<D> min_, max_;
   Index layers_ = 0;
   Real thickness_ = 0;
+  std::unique_ptr<WallShape<D>> shape_;  // cylinder, height_map
 };
 
 }  // namespace
 
 void register_wall(Registry& registry) {
   ParameterTable t;
-  t.choice("shape", {"tank", "box", "segment"}, std::nullopt,
+  t.choice("shape", {"tank", "box", "segment", "cylinder", "height_map"}, std::nullopt,
            "tank: walls around the interior box [min, max] (flow inside); box: a solid block [min, max] (flow "
-           "outside); segment (2-D): a wall from start to end with the flow on its left")
+           "outside); segment (2-D): a wall from start to end with the flow on its left; cylinder (3-D): a round "
+           "tank or a pipe {centre, axis, radius, height} (flow inside); height_map (3-D): a terrain z = h(x, y) "
+           "from an ESRI ASCII grid {file, shift} (flow above) (docs/geometry.md)")
       .optional_vector("min", "m", -1, Range::any(), "tank, box: lower corner (tank: of the interior)")
       .optional_vector("max", "m", -1, Range::any(), "tank, box: upper corner (tank: of the interior)")
       .optional_vector("start", "m", -1, Range::any(), "segment: first end point")
@@ -219,13 +242,20 @@ void register_wall(Registry& registry) {
                        "segment: second end point (the flow is on the left of start -> end)")
       .choice("slip", {"no_slip", "free_slip"}, "no_slip",
               "tangential condition: mirrored (no-slip) or copied (free-slip)")
-      .boolean("open_top", true, "tank: no wall above the interior")
+      .boolean("open_top", true, "tank, cylinder: no wall above the interior")
       .optional_real("friction", "", Range::closed(0, 10),
                      "no_slip: Coulomb friction coefficient mu_w; the wall's shear stress on a granular particle is "
                      "at most mu_w p' (absent: no limit)")
       .string_list("friction_faces", std::vector<std::string>{},
                    "the faces the friction applies to, by the direction of their normal into the flow (+x, -x, +y, "
                    "-y, +z, -z; a tank's back wall at x = min is +x, its floor +y in 2-D); empty: all faces")
+      .optional_vector("centre", "m", -1, Range::any(), "cylinder: the centre of its base")
+      .optional_vector("axis", "-", -1, Range::any(), "cylinder: the direction from its base to its top (unset: +z)")
+      .optional_real("radius", "m", Range::positive(), "cylinder: the inner radius (the flow's side)")
+      .optional_real("height", "m", Range::positive(), "cylinder: the length along axis from the base")
+      .boolean("open_bottom", false, "cylinder: no floor at the base (a pipe; open_top for the other end)")
+      .optional_string("file", "height_map: the ESRI ASCII grid of heights (relative to the scene's folder)")
+      .optional_vector("shift", "m", -1, Range::any(), "height_map: added to the grid's x, y and heights (unset: none)")
       .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: enough to fill r_e, ceil(r_e / dl))")
       .required_if("min", "shape", {"tank", "box"})
       .required_if("max", "shape", {"tank", "box"})
@@ -235,11 +265,22 @@ void register_wall(Registry& registry) {
       .required_if("end", "shape", {"segment"})
       .only_if("start", "shape", {"segment"})
       .only_if("end", "shape", {"segment"})
+      .required_if("centre", "shape", {"cylinder"})
+      .only_if("centre", "shape", {"cylinder"})
+      .only_if("axis", "shape", {"cylinder"})
+      .required_if("radius", "shape", {"cylinder"})
+      .only_if("radius", "shape", {"cylinder"})
+      .required_if("height", "shape", {"cylinder"})
+      .only_if("height", "shape", {"cylinder"})
+      .required_if("file", "shape", {"height_map"})
+      .only_if("file", "shape", {"height_map"})
+      .only_if("shift", "shape", {"height_map"})
       .only_if("friction", "slip", {"no_slip"},
                "a Coulomb limit applies to a no-slip wall; a free-slip wall carries "
                "no shear stress")
       .needs("friction_faces", "friction", "the Coulomb coefficient it applies");
-  registry.add<Wall>("wall", "solid wall of fixed ghost particles (tank, box or segment)", std::move(t));
+  registry.add<Wall>("wall", "solid wall of fixed ghost particles (tank, box, segment, cylinder or height map)",
+                     std::move(t));
 }
 
 }  // namespace wcmps::wall

@@ -280,9 +280,20 @@ TEST_CASE("scene: inconsistent sections are refused with the key path") {
   WCMPS_CHECK_CONTAINS(error("bodies=[]"), "tiny.json: bodies: expected at least one body");
   WCMPS_CHECK_CONTAINS(error("bodies[0].min=null"), "tiny.json: bodies[0].min: missing required key for shape \"box\"");
   WCMPS_CHECK_CONTAINS(error("bodies[0].min=[0.2,0.0]"), "tiny.json: bodies[0]: expected max > min on every axis");
-  WCMPS_CHECK_CONTAINS(error("bodies[0].shape=polygon"), "tiny.json: bodies[0].vertices: expected at least 3 vertices");
-  WCMPS_CHECK_CONTAINS(error("bodies[0].shape=polygon", "bodies[0].vertices=[[0,0],[1,0],[1]]"),
-                       "tiny.json: bodies[0].vertices[2]: expected [x, y] (2 real numbers) [m], found [1]");
+  const std::string polygon = "bodies[0]={\"phase\":\"water\",\"shape\":\"polygon\"}";
+  WCMPS_CHECK_CONTAINS(error(polygon), "tiny.json: bodies[0].vertices: expected at least 3 vertices");
+  WCMPS_CHECK_CONTAINS(error(polygon, "bodies[0].vertices=[[0,0],[1,0],[1]]"),
+                       "tiny.json: bodies[0].vertices[2]: expected [a, b] (2 real numbers) [m], found [1]");
+  // A box's corners on a polygon are a slip (another shape was meant), refused like any unused key.
+  WCMPS_CHECK_CONTAINS(error("bodies[0].shape=polygon"),
+                       "tiny.json: bodies[0].min: not used by shape \"polygon\" (only by \"box\")");
+  WCMPS_CHECK_CONTAINS(error("bodies[0].shape=sphere"), "tiny.json: bodies[0].centre: missing required key for shape");
+  WCMPS_CHECK_CONTAINS(error("bodies[0]={\"phase\":\"water\",\"shape\":\"cylinder\",\"centre\":[0.1,0.1],"
+                             "\"radius\":0.05,\"height\":0.1}"),
+                       "tiny.json: bodies[0].shape: cylinder bodies are 3-D");
+  WCMPS_CHECK_CONTAINS(error("bodies[0]={\"phase\":\"water\",\"shape\":\"sphere\",\"centre\":[0.1,0.1],"
+                             "\"radius\":5}"),
+                       "tiny.json: bodies[0]: expected the body inside the domain");
   WCMPS_CHECK_CONTAINS(error("bodies[0].phase=watr"),
                        "tiny.json: bodies[0].phase: no phase named \"watr\" (did you mean 'water'?); phases: water");
   WCMPS_CHECK_CONTAINS(error("output.formats=[\"vtu\",\"pdf\"]"),

@@ -42,7 +42,7 @@ enum class ImplicitPreconditioner { jacobi, block_sgs };
 enum class PhaseKind { fluid, granular };
 
 /// The shape of a body of particles.
-enum class BodyShape { box, polygon };
+enum class BodyShape { box, polygon, sphere, cylinder, extruded_polygon, stl };
 
 /// The scene's name of each option (what the validation reads back).
 std::string_view option_name(ViscousOperator v) noexcept;

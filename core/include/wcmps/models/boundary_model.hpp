@@ -1,7 +1,10 @@
 #pragma once
 // Boundary models (Sec. 3.3.3): walls of ghost particles, periodic axes, moving plates. A model
 // lays its ghost particles when the scene is built, sets their pressure and velocity every step,
-// and keeps the phase particles out of its region, block by block.
+// and keeps the phase particles out of its region, block by block. What the core checks across
+// boundaries (simulation/boundary_conflicts) it asks of the model through this interface: its
+// ghosts' faces (their normals), the region it keeps clear, its solid, its periodic axis; it
+// knows no model by name.
 #include "wcmps/models/field_use.hpp"
 #include "wcmps/models/model_context.hpp"
 #include "wcmps/models/model_setup.hpp"
@@ -51,6 +54,15 @@ struct ConstrainBlock {
   std::span<Vec<D>> velocity;
 };
 
+/// A box no other boundary's ghosts may reach into (a gate's plate at its placement: ghosts there
+/// would be dragged through the flow), with the keys that place its lower and upper corners for the
+/// message that refuses an overlap (empty: the message names the boundary only).
+template <int D>
+struct ClearRegion {
+  Vec<D> min = Vec<D>::Zero(), max = Vec<D>::Zero();
+  std::string min_key, max_key;
+};
+
 template <int D>
 class BoundaryModel {
  public:
@@ -60,6 +72,15 @@ class BoundaryModel {
     (void)scene;
     return {};
   }
+  /// Whether x lies in the boundary's solid, where no phase particle may start (a body is cut by
+  /// it): beyond its ghosts' lattice points, which are taken already (below a terrain's ghosts).
+  virtual bool solid_at(const SceneContext<D>& scene, const Vec<D>& x) const {
+    (void)scene;
+    (void)x;
+    return false;
+  }
+  /// The region this boundary keeps to itself (the core refuses another boundary's ghosts in it).
+  virtual std::optional<ClearRegion<D>> clear_region() const { return std::nullopt; }
   /// The axis this boundary makes periodic, if any (the grid then wraps it).
   virtual std::optional<int> periodic_axis() const { return std::nullopt; }
   /// The particle fields the boundary reads and writes besides its ghosts' core fields.

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
@@ -49,6 +50,8 @@ struct SceneContext {
   ViscousOperator viscous_operator = ViscousOperator::harmonic_mean;  // numerics.viscous_operator
   /// Axes made periodic by a boundary model (set before any ghost is generated).
   std::array<bool, D> periodic{};
+  /// The scene file's folder: a model's file parameters (a terrain's height map) are relative to it.
+  std::filesystem::path scene_folder;
 };
 
 /// The state of one time step as a model sees it: the particles (read-only: a model writes only

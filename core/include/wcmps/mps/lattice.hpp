@@ -14,6 +14,7 @@ std::vector<Vec<D>> lattice_points_in_box(const Vec<D>& min, const Vec<D>& max, 
 /// Lattice points inside a 2-D polygon (even-odd rule).
 std::vector<Vec<2>> lattice_points_in_polygon(const std::vector<std::vector<Real>>& vertices, Real spacing);
 
+extern template std::vector<Vec<1>> lattice_points_in_box<1>(const Vec<1>&, const Vec<1>&, Real);
 extern template std::vector<Vec<2>> lattice_points_in_box<2>(const Vec<2>&, const Vec<2>&, Real);
 extern template std::vector<Vec<3>> lattice_points_in_box<3>(const Vec<3>&, const Vec<3>&, Real);
 

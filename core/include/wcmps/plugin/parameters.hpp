@@ -108,6 +108,8 @@ class ParameterTable {
   ParameterTable& integer(std::string name, std::optional<Index> def, Range range, std::string doc);
   ParameterTable& boolean(std::string name, std::optional<bool> def, std::string doc);
   ParameterTable& string(std::string name, std::optional<std::string> def, std::string doc);
+  /// A string that may be left unset (null), e.g. a file only some shapes read.
+  ParameterTable& optional_string(std::string name, std::string doc);
   ParameterTable& choice(std::string name, std::vector<std::string> choices, std::optional<std::string> def,
                          std::string doc);
   /// A choice that may be left unset (null): its meaning depends on other keys.

@@ -2,11 +2,13 @@
 // The scene: everything one simulation needs, read from one JSON file, validated strictly, with
 // every default filled in. Dimension-free: vectors are std::vector<Real> of length D.
 #include "wcmps/base/options.hpp"
+#include "wcmps/geometry/triangle_mesh.hpp"
 #include "wcmps/mps/kernel.hpp"
 #include "wcmps/plugin/parameters.hpp"
 #include "wcmps/scene/poiseuille_reference.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,10 +51,16 @@ struct BodySpec {
   std::string phase;
   int phase_index = 0;
   BodyShape shape = BodyShape::box;
-  std::vector<Real> min, max;                       // box
-  std::vector<std::vector<Real>> vertices;          // polygon (2-D)
-  std::vector<Real> velocity;                       // initial velocity [m/s]
-  std::optional<VelocityProfile> velocity_profile;  // unset: uniform
+  std::vector<Real> min, max;               // box
+  std::vector<std::vector<Real>> vertices;  // polygon (2-D), extruded_polygon (in the plane of the other two axes)
+  std::vector<Real> centre;                 // sphere: centre; cylinder: centre of the base [m]
+  std::vector<Real> axis;                   // cylinder: unit vector from base to top
+  Real radius = 0, height = 0;              // sphere, cylinder [m]
+  int extrude_axis = 1;                     // extruded_polygon
+  Real extrude_from = 0, extrude_to = 0;    // extruded_polygon, along extrude_axis [m]
+  std::shared_ptr<const geometry::TriangleMesh> mesh;  // stl: the checked, closed surface in metres
+  std::vector<Real> velocity;                          // initial velocity [m/s]
+  std::optional<VelocityProfile> velocity_profile;     // unset: uniform
 };
 
 struct TimeSpec {

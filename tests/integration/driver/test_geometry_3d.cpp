@@ -1,0 +1,194 @@
+// The 3-D shapes through the real driver (docs/geometry.md): `wcmps check` counts each body
+// shape's particles near its closed-form volume over dl^3 and each wall's ghosts; bad geometry
+// (an open or inside-out STL, a terrain with a hole, a body or a terrain outside the domain) is
+// bad input naming the file and the triangle or cell; the lifted tube and the terrain run.
+#include <doctest/doctest.h>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "support/bad_run.hpp"
+#include "support/csv_reader.hpp"
+#include "support/driver_test_support.hpp"
+#include "support/output_test_folder.hpp"
+#include "support/plugin_test_support.hpp"
+#include "unit/geometry/geometry_test_support.hpp"
+
+namespace fs = std::filesystem;
+using wcmps::Real;
+using wcmps::Vec;
+using wcmps::testing::DriverResult;
+using wcmps::testing::expect_bad_run;
+using wcmps::testing::OutputTestFolder;
+using wcmps::testing::read_json;
+using wcmps::testing::run_driver;
+using wcmps::testing::test_scene;
+using wcmps::testing::write_json;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+constexpr Real dl = 0.004;  // the test scenes' spacing
+
+Json column() { return read_json(test_scene("geometry/column_in_round_tank.json")); }
+
+// `wcmps check`'s counts: {phase particles, wall particles}.
+std::pair<long, long> check_counts(const fs::path& scene) {
+  const DriverResult r = run_driver({"check", scene.string()});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::smatch m;
+  REQUIRE(std::regex_search(r.err, m, std::regex(R"(valid \((\d+) phase particles, (\d+) wall particles\))")));
+  return {std::stol(m[1]), std::stol(m[2])};
+}
+
+// A body's count against its volume over dl^3: the lattice misses or adds at most about half a
+// layer of its surface, S / dl^2 / 2 points.
+void check_count(long n, Real volume, Real surface) {
+  CAPTURE(n);
+  CAPTURE(volume / std::pow(dl, 3));
+  CHECK(std::abs(static_cast<Real>(n) - volume / std::pow(dl, 3)) <= 0.5 * surface / (dl * dl));
+}
+
+}  // namespace
+
+TEST_CASE("geometry 3-D: wcmps check counts each body shape near its volume, and each wall's ghosts") {
+  const OutputTestFolder tmp("geometry_check");
+  const Real pi = std::numbers::pi;
+  Json s = column();
+  s["boundaries"] = Json::array({s["boundaries"][0]});  // the round tank alone: nothing cuts the bodies
+  auto counts = [&](const Json& body) {
+    Json t = s;
+    t["bodies"] = Json::array({body});
+    write_json(tmp / "scene.json", t);
+    return check_counts(tmp / "scene.json");
+  };
+  // cylinder r = 0.02, h = 0.04
+  const auto [cyl, tank] = counts(column()["bodies"][0]);
+  check_count(cyl, pi * 0.02 * 0.02 * 0.04, 2 * pi * 0.02 * (0.04 + 0.02));
+  // The round tank's ghosts fill the points within t = ceil(r_e / dl) dl = 4 dl of its interior
+  // (R = 0.09, H = 0.1, open top): the mantle's annulus, the floor's disc and the quarter torus of
+  // the rounded edge between them, pi^2 R t^2 / 2 + 2/3 pi t^3 (Pappus), within 3 %.
+  const Real R = 0.09, H = 0.1, t = 4 * dl;
+  const Real shell = pi * ((R + t) * (R + t) - R * R) * H + pi * R * R * t + pi * pi * R * t * t / 2 +
+                     2.0 / 3 * pi * t * t * t;
+  CHECK(std::abs(static_cast<Real>(tank) / (shell / std::pow(dl, 3)) - 1) < 0.03);
+  // sphere r = 0.03 at (0, 0, 0.05)
+  check_count(
+      counts(Json{{"phase", "beads"}, {"shape", "sphere"}, {"centre", {0.0, 0.0, 0.05}}, {"radius", 0.03}}).first,
+      4.0 / 3 * pi * std::pow(0.03, 3), 4 * pi * 0.03 * 0.03);
+  // A cylinder lying along x.
+  check_count(counts(Json{{"phase", "beads"},
+                          {"shape", "cylinder"},
+                          {"centre", {-0.04, 0.0, 0.03}},
+                          {"axis", {1.0, 0.0, 0.0}},
+                          {"radius", 0.02},
+                          {"height", 0.08}})
+                  .first,
+              pi * 0.02 * 0.02 * 0.08, 2 * pi * 0.02 * (0.08 + 0.02));
+  // A right triangle 0.08 x 0.06 in x-z, extruded 0.05 along y.
+  check_count(counts(Json{{"phase", "beads"},
+                          {"shape", "extruded_polygon"},
+                          {"vertices", {{-0.04, 0.0}, {0.04, 0.0}, {-0.04, 0.06}}},
+                          {"extrude_axis", "y"},
+                          {"extrude", {-0.025, 0.025}}})
+                  .first,
+              0.08 * 0.06 / 2 * 0.05, (0.08 + 0.06 + 0.1) * 0.05 + 0.08 * 0.06);
+  // The same column as an STL file, binary and ASCII: the faceted cylinder's prism volume.
+  const auto tris = wcmps::testing::cylinder_triangles(Vec<3>(0, 0, 0), 0.02, 0.04, 64);
+  wcmps::testing::write_binary_stl(tmp / "column.stl", tris);
+  wcmps::testing::write_ascii_stl(tmp / "column_ascii.stl", tris);
+  const Real prism = 32 * 0.02 * 0.02 * std::sin(2 * pi / 64) * 0.04;
+  for (const char* file : {"column.stl", "column_ascii.stl"})
+    check_count(counts(Json{{"phase", "beads"}, {"shape", "stl"}, {"file", file}}).first, prism,
+                2 * pi * 0.02 * (0.04 + 0.02));
+  // mm and a shift: the same surface written in millimetres, scaled back.
+  std::vector<wcmps::testing::Triangle> mm = tris;
+  for (auto& t : mm)
+    for (auto& v : t) v = v * 1000.0 - Vec<3>(0, 0, 10);
+  wcmps::testing::write_binary_stl(tmp / "column_mm.stl", mm);
+  CHECK(counts(Json{{"phase", "beads"},
+                    {"shape", "stl"},
+                    {"file", "column_mm.stl"},
+                    {"scale", 0.001},
+                    {"shift", {0.0, 0.0, 0.01}}})
+            .first == counts(Json{{"phase", "beads"}, {"shape", "stl"}, {"file", "column.stl"}}).first);
+}
+
+TEST_CASE("geometry 3-D: the terrain cuts the body over it and lays ghosts under its whole footprint") {
+  const auto [grains, walls] = check_counts(test_scene("geometry/block_on_slope.json"));
+  // The block 0.06 x 0.1 x 0.08 less the terrain under it, z < 0.05 - x / 2 on 0 <= x <= 0.06.
+  const Real below = 0.1 * (0.05 * 0.06 - 0.06 * 0.06 / 4);
+  check_count(grains, 0.06 * 0.1 * 0.08 - below, 2 * (0.06 * 0.1 + 0.06 * 0.08 + 0.1 * 0.08));
+  CHECK(walls > 0);
+}
+
+TEST_CASE("geometry 3-D: bad geometry is bad input naming the file and the triangle or the cell") {
+  const OutputTestFolder tmp("geometry_bad");
+  Json s = column();
+  auto bad_body = [&](const Json& body, const std::vector<std::string>& parts) {
+    Json t = s;
+    t["bodies"] = Json::array({body});
+    write_json(tmp / "scene.json", t);
+    expect_bad_run(tmp / "scene.json", {}, parts);
+  };
+  auto tris = wcmps::testing::box_triangles(Vec<3>(-0.02, -0.02, 0.0), Vec<3>(0.02, 0.02, 0.04));
+  auto open = tris;
+  open.erase(open.begin() + 6);
+  wcmps::testing::write_binary_stl(tmp / "open.stl", open);
+  bad_body(Json{{"phase", "beads"}, {"shape", "stl"}, {"file", "open.stl"}},
+           {"bodies[0].file", "open.stl", "not closed", "of triangle"});
+  auto inside_out = tris;
+  for (auto& t : inside_out) std::swap(t[1], t[2]);
+  wcmps::testing::write_ascii_stl(tmp / "inside_out.stl", inside_out);
+  bad_body(Json{{"phase", "beads"}, {"shape", "stl"}, {"file", "inside_out.stl"}},
+           {"inside_out.stl", "normals point inward"});
+  bad_body(Json{{"phase", "beads"}, {"shape", "stl"}, {"file", "missing.stl"}}, {"missing.stl", "no such file"});
+  bad_body(Json{{"phase", "beads"}, {"shape", "sphere"}, {"centre", {0.0, 0.0, 0.05}}, {"radius", 0.2}},
+           {"bodies[0]: expected the body inside the domain"});
+  bad_body(Json{{"phase", "beads"}, {"shape", "polygon"}, {"vertices", {{0, 0}, {0.01, 0}, {0, 0.01}}}},
+           {"bodies[0].shape: polygon bodies are 2-D", "extruded_polygon"});
+
+  // The terrain: a hole, and a terrain beside the domain.
+  Json slope = read_json(test_scene("geometry/block_on_slope.json"));
+  std::string grid = wcmps::testing::slurp(test_scene("geometry/slope.asc"));
+  const std::size_t row2 = grid.find('\n', grid.find("NODATA")) + 1;  // the first row of heights
+  const std::size_t row3 = grid.find('\n', grid.find('\n', row2) + 1) + 1;
+  grid.replace(row3, grid.find(' ', row3) - row3, "-9999");  // row 3, column 1
+  wcmps::testing::write_text_file(tmp / "hole.asc", grid);
+  slope["boundaries"][1]["file"] = "hole.asc";
+  write_json(tmp / "slope.json", slope);
+  expect_bad_run(tmp / "slope.json", {}, {"boundaries[1].file", "hole.asc", "row 3, column 1", "NODATA"});
+  fs::copy_file(test_scene("geometry/slope.asc"), tmp / "slope.asc");
+  slope["boundaries"][1]["file"] = "slope.asc";
+  slope["boundaries"][1]["shift"] = {1.0, 0.0, 0.0};
+  write_json(tmp / "slope.json", slope);
+  expect_bad_run(tmp / "slope.json", {}, {"boundaries[1].file", "outside the domain"});
+}
+
+TEST_CASE("geometry 3-D: the lifted tube and the block on the terrain run, no grain through a wall") {
+  const OutputTestFolder tmp("geometry_run");
+  wcmps::testing::DriverOptions options;
+  options.time_limit_s = 600;  // about 5 s each on an idle 2-core machine
+  for (const char* scene : {"geometry/column_in_round_tank.json", "geometry/block_on_slope.json"}) {
+    CAPTURE(scene);
+    const DriverResult r = run_driver(
+        {"run", test_scene(scene).string(), "-o", (tmp / fs::path(scene).stem()).string(), "--max-steps", "25"},
+        options);
+    CAPTURE(r.err);
+    CHECK(r.exit_code == 0);
+    // At rest or lifted free of the tube, no grain is pushed back out of a wall.
+    const auto diag = wcmps::testing::read_csv(tmp / fs::path(scene).stem() / "diagnostics.csv");
+    const std::size_t crossings = diag.column("wall_crossings"), count = diag.column("count_beads");
+    REQUIRE(diag.rows.size() >= 2);
+    for (const auto& row : diag.rows) {
+      CHECK(std::stol(row[crossings]) == 0);
+      CHECK(row[count] == diag.rows.front()[count]);
+    }
+  }
+}
