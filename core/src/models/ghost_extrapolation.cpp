@@ -25,15 +25,19 @@ void extrapolate_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts,
     const auto g = static_cast<std::size_t>(ghosts.ghosts[static_cast<std::size_t>(k)]);
     Real wsum = 0, psum = 0;
     Vec<D> usum = Vec<D>::Zero();
-    ctx.grid.for_each_neighbour(x, static_cast<Index>(g), ctx.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
-      const auto uj = static_cast<std::size_t>(j);
-      if (kind[uj] != static_cast<std::uint8_t>(ParticleKind::phase)) return;
-      const Real w = ctx.kernel(r);
-      wsum += w;
-      // d = r_j - r_g, so r_g - r_j = -d.
-      psum += w * (p[uj] - rho[uj] * ctx.scene.gravity.dot(d));
-      usum += w * u[uj];
-    });
+    // No phase particle in the cells around: wsum stays 0 (the same result, without the walk).
+    const bool near_flow =
+        ctx.phase_cells.empty() || ctx.grid.any_cell_around(ctx.grid.cell_of(static_cast<Index>(g)), ctx.phase_cells);
+    if (near_flow)
+      ctx.grid.for_each_neighbour(x, static_cast<Index>(g), ctx.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+        const auto uj = static_cast<std::size_t>(j);
+        if (kind[uj] != static_cast<std::uint8_t>(ParticleKind::phase)) return;
+        const Real w = ctx.kernel(r);
+        wsum += w;
+        // d = r_j - r_g, so r_g - r_j = -d.
+        psum += w * (p[uj] - rho[uj] * ctx.scene.gravity.dot(d));
+        usum += w * u[uj];
+      });
     if (wsum > 0) {
       Real pg = psum / wsum;
       if (clamp_negative_pressure && pg < 0) pg = 0;

@@ -59,7 +59,21 @@ void Simulation<D>::find_neighbours() {
 template <int D>
 void Simulation<D>::update_ghosts(Real time) {
   ScopedStageTimer timer(timers_, Stage::ghosts);
-  const StepContext<D> ctx = step_context(time, last_dt_.dt);
+  // The cells holding a phase particle (each cell gathers its own flag): ghosts far from the flow
+  // skip their neighbour walk (models/ghost_extrapolation.cpp). In 3-D most ghosts are such.
+  phase_cells_.resize(static_cast<std::size_t>(grid_.num_cells()));
+  const auto sorted = grid_.sorted_indices();
+  const auto start = grid_.cell_start();
+  const Index cells = grid_.num_cells();
+#pragma omp parallel for schedule(static)
+  for (Index c = 0; c < cells; ++c) {
+    std::uint8_t any = 0;
+    for (Index s = start[static_cast<std::size_t>(c)]; s < start[static_cast<std::size_t>(c + 1)] && !any; ++s)
+      any = phase_mask_[static_cast<std::size_t>(sorted[static_cast<std::size_t>(s)])];
+    phase_cells_[static_cast<std::size_t>(c)] = any;
+  }
+  StepContext<D> ctx = step_context(time, last_dt_.dt);
+  ctx.phase_cells = phase_cells_;
   for (std::size_t b = 0; b < boundaries_.size(); ++b) boundaries_[b]->update_ghosts(ctx, ghost_access(b));
 }
 

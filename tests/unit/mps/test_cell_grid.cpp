@@ -316,3 +316,29 @@ TEST_CASE("mps cell grid: invalid construction and radius throw") {
     }
   }
 }
+
+TEST_CASE("cell grid: any_cell_around sees exactly the flagged cells among the 3^D around, wrapped where periodic") {
+  std::mt19937 rng(7);
+  for (const bool wrap : {false, true}) {
+    const CellGrid<3> grid(Vec<3>(0, 0, 0), Vec<3>(1.0, 0.6, 0.5), 0.1, {wrap, false, wrap});
+    const auto& n = grid.cells_per_axis();
+    std::vector<std::uint8_t> flags(static_cast<std::size_t>(grid.num_cells()));
+    for (int trial = 0; trial < 200; ++trial) {
+      std::fill(flags.begin(), flags.end(), 0);
+      const Index flagged = std::uniform_int_distribution<Index>(0, grid.num_cells() - 1)(rng);
+      flags[static_cast<std::size_t>(flagged)] = 1;
+      const auto f = grid.cell_coords(flagged);
+      for (Index c = 0; c < grid.num_cells(); ++c) {
+        // Brute force: the flagged cell is within one cell on every axis (by the minimum image where periodic).
+        const auto k = grid.cell_coords(c);
+        bool near = true;
+        for (int a = 0; a < 3; ++a) {
+          Index d = std::abs(k[a] - f[a]);
+          if (grid.periodic()[a]) d = std::min(d, n[a] - d);
+          near = near && d <= 1;
+        }
+        CHECK(grid.any_cell_around(c, flags) == near);
+      }
+    }
+  }
+}

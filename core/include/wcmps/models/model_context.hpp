@@ -68,6 +68,10 @@ struct StepContext {
   /// 1 for the phase (moving) particles, 0 for ghosts; one entry per particle (empty only in
   /// hand-made contexts of tests).
   std::span<const std::uint8_t> is_phase = {};
+  /// 1 for each cell of the grid that holds a phase particle at the grid's last build (one entry
+  /// per cell; empty where the core did not compute it): a ghost with no such cell around its own
+  /// has no phase neighbour, and its update can skip the walk.
+  std::span<const std::uint8_t> phase_cells = {};
 };
 
 }  // namespace wcmps

@@ -119,6 +119,31 @@ class CellGrid {
     visit(positions, positions[ui], cell_of_[ui], i, re, f);
   }
 
+  /// Whether any of the (up to) 3^D cells around `cell` (itself included, wrapped on periodic
+  /// axes) has flags[c] != 0; flags has one entry per cell.
+  bool any_cell_around(Index cell, std::span<const std::uint8_t> flags) const noexcept {
+    const std::array<Index, D> c = cell_coords(cell);
+    std::array<Index, D> lo{}, hi{};
+    for (int a = 0; a < D; ++a) lo[a] = c[a] - 1, hi[a] = c[a] + 1;
+    std::array<Index, D> k = lo;
+    while (true) {
+      Index index = 0, stride = 1;
+      bool inside = true;
+      for (int a = 0; a < D; ++a) {
+        Index q = k[a];
+        if (q < 0 || q >= cells_[a]) {
+          if (!periodic_[a]) inside = false;
+          q = q < 0 ? q + cells_[a] : q - cells_[a];
+        }
+        index += q * stride;
+        stride *= cells_[a];
+      }
+      if (inside && flags[static_cast<std::size_t>(index)]) return true;
+      int a = 0;
+      while (a < D && ++k[a] > hi[a]) k[a] = lo[a], ++a;
+      if (a == D) return false;
+    }
+  }
   /// As for_each_neighbour, around an arbitrary point x: every particle j with |r_j - x| < re.
   template <class F>
   void for_each_neighbour_of_point(std::span<const Vec<D>> positions, const Vec<D>& x, Real re, F&& f) const {

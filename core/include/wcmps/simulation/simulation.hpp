@@ -202,6 +202,7 @@ class Simulation {
   std::vector<std::vector<Index>> phase_members_;   // per phase
   std::vector<std::vector<Index>> ghost_members_;   // per boundary
   std::vector<std::uint8_t> phase_mask_;            // 1 for phase particles
+  std::vector<std::uint8_t> phase_cells_;           // 1 for the grid's cells holding a phase particle (update_ghosts)
   std::vector<std::uint8_t> wall_mask_;             // 1 for ghosts
   std::vector<std::uint8_t> granular_mask_;         // 1 for particles of a granular phase (volume fraction only)
   std::vector<std::size_t> moving_, constraining_;  // the boundaries that move, that constrain
