@@ -75,8 +75,8 @@ TEST_CASE("geometry 3-D: wcmps check counts each body shape near its volume, and
   // (R = 0.09, H = 0.1, open top): the mantle's annulus, the floor's disc and the quarter torus of
   // the rounded edge between them, pi^2 R t^2 / 2 + 2/3 pi t^3 (Pappus), within 3 %.
   const Real R = 0.09, H = 0.1, t = 4 * dl;
-  const Real shell = pi * ((R + t) * (R + t) - R * R) * H + pi * R * R * t + pi * pi * R * t * t / 2 +
-                     2.0 / 3 * pi * t * t * t;
+  const Real shell =
+      pi * ((R + t) * (R + t) - R * R) * H + pi * R * R * t + pi * pi * R * t * t / 2 + 2.0 / 3 * pi * t * t * t;
   CHECK(std::abs(static_cast<Real>(tank) / (shell / std::pow(dl, 3)) - 1) < 0.03);
   // sphere r = 0.03 at (0, 0, 0.05)
   check_count(
