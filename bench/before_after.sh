@@ -7,8 +7,9 @@
 # usage: bench/before_after.sh A_BUILD B_BUILD [PAIRS] [CASES...]
 #   A_BUILD, B_BUILD  build trees (each with bin/wcmps and its plugins)
 #   PAIRS             timed pairs per case (default 5)
-#   CASES             dam1 dam2 d1_1 d1_2 (default: all): the 80k dam break for 100 steps and D1 at
-#                     d_g for 300 steps, on 1 and 2 threads
+#   CASES             dam1 dam2 d1_1 d1_2 (default: these): the 80k dam break for 100 steps and D1 at
+#                     d_g for 300 steps, on 1 and 2 threads; dam3_1 dam3_2: the 3-D dam break
+#                     (16,000 water, 73,536 wall particles) for 30 steps on 1 and 2 threads
 # A run of A gets --fixed-threads when its build has the flag (builds before the thread governor
 # do not); on one thread it changes nothing.
 set -euo pipefail
@@ -29,6 +30,8 @@ args_of() {
     dam2) echo "$ROOT/configs/dam_break.json --threads 2 --max-steps 100 --set particle_spacing=0.0005 --set output.interval=10" ;;
     d1_1) echo "$ROOT/configs/dry_collapse_d1.json --threads 1 --max-steps 300 --set output.interval=10" ;;
     d1_2) echo "$ROOT/configs/dry_collapse_d1.json --threads 2 --max-steps 300 --set output.interval=10" ;;
+    dam3_1) echo "$ROOT/configs/dam_break_3d.json --threads 1 --max-steps 30 --set output.interval=10" ;;
+    dam3_2) echo "$ROOT/configs/dam_break_3d.json --threads 2 --max-steps 30 --set output.interval=10" ;;
     *) echo "unknown case $1" >&2; exit 2 ;;
   esac
 }

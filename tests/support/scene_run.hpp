@@ -1,6 +1,6 @@
 #pragma once
-// Runs a 2-D scene to its end into a test's output folder (OutputTestFolder), without progress
-// lines: the shared set-up of the validation checks that run a shipped config and read what it wrote.
+// Runs a scene to its end into a test's output folder (OutputTestFolder), without progress lines:
+// the shared set-up of the validation checks that run a shipped config and read what it wrote.
 #include "wcmps/output/run_output.hpp"
 #include "wcmps/simulation/run.hpp"
 
@@ -8,12 +8,13 @@
 
 namespace wcmps::testing {
 
+template <int D = 2>
 inline RunSummary run_scene(const Scene& scene, const Registry& registry, const std::filesystem::path& folder) {
-  Simulation<2> sim(scene, registry);
+  Simulation<D> sim(scene, registry);
   output::RunOutput out(folder, false, scene.output.formats);
   RunOptions options;
   options.progress = false;
-  return run_simulation<2>(sim, out, options);
+  return run_simulation<D>(sim, out, options);
 }
 
 }  // namespace wcmps::testing
