@@ -79,7 +79,7 @@ std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t,
   return edges;
 }
 
-void check_edges(const TriangleMesh& m, const std::string& key, bool closed) {
+void check_edges(const TriangleMesh& m, const std::string& key) {
   for (const auto& [edge, uses] : edges_of(m)) {
     const std::string where =
         fmt::format("the edge {} - {}", show(m.vertices[edge.first]), show(m.vertices[edge.second]));
@@ -88,7 +88,7 @@ void check_edges(const TriangleMesh& m, const std::string& key, bool closed) {
           "{}: {}: {} is shared by {} triangles ({}, {}, {}, ...); expected at most two triangles along an edge (a "
           "surface, not a fan of sheets)",
           key, m.source, where, uses.size(), uses[0].first + 1, uses[1].first + 1, uses[2].first + 1));
-    if (uses.size() == 1 && closed)
+    if (uses.size() == 1)
       throw InputError(fmt::format(
           "{}: {}: the surface is not closed: {} of triangle {} borders no other triangle (a hole or a gap); "
           "expected a closed surface, every edge shared by two triangles, to fill a body",
@@ -108,19 +108,13 @@ void check_closed_surface(const TriangleMesh& m, const std::string& key) {
     throw InputError(fmt::format("{}: {}: {} triangles cannot close a surface; expected at least 4", key, m.source,
                                  m.triangles.size()));
   check_triangles(m, key);
-  check_edges(m, key, true);
+  check_edges(m, key);
   const Real v = m.signed_volume();
   if (!(v > 0))
     throw InputError(fmt::format(
         "{}: {}: the surface's normals point inward (its enclosed volume computes to {:.6g} m^3 with the triangles' "
         "winding); expected the corners of every triangle counter-clockwise seen from outside: reverse them all",
         key, m.source, v));
-}
-
-void check_open_surface(const TriangleMesh& m, const std::string& key) {
-  if (m.triangles.empty()) throw InputError(fmt::format("{}: {}: no triangle; expected a surface", key, m.source));
-  check_triangles(m, key);
-  check_edges(m, key, false);
 }
 
 }  // namespace wcmps::geometry

@@ -9,13 +9,6 @@ namespace wcmps {
 
 namespace {
 
-template <int D>
-Vec<D> to_vec(const std::vector<Real>& v) {
-  Vec<D> x;
-  for (int a = 0; a < D; ++a) x[a] = v[static_cast<std::size_t>(a)];
-  return x;
-}
-
 // The lattice points of the body's bounding box that `inside` keeps.
 template <int D, class Inside>
 std::vector<Vec<D>> points_of_extent(const BodySpec& body, Real dl, Inside inside) {

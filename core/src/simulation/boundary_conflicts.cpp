@@ -1,8 +1,9 @@
 // The rules across two boundaries (see boundary_conflicts.hpp). No model is known here by name:
 // a boundary's faces are the normals of the ghosts it lays, the region it keeps clear is its
 // clear_region() (a gate's plate at its placement), so that a user's boundary plugin gets the
-// same checks as the built-in ones. A boundary's ghosts are laid here a first time, before generate_particles lays them again and
-// gives a lattice point shared by two boundaries to the first: the check needs each layer whole.
+// same checks as the built-in ones. A boundary's ghosts are laid here a first time, before
+// generate_particles lays them again and gives a lattice point shared by two boundaries to the
+// first: the check needs each layer whole.
 #include "wcmps/simulation/boundary_conflicts.hpp"
 
 #include "wcmps/base/errors.hpp"
@@ -166,10 +167,10 @@ void regions_clear_of_ghosts(const Scene& scene, const SceneContext<D>& context,
         if (cells_lo[a] > lo[a] + eps && hi[a] - cells_lo[a] < best)
           axis = a, upper = true, best = hi[a] - cells_lo[a], target = cells_lo[a];
       }
-      const std::string gate = boundary_key(g), other = boundary_key(b);
+      const std::string owner = boundary_key(g), other = boundary_key(b);
       const std::string& corner_key = upper ? region->max_key : region->min_key;
       if (corner_key.empty()) axis = -1;  // no key places that face: say what to clear, not which key
-      const std::string key = axis < 0 ? gate : gate + "." + corner_key;
+      const std::string key = axis < 0 ? owner : owner + "." + corner_key;
       const std::string fix =
           axis < 0 ? fmt::format("expected the {}'s box clear of {}'s ghosts", scene.boundaries[g].model, other)
                    : fmt::format("expected {}[{}] {} {:.6g} (where the ghosts of {} {})", key, axis,

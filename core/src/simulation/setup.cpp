@@ -25,13 +25,6 @@ namespace wcmps {
 
 namespace {
 
-template <int D>
-Vec<D> to_vec(const std::vector<Real>& v) {
-  Vec<D> out;
-  for (int a = 0; a < D; ++a) out[a] = v[static_cast<std::size_t>(a)];
-  return out;
-}
-
 void note_plugin(std::vector<PluginInfo>& used, const PluginInfo& p) {
   for (const auto& q : used)
     if (q.path == p.path) return;

@@ -13,7 +13,6 @@
 using wcmps::Real;
 using wcmps::Vec;
 using wcmps::geometry::check_closed_surface;
-using wcmps::geometry::check_open_surface;
 using wcmps::geometry::read_stl;
 using namespace wcmps::testing;
 
@@ -79,7 +78,7 @@ TEST_CASE("stl: surfaces a body cannot be filled from are refused naming the fil
     const float flipped[3] = {0, 0, 1};  // its winding's normal is (0, 0, -1)
     f.write(reinterpret_cast<const char*>(flipped), sizeof flipped);
   }
-  msg = input_error_of([&] { check_open_surface(read_stl(tmp / "n.stl", "k"), "k"); });
+  msg = input_error_of([&] { check_closed_surface(read_stl(tmp / "n.stl", "k"), "k"); });
   WCMPS_CHECK_CONTAINS(msg, "triangle 1 has an inverted normal");
 }
 

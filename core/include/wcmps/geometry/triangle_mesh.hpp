@@ -2,7 +2,7 @@
 // A triangulated surface in 3-D (docs/geometry.md): the vertices welded where they coincide
 // exactly (an STL file repeats each vertex once per triangle), the triangles as three vertex
 // indices in the file's order, whose winding (counter-clockwise seen from outside, the right-hand
-// rule) gives the outward normal. Bodies are filled from a closed surface; a wall may be open.
+// rule) gives the outward normal. Bodies are filled from a closed surface.
 #include "wcmps/base/real.hpp"
 
 #include <Eigen/Geometry>  // cross products
@@ -37,9 +37,5 @@ struct TriangleMesh {
 /// normals agreeing with the winding, and a positive enclosed volume (normals outward). Throws
 /// InputError otherwise, prefixed with `key`.
 void check_closed_surface(const TriangleMesh& mesh, const std::string& key);
-
-/// Checks what a wall needs of an open surface: no degenerate triangle, no edge shared by more than
-/// two triangles, neighbours wound the same way and stored normals agreeing with the winding.
-void check_open_surface(const TriangleMesh& mesh, const std::string& key);
 
 }  // namespace wcmps::geometry
