@@ -102,14 +102,4 @@ std::vector<Vec<3>> lattice_points_in_mesh(const TriangleMesh& m, Real dl) {
   return out;
 }
 
-bool point_in_mesh(const TriangleMesh& m, const Vec<3>& x) {
-  if (m.triangles.empty()) return false;
-  int winding = 0;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    const auto c = vertical_crossing(m, t, x[0], x[1]);
-    if (c.second != 0 && c.first <= x[2]) winding += c.second;
-  }
-  return winding > 0;
-}
-
 }  // namespace wcmps::geometry

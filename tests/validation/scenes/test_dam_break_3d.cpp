@@ -1,12 +1,12 @@
 // The 3-D dam break (configs/dam_break_3d.json) is a 0.1 m slab of the 2-D one between free-slip
 // side walls: in the continuum the two flows are the same, so the 3-D front must follow the 2-D
-// front at the same spacing. Tolerance, stated before the run and not fitted: one spacing, the
-// front's own resolution (the foremost particle's centre plus dl/2); the 2-D front itself moves by
-// up to 0.8 dl when its spacing is halved. From T = t sqrt(2 g / L) = 0.2 to 2.0 every 0.1: later,
-// at this spacing, the surge's tip is a jet a few particles thick and the 2-D front jumps back by
-// up to 4 spacings from one run to another (a change of the output interval, which moves the time
-// steps, is enough), so a pointwise comparison there would compare the tracker's jumps, not the
-// flows. dl = 10 mm (L/10) so that the suite can afford it; the shipped scene is at 5 mm.
+// front at the same spacing. Tolerance: one spacing, the front's own resolution (the foremost
+// particle's centre plus dl/2); the 2-D front itself moves by up to 0.67 dl when its spacing is
+// halved (scripts/front_compare.py). From T = t sqrt(2 g / L) = 0.2 to 2.0 every 0.1: later, at
+// this spacing, the surge's tip is a jet a few particles thick and the 2-D front falls back by 3 to
+// 5 spacings for a while, at a time that moves with the output interval, so a pointwise comparison
+// there would compare the tracker's jumps, not the flows (the range was cut to 2.0 when runs to 2.5
+// and 2.9 showed this; docs/validation.md). dl = 10 mm (L/10) so that the suite can afford it; the shipped scene is at 5 mm.
 // docs/validation.md, "3-D dam break".
 #include "support/csv_reader.hpp"
 #include "support/output_test_folder.hpp"

@@ -27,7 +27,6 @@ class HeightMap {
   Real y_max() const noexcept { return y0_ + (static_cast<Real>(rows_) - 0.5) * cell_; }
   Real lowest() const noexcept { return lowest_; }
   Real highest() const noexcept { return highest_; }
-  Real cell_size() const noexcept { return cell_; }
   const std::string& source() const noexcept { return source_; }
   /// Shifts the terrain by (dx, dy, dz).
   void shift(const Vec<3>& d) noexcept;

@@ -14,7 +14,4 @@ namespace wcmps::geometry {
 /// as a box [lo, hi) is).
 std::vector<Vec<3>> lattice_points_in_mesh(const TriangleMesh& mesh, Real spacing);
 
-/// Whether x lies inside the mesh (the same rule as lattice_points_in_mesh, one ray).
-bool point_in_mesh(const TriangleMesh& mesh, const Vec<3>& x);
-
 }  // namespace wcmps::geometry
