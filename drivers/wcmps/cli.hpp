@@ -44,7 +44,8 @@ struct CheckedRunSize {
 };
 /// The memory limit a run is held to: --max-memory, else the machine's (available_memory()).
 std::optional<MemoryLimit> memory_limit(const Options& options);
-CheckedRunSize check_run_size(const Options& options, const Scene& scene);
+/// The run's size from the scene and its boundary models (built from `registry`), held to the limit.
+CheckedRunSize check_run_size(const Options& options, const Scene& scene, const Registry& registry);
 
 int run_command(const Options& options);
 int check_command(const Options& options);

@@ -15,7 +15,7 @@ int check_command(const Options& o) {
   Registry registry;
   PluginLoader loader(registry);
   const Scene scene = load_scene(o.scene, o.overrides, registry, loader);
-  const CheckedRunSize size = check_run_size(o, scene);  // before anything is generated
+  const CheckedRunSize size = check_run_size(o, scene, registry);  // before anything is generated
   // Building the simulation checks what only the particles can tell (bodies in the domain, ...).
   Json resolved;
   std::size_t phase = 0, wall = 0;

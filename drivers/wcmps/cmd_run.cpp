@@ -151,7 +151,7 @@ int run_command(const Options& o) {
   std::vector<std::string> overrides = o.overrides;
   if (o.t_end) overrides.push_back(fmt::format("time.t_end={}", *o.t_end));
   const Scene scene = load_scene(o.scene, overrides, registry, loader);
-  const CheckedRunSize size = check_run_size(o, scene);  // before anything is generated
+  const CheckedRunSize size = check_run_size(o, scene, registry);  // before anything is generated
   return scene.dimension == 2 ? run_scene<2>(o, scene, registry, size) : run_scene<3>(o, scene, registry, size);
 }
 

@@ -88,7 +88,7 @@ std::vector<double> check_every_run(const Options& o, const SweepPlan& plan) {
       Registry registry;
       PluginLoader loader(registry);
       const Scene scene = load_scene(plan.scene, run.overrides, registry, loader);
-      bytes.push_back(check_run_size(o, scene).size.bytes);
+      bytes.push_back(check_run_size(o, scene, registry).size.bytes);
       if (scene.dimension == 2) {
         const Simulation<2> probe(scene, registry);
       } else {

@@ -11,9 +11,9 @@ std::optional<MemoryLimit> memory_limit(const Options& o) {
   return available_memory();
 }
 
-CheckedRunSize check_run_size(const Options& o, const Scene& scene) {
+CheckedRunSize check_run_size(const Options& o, const Scene& scene, const Registry& registry) {
   CheckedRunSize c;
-  c.size = estimate_run_size(scene);
+  c.size = estimate_run_size(scene, registry);
   c.limit = memory_limit(o);
   wcmps::check_run_size(c.size, scene, c.limit);
   return c;
@@ -21,10 +21,14 @@ CheckedRunSize check_run_size(const Options& o, const Scene& scene) {
 
 std::string CheckedRunSize::describe() const {
   return fmt::format(
-      "estimated before generating: {:.0f} phase particles, at most {:.0f} wall particles, {:.0f} "
+      "estimated before generating: {:.0f} phase particles, at most {:.0f} wall particles{}, {:.0f} "
       "cells, about {} of memory (limit {}{})",
-      size.phase_particles, size.wall_particles, size.cells, format_bytes(size.bytes),
-      limit ? format_bytes(limit->bytes) : "none known", limit ? ": " + limit->source : "");
+      size.phase_particles, size.wall_particles,
+      size.unestimated.empty() ? ""
+                               : fmt::format(" (not counting the ghosts of {}, whose model gives no estimate)",
+                                             fmt::join(size.unestimated, ", ")),
+      size.cells, format_bytes(size.bytes), limit ? format_bytes(limit->bytes) : "none known",
+      limit ? ": " + limit->source : "");
 }
 
 }  // namespace wcmps::cli

@@ -39,6 +39,16 @@ Real HeightMap::height(Real x, Real y) const noexcept {
   return (1 - s) * (1 - t) * at(i, j) + s * (1 - t) * at(i1, j) + (1 - s) * t * at(i, j1) + s * t * at(i1, j1);
 }
 
+Real HeightMap::steepest_gradient() const noexcept {
+  Real gx = 0, gy = 0;
+  for (Index j = 0; j < rows_; ++j)
+    for (Index i = 0; i < columns_; ++i) {
+      if (i + 1 < columns_) gx = std::max(gx, std::abs(at(i + 1, j) - at(i, j)));
+      if (j + 1 < rows_) gy = std::max(gy, std::abs(at(i, j + 1) - at(i, j)));
+    }
+  return std::hypot(gx, gy) / cell_;
+}
+
 Vec<3> HeightMap::normal(Real x, Real y) const noexcept {
   Index i, j;
   Real s, t;

@@ -4,6 +4,7 @@
 #include "wcmps/mps/lattice.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace wcmps {
@@ -29,7 +30,21 @@ GhostLayer<D> solid_box_ghosts(const Vec<D>& min, const Vec<D>& max, Real thickn
   return out;
 }
 
+template <int D>
+double solid_box_ghost_estimate(const Vec<D>& min, const Vec<D>& max, Real thickness, Real dl) {
+  // The core's points lie deeper than thickness + dl/2 from every face (a lattice point there is
+  // never laid; the half spacing keeps the count an upper bound whatever the box's alignment).
+  const Vec<D> margin = Vec<D>::Constant(thickness + 0.5 * dl);
+  const Vec<D> lo = min + margin, hi = max - margin;
+  const double all = mps::lattice_count_in_box<D>(min, max, dl);
+  if (!std::isfinite(all)) return all;  // a box without bound (inf - inf would hide it)
+  const double core = (hi - lo).minCoeff() > 0 ? mps::lattice_count_in_box<D>(lo, hi, dl) : 0.0;
+  return std::max(0.0, all - core);
+}
+
 template GhostLayer<2> solid_box_ghosts<2>(const Vec<2>&, const Vec<2>&, Real, Real, const std::array<bool, 2>&);
 template GhostLayer<3> solid_box_ghosts<3>(const Vec<3>&, const Vec<3>&, Real, Real, const std::array<bool, 3>&);
+template double solid_box_ghost_estimate<2>(const Vec<2>&, const Vec<2>&, Real, Real);
+template double solid_box_ghost_estimate<3>(const Vec<3>&, const Vec<3>&, Real, Real);
 
 }  // namespace wcmps

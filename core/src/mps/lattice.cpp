@@ -1,18 +1,32 @@
 // Lattice points of boxes and polygons (see lattice.hpp).
 #include "wcmps/mps/lattice.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
 namespace wcmps::mps {
 
+namespace {
+// The first and last k per axis with min <= (k + 1/2) dl < max (rounding at the ends as one).
+Real first_index(Real min, Real dl) { return std::ceil((min - 1e-9 * dl) / dl - 0.5); }
+Real last_index(Real max, Real dl) { return std::ceil((max - 1e-9 * dl) / dl - 0.5) - 1; }
+}  // namespace
+
+template <int D>
+double lattice_count_in_box(const Vec<D>& min, const Vec<D>& max, Real dl) {
+  double n = 1;
+  for (int a = 0; a < D; ++a)
+    n *= std::max(0.0, static_cast<double>(last_index(max[a], dl) - first_index(min[a], dl) + 1));
+  return n;
+}
+
 template <int D>
 std::vector<Vec<D>> lattice_points_in_box(const Vec<D>& min, const Vec<D>& max, Real dl) {
-  const Real eps = 1e-9 * dl;
   std::array<Index, D> lo{}, hi{};
   for (int a = 0; a < D; ++a) {
-    lo[a] = static_cast<Index>(std::ceil((min[a] - eps) / dl - 0.5));
-    hi[a] = static_cast<Index>(std::ceil((max[a] - eps) / dl - 0.5)) - 1;  // last k with (k+1/2)dl < max
+    lo[a] = static_cast<Index>(first_index(min[a], dl));
+    hi[a] = static_cast<Index>(last_index(max[a], dl));  // last k with (k+1/2)dl < max
   }
   std::vector<Vec<D>> out;
   std::array<Index, D> k = lo;
@@ -53,5 +67,7 @@ std::vector<Vec<2>> lattice_points_in_polygon(const std::vector<std::vector<Real
 template std::vector<Vec<1>> lattice_points_in_box<1>(const Vec<1>&, const Vec<1>&, Real);
 template std::vector<Vec<2>> lattice_points_in_box<2>(const Vec<2>&, const Vec<2>&, Real);
 template std::vector<Vec<3>> lattice_points_in_box<3>(const Vec<3>&, const Vec<3>&, Real);
+template double lattice_count_in_box<2>(const Vec<2>&, const Vec<2>&, Real);
+template double lattice_count_in_box<3>(const Vec<3>&, const Vec<3>&, Real);
 
 }  // namespace wcmps::mps

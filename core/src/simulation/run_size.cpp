@@ -2,7 +2,10 @@
 #include "wcmps/simulation/run_size.hpp"
 
 #include "wcmps/base/errors.hpp"
+#include "wcmps/models/boundary_model.hpp"
+#include "wcmps/plugin/registry.hpp"
 #include "wcmps/scene/body_geometry.hpp"
+#include "wcmps/simulation/scene_context.hpp"
 
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -11,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -52,35 +56,29 @@ double body_points(const BodySpec& b, const Scene& s) {
   return body_volume(b, dim) / std::pow(s.spacing, dim) + body_surface(b, dim) / std::pow(s.spacing, dim - 1);
 }
 
-// A boundary with a box (min, max): its ghosts lie in the shell `layers` spacings thick on both
-// sides of the box's faces (outside for a tank, inside for a solid box).
-// A boundary with a radius and a height (a round tank, a tube): the shell of its mantle and
-// floor; one with a file (a terrain): a layer under the whole domain's footprint.
-double boundary_shell_points(const ModelChoice& b, const Scene& s) {
-  const ParameterValues& p = b.parameters;
-  const double layers = p.has("layers") && p.json("layers").is_number_integer() && p.integer("layers") > 0
-                            ? static_cast<double>(p.integer("layers"))
-                            : std::ceil(s.numerics.re_over_spacing - 1e-9);
-  const double t = layers * s.spacing;
-  if (p.has("radius") && p.has("height") && p.json("radius").is_number() && p.json("height").is_number()) {
-    const double r = p.json("radius").get<double>() + t, h = p.json("height").get<double>() + t;
-    return (2 * std::numbers::pi * r * h + std::numbers::pi * r * r) * t / std::pow(s.spacing, 3);
+// Each boundary model's own count of its ghosts (BoundaryModel::ghost_estimate), the models built as
+// the set-up builds them, with the periodic axes of those before them (a seam has no ghosts).
+template <int D>
+double boundary_ghosts(const Scene& s, const Registry& registry, std::vector<std::string>& unestimated) {
+  SceneContext<D> ctx = make_scene_context<D>(s);
+  const std::string src = s.source.string();
+  std::vector<std::unique_ptr<BoundaryModel<D>>> models;
+  for (const ModelChoice& choice : s.boundaries) {
+    const ModelEntry& e = registry.find(ModelKind::boundary, choice.model);
+    models.push_back(with_scene_source(src, [&] { return e.create<ModelKind::boundary, D>(choice.parameters, ctx); }));
+    if (const auto axis = models.back()->periodic_axis()) ctx.periodic[static_cast<std::size_t>(*axis)] = true;
   }
-  if (p.has("file") && p.json("file").is_string() && s.dimension == 3) {
-    double area = 1;
-    for (std::size_t a = 0; a < 2; ++a) area *= (s.domain_max[a] - s.domain_min[a]) / s.spacing;
-    return area * (layers + 1);
+  double n = 0;
+  for (std::size_t b = 0; b < models.size(); ++b) {
+    const auto count = with_scene_source(src, [&] { return models[b]->ghost_estimate(ctx); });
+    if (count && std::isfinite(*count) && *count >= 0)
+      n += *count;
+    else if (count)
+      return std::numeric_limits<double>::infinity();  // a box without bound: refused
+    else
+      unestimated.push_back(fmt::format("boundaries[{}] ({})", b, s.boundaries[b].model));
   }
-  if (!p.has("min") || !p.has("max") || !p.json("min").is_array() || !p.json("max").is_array()) return 0;
-  const std::vector<Real> lo = p.vector("min"), hi = p.vector("max");
-  if (lo.size() != static_cast<std::size_t>(s.dimension) || hi.size() != lo.size()) return 0;
-  double outer = 1, inner = 1;
-  for (std::size_t a = 0; a < lo.size(); ++a) {
-    outer *= (hi[a] - lo[a] + 2 * t) / s.spacing;
-    inner *= std::max(0.0, hi[a] - lo[a] - 2 * t) / s.spacing;
-  }
-  if (!std::isfinite(outer)) return std::numeric_limits<double>::infinity();  // a box without bound: refused
-  return std::max(0.0, outer - inner);
+  return n;
 }
 
 std::optional<double> read_number_file(const std::string& path) {
@@ -96,12 +94,13 @@ std::optional<double> read_number_file(const std::string& path) {
 
 }  // namespace
 
-RunSize estimate_run_size(const Scene& s) {
+RunSize estimate_run_size(const Scene& s, const Registry& registry) {
   RunSize r;
   const double dl = s.spacing;
   for (const BodySpec& b : s.bodies)
     r.phase_particles += b.shape == BodyShape::box ? box_points(b.min, b.max, s) : body_points(b, s);
-  for (const ModelChoice& b : s.boundaries) r.wall_particles += boundary_shell_points(b, s);
+  r.wall_particles = s.dimension == 2 ? boundary_ghosts<2>(s, registry, r.unestimated)
+                                      : boundary_ghosts<3>(s, registry, r.unestimated);
   const double re = s.numerics.re_over_spacing * dl;
   r.cells = 1;
   for (int a = 0; a < s.dimension; ++a) {

@@ -9,10 +9,10 @@
 #include "wcmps/base/errors.hpp"
 #include "wcmps/measure/collapse_recorder.hpp"
 #include "wcmps/measure/spread_recorder.hpp"
-#include "wcmps/mps/lattice_constants.hpp"
 #include "wcmps/mps/operators.hpp"
 #include "wcmps/particles/field_names.hpp"
 #include "wcmps/simulation/boundary_conflicts.hpp"
+#include "wcmps/simulation/scene_context.hpp"
 
 #include <fmt/format.h>
 
@@ -30,19 +30,6 @@ void note_plugin(std::vector<PluginInfo>& used, const PluginInfo& p) {
   for (const auto& q : used)
     if (q.path == p.path) return;
   used.push_back(p);
-}
-
-// Runs a model's constructor or set-up; an InputError from it (cross-key rules its table cannot
-// state) gets the scene file's name in front, like the table's own errors.
-template <class F>
-auto with_source(const std::string& src, F&& f) {
-  try {
-    return f();
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    if (what.rfind(src, 0) == 0) throw;
-    throw InputError(fmt::format("{}: {}", src, what));
-  }
 }
 
 bool contains(const std::vector<std::string>& v, std::string_view s) {
@@ -124,20 +111,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   if (scene.dimension != D) throw std::logic_error("Simulation<D> built for a scene of another dimension");
   const std::string src = scene.source.string();
   // Scene constants: n0 and lambda from the initial lattice (docs/paper_notes.md, "Lattice constants").
-  const mps::LatticeConstants lc = mps::lattice_constants<D>(kernel_, scene.spacing);
-  context_.spacing = scene.spacing;
-  context_.re = kernel_.re;
-  context_.n0 = lc.n0;
-  context_.lambda = lc.lambda;
-  context_.gravity = to_vec<D>(scene.gravity);
-  context_.domain_min = to_vec<D>(scene.domain_min);
-  context_.domain_max = to_vec<D>(scene.domain_max);
-  for (const auto& ph : scene.phases)
-    context_.phases.push_back({ph.name, ph.kind, ph.density, ph.grain_density, ph.phi0, ph.pore_fluid_density});
-  context_.clamp_negative_pressure = scene.numerics.eos.clamp_negative_pressure;
-  context_.kernel = scene.numerics.kernel;
-  context_.viscous_operator = scene.numerics.viscous_operator;
-  context_.scene_folder = std::filesystem::absolute(scene.source).parent_path();
+  context_ = make_scene_context<D>(scene);
 
   build_models(registry);
   check_boundary_conflicts<D>(scene_, context_, boundaries_);  // rules across two boundaries
@@ -192,13 +166,13 @@ void Simulation<D>::build_models(const Registry& registry) {
   for (const auto& ph : scene_.phases) {
     const ModelEntry& e = registry.find(ModelKind::rheology, ph.rheology.model);
     rheology_.push_back(
-        with_source(src, [&] { return e.create<ModelKind::rheology, D>(ph.rheology.parameters, context_); }));
+        with_scene_source(src, [&] { return e.create<ModelKind::rheology, D>(ph.rheology.parameters, context_); }));
     note_plugin(plugins_used_, e.plugin);
   }
   if (const auto& ep = scene_.effective_pressure) {
     const ModelEntry& e = registry.find(ModelKind::effective_pressure, ep->model);
     effective_pressure_ =
-        with_source(src, [&] { return e.create<ModelKind::effective_pressure, D>(ep->parameters, context_); });
+        with_scene_source(src, [&] { return e.create<ModelKind::effective_pressure, D>(ep->parameters, context_); });
     note_plugin(plugins_used_, e.plugin);
   }
   const Vec<D> extent = context_.domain_max - context_.domain_min;
@@ -206,7 +180,7 @@ void Simulation<D>::build_models(const Registry& registry) {
     const ModelChoice& choice = scene_.boundaries[b];
     const ModelEntry& e = registry.find(ModelKind::boundary, choice.model);
     boundaries_.push_back(
-        with_source(src, [&] { return e.create<ModelKind::boundary, D>(choice.parameters, context_); }));
+        with_scene_source(src, [&] { return e.create<ModelKind::boundary, D>(choice.parameters, context_); }));
     note_plugin(plugins_used_, e.plugin);
     if (auto axis = boundaries_.back()->periodic_axis()) {
       const Real cells = extent[*axis] / scene_.spacing;
@@ -221,7 +195,7 @@ void Simulation<D>::build_models(const Registry& registry) {
     if (boundaries_.back()->constrains()) constraining_.push_back(b);
   }
   auto add_hook = [&](const ModelEntry& e, const ParameterValues& params, std::string path) {
-    hooks_.push_back(with_source(src, [&] { return e.create<ModelKind::step_hook, D>(params, context_); }));
+    hooks_.push_back(with_scene_source(src, [&] { return e.create<ModelKind::step_hook, D>(params, context_); }));
     hook_names_.push_back(e.name);
     hook_paths_.push_back(std::move(path));
     note_plugin(plugins_used_, e.plugin);
@@ -396,21 +370,21 @@ void Simulation<D>::setup_models() {
   const Real c0 = eos_.sound_speed;
   if (effective_pressure_) {
     ModelSetup<D> s(context_, c0, particles_, "effective_pressure");
-    with_source(src, [&] {
+    with_scene_source(src, [&] {
       effective_pressure_->setup(s);
       return 0;
     });
   }
   for (std::size_t b = 0; b < boundaries_.size(); ++b) {
     ModelSetup<D> s(context_, c0, particles_, fmt::format("boundaries[{}]", b), ghost_members_[b]);
-    with_source(src, [&] {
+    with_scene_source(src, [&] {
       boundaries_[b]->setup(s);
       return 0;
     });
   }
   for (std::size_t k = 0; k < hooks_.size(); ++k) {
     ModelSetup<D> s(context_, c0, particles_, hook_paths_[k]);
-    with_source(src, [&] {
+    with_scene_source(src, [&] {
       hooks_[k]->setup(s);
       return 0;
     });

@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,6 +96,16 @@ class Gate final : public BoundaryModel<D> {
     // spans a periodic axis (a plate across a periodic slab joins its own images there).
     seam_ = seam_axes(scene);
     return solid_box_ghosts<D>(min_, max_, thickness_, scene.spacing, seam_);
+  }
+
+  // Upper bounds of generate()'s count: the plate's as the wall's solid box; the tube's as its
+  // ring [radius, radius + thickness) over its height, widened by a spacing all round (each
+  // ghost's cell lies in that).
+  std::optional<double> ghost_estimate(const SceneContext<D>& scene) const override {
+    const Real dl = scene.spacing;
+    if (!cylinder_) return solid_box_ghost_estimate<D>(min_, max_, thickness_, dl);
+    const Real ring = std::pow(radius_ + thickness_ + dl, 2) - std::pow(std::max<Real>(0, radius_ - dl), 2);
+    return std::numbers::pi * ring * (max_[D - 1] - min_[D - 1] + 2 * dl) / std::pow(dl, D);
   }
 
   std::optional<ClearRegion<D>> clear_region() const override {

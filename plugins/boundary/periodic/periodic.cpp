@@ -17,6 +17,7 @@ class Periodic final : public BoundaryModel<D> {
     (void)scene;
   }
   std::optional<int> periodic_axis() const override { return axis_; }
+  std::optional<double> ghost_estimate(const SceneContext<D>&) const override { return 0.0; }  // it lays none
 
  private:
   int axis_ = 0;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace wcmps::wall {
 
@@ -50,6 +51,15 @@ class CylinderWall final : public WallShape<3> {
       out.normal.push_back(d / dist);
     }
     return out;
+  }
+
+  // The shell outside the interior within t of it, widened by a spacing all round: each ghost's cell
+  // lies in it (ends open or closed alike: an upper bound).
+  double ghost_estimate(const SceneContext<3>& scene, Real t) const override {
+    const Real dl = scene.spacing, pi = std::numbers::pi;
+    const Real outer = pi * std::pow(radius_ + t + dl, 2) * (height_ + 2 * t + 2 * dl);
+    const Real inner = pi * std::pow(std::max<Real>(0, radius_ - dl), 2) * std::max<Real>(0, height_ - 2 * dl);
+    return (outer - inner) / (dl * dl * dl);
   }
 
   bool keep_out(Vec<3>& x, Vec<3>& u) const noexcept override {

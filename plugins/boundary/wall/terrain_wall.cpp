@@ -56,6 +56,16 @@ class TerrainWall final : public WallShape<3> {
     return out;
   }
 
+  // Per column of the footprint, the points from the surface down to h - t / n_z: at most
+  // t / (n_z dl) + 1, with n_z the least of the surface's normal (its steepest slope).
+  double ghost_estimate(const SceneContext<3>& scene, Real t) const override {
+    const Real dl = scene.spacing;
+    const Vec<2> lo(std::max(map_.x_min(), scene.domain_min[0]), std::max(map_.y_min(), scene.domain_min[1]));
+    const Vec<2> hi(std::min(map_.x_max(), scene.domain_max[0]), std::min(map_.y_max(), scene.domain_max[1]));
+    const Real g = map_.steepest_gradient();
+    return mps::lattice_count_in_box<2>(lo, hi, dl) * (t * std::sqrt(1 + g * g) / dl + 1);
+  }
+
   bool keep_out(Vec<3>& x, Vec<3>& u) const noexcept override {
     if (!solid_at(x)) return true;
     const Vec<3> n = map_.normal(x[0], x[1]);

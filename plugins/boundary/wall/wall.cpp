@@ -125,6 +125,23 @@ class Wall final : public BoundaryModel<D> {
     return out;
   }
 
+  // Upper bounds of generate()'s count. A region's lattice points are at most its volume, widened
+  // by a spacing all round, over dl^D: each point's cell lies in the widened region.
+  std::optional<double> ghost_estimate(const SceneContext<D>& scene) const override {
+    const Real dl = scene.spacing, t = thickness_;
+    if (shape_) return shape_->ghost_estimate(scene, t);
+    if (segment_) return (length_ + 2 * t + 2 * dl) * (t + 2 * dl) / (dl * dl);
+    if (!tank_) return solid_box_ghost_estimate<D>(min_, max_, t, dl);
+    Vec<D> lo = min_ - Vec<D>::Constant(t), hi = max_ + Vec<D>::Constant(t);
+    if (open_top_) hi[D - 1] = max_[D - 1];
+    // less the interior's points (those half a spacing inside it at least: a lower bound of them)
+    const Vec<D> in_lo = min_ + Vec<D>::Constant(0.5 * dl), in_hi = max_ - Vec<D>::Constant(0.5 * dl);
+    const double all = mps::lattice_count_in_box<D>(lo, hi, dl);
+    if (!std::isfinite(all)) return all;  // a box without bound (inf - inf would hide it)
+    const double interior = (in_hi - in_lo).minCoeff() > 0 ? mps::lattice_count_in_box<D>(in_lo, in_hi, dl) : 0.0;
+    return std::max(0.0, all - interior);
+  }
+
   std::vector<std::string> step_hooks() const override {
     if (!friction_) return {};
     return {std::string(coulomb_hook_name)};

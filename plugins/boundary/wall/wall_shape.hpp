@@ -15,6 +15,8 @@ class WallShape {
   /// The ghosts on the lattice behind the wall, no deeper than `thickness`, with their normals
   /// into the flow.
   virtual GhostLayer<D> ghosts(const SceneContext<D>& scene, Real thickness) const = 0;
+  /// At most how many ghosts ghosts(scene, thickness) lays, reckoned without laying them.
+  virtual double ghost_estimate(const SceneContext<D>& scene, Real thickness) const = 0;
   /// Puts x back on the flow side when it crossed the wall, with no velocity into the wall;
   /// false when it had crossed.
   virtual bool keep_out(Vec<D>& x, Vec<D>& u) const noexcept = 0;

@@ -20,6 +20,9 @@ class HeightMap {
   Real height(Real x, Real y) const noexcept;
   /// The unit normal of the surface z = h(x, y) at (x, y), pointing up: (-h_x, -h_y, 1) / norm.
   Vec<3> normal(Real x, Real y) const noexcept;
+  /// The largest |grad h| anywhere (each bilinear patch's slope along x is at most its steepest
+  /// x-edge's, and along y its steepest y-edge's) [1]; computed on each call, over every cell.
+  Real steepest_gradient() const noexcept;
   /// The grid's footprint: the cells' outer edges.
   Real x_min() const noexcept { return x0_ - cell_ / 2; }
   Real x_max() const noexcept { return x0_ + (static_cast<Real>(columns_) - 0.5) * cell_; }

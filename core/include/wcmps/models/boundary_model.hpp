@@ -72,6 +72,14 @@ class BoundaryModel {
     (void)scene;
     return {};
   }
+  /// At most how many ghosts generate() lays, reckoned from the parameters without laying them:
+  /// the run's size is checked with it before anything is allocated (docs/robustness.md, "Estimate
+  /// before allocating"). nullopt: the model cannot tell; the estimate then counts none of its
+  /// ghosts and `wcmps check` says so.
+  virtual std::optional<double> ghost_estimate(const SceneContext<D>& scene) const {
+    (void)scene;
+    return std::nullopt;
+  }
   /// Whether x lies in the boundary's solid, where no phase particle may start (a body is cut by
   /// it): beyond its ghosts' lattice points, which are taken already (below a terrain's ghosts).
   virtual bool solid_at(const SceneContext<D>& scene, const Vec<D>& x) const {

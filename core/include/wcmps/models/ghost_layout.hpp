@@ -18,6 +18,11 @@ template <int D>
 GhostLayer<D> solid_box_ghosts(const Vec<D>& min, const Vec<D>& max, Real thickness, Real spacing,
                                const std::array<bool, D>& seam = {});
 
+/// At most how many ghosts solid_box_ghosts lays, without laying them: the box's lattice points
+/// less those of its core deeper than `thickness` (seams counted as faces: an upper bound).
+template <int D>
+double solid_box_ghost_estimate(const Vec<D>& min, const Vec<D>& max, Real thickness, Real spacing);
+
 /// Keeps a particle out of the open box (min, max) (the seam axes ignored): a particle strictly
 /// inside is put on the nearest face, and its velocity relative to the box along that face's
 /// normal may not point into the box (`box_velocity`: the box's own velocity). Returns false when
@@ -51,5 +56,7 @@ inline bool push_out_of_box(Vec<D>& x, Vec<D>& u, const Vec<D>& min, const Vec<D
 
 extern template GhostLayer<2> solid_box_ghosts<2>(const Vec<2>&, const Vec<2>&, Real, Real, const std::array<bool, 2>&);
 extern template GhostLayer<3> solid_box_ghosts<3>(const Vec<3>&, const Vec<3>&, Real, Real, const std::array<bool, 3>&);
+extern template double solid_box_ghost_estimate<2>(const Vec<2>&, const Vec<2>&, Real, Real);
+extern template double solid_box_ghost_estimate<3>(const Vec<3>&, const Vec<3>&, Real, Real);
 
 }  // namespace wcmps
