@@ -97,6 +97,13 @@ add_test(NAME "sweep scripts: the convergence order from a list sweep, the sprea
 set_tests_properties("sweep scripts: the convergence order from a list sweep, the spread of repeated runs" PROPERTIES
   LABELS unit TIMEOUT ${WCMPS_TEST_TIMEOUT_unit} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The peer comparison script (scripts/peer_dam_break.py, any python3) on a DualSPHysics case and a
+# wcmps run folder written by the test.
+add_test(NAME "peer script: the dam break's front and gauge heights from DualSPHysics and wcmps outputs"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_peer_dam_break.sh)
+set_tests_properties("peer script: the dam break's front and gauge heights from DualSPHysics and wcmps outputs"
+  PROPERTIES LABELS unit TIMEOUT ${WCMPS_TEST_TIMEOUT_unit} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Every script that docs/ quotes as a command parses (python3 -m py_compile, bash -n).
 add_test(NAME "scripts: every Python and shell script parses"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scripts_parse.sh)
