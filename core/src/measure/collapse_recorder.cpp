@@ -80,6 +80,7 @@ void CollapseRecorder<D>::record(const RecordInput<D>& in, output::RunOutput& ou
   out.table("front.csv", {"t", "T", "front", "runout", "height", "bulk_particles", "kinetic_energy"})
       .add_row({t, T, L, (L - *spec_.l0) / *spec_.l0, H, static_cast<Index>(m.bulk_size), ke});
   last_profile_ = surface_profile<D>(in.particles, m.members, spec_.axis, *spec_.origin, *spec_.base, dl);
+  if (spec_.section) write_section(in, m.members, out);
   const std::string file = fmt::format("surface_{:06d}.csv", profiles_written_++);
   // h: the column tops; h_smooth: without one-column teeth (surface_profile.hpp), for the shape measures
   const std::vector<SurfacePoint> smooth = smoothed_surface(last_profile_, surface_smoothing_half_window, dl);
@@ -94,6 +95,36 @@ void CollapseRecorder<D>::record(const RecordInput<D>& in, output::RunOutput& ou
   history_.push_back({t, ke, L});
   last_ = {L, H};
   out.flush_tables();
+}
+
+// The surface profile in a vertical plane along the flow: of the main body's particles in the slice
+// [section - w/2, section + w/2) across it (w: section_width, else one spacing: one row of the
+// lattice), in profiles/section_NNNNNN.csv, numbered as the whole body's profile of the same output.
+template <int D>
+void CollapseRecorder<D>::write_section(const RecordInput<D>& in, const std::vector<std::size_t>& members,
+                                        output::RunOutput& out) {
+  if constexpr (D == 3) {
+    const Real dl = spacing_, half = 0.5 * spec_.section_width.value_or(dl);
+    const int across = 1 - spec_.axis;  // the horizontal axis across the flow (the axis is x or y)
+    std::vector<std::size_t> slice;
+    for (const std::size_t i : members) {
+      const Real y = in.particles.position()[i][across];
+      if (y >= *spec_.section - half && y < *spec_.section + half) slice.push_back(i);
+    }
+    const auto profile = surface_profile<D>(in.particles, slice, spec_.axis, *spec_.origin, *spec_.base, dl);
+    const std::vector<SurfacePoint> smooth = smoothed_surface(profile, surface_smoothing_half_window, dl);
+    const std::string file = fmt::format("section_{:06d}.csv", profiles_written_);
+    output::CsvTable table({"x", "h", "h_smooth"}, "profiles/" + file);
+    for (std::size_t k = 0; k < profile.size(); ++k) table.add_row({profile[k].x, profile[k].h, smooth[k].h});
+    std::error_code ec;
+    std::filesystem::create_directories(out.dir() / "profiles", ec);
+    if (ec) throw IoError(fmt::format("{}: cannot be created: {}", (out.dir() / "profiles").string(), ec.message()));
+    table.write(out.dir() / "profiles" / file);
+    out.table("profiles/section_index.csv", {"file", "t", "T", "particles"})
+        .add_row({file, in.time, in.time / time_scale_, static_cast<Index>(slice.size())});
+  } else {
+    (void)in, (void)members, (void)out;  // refused in 2-D by the scene's validation
+  }
 }
 
 // The history of the front and the energy, the last profile and the count of profiles written.

@@ -157,7 +157,14 @@ std::map<std::string, ParameterTable> make_tables() {
       .optional_real("l0", "m", Range::positive(), "initial column length l0 (unset: from the initial body)")
       .optional_real("h0", "m", Range::positive(), "initial column height h0 (unset: from the initial body)")
       .real("stop_fraction", "-", 0.01, Range::open_closed(0, 1),
-            "the flow has stopped once the phase's kinetic energy stays below this share of its peak (deposit.csv)");
+            "the flow has stopped once the phase's kinetic energy stays below this share of its peak (deposit.csv)")
+      .optional_real("section", "m", Range::any(),
+                     "3-D: a vertical plane along the flow at this coordinate of the horizontal axis across it; each "
+                     "output also writes the surface profile of the main body in the slice section_width wide around "
+                     "the plane (profiles/section_NNNNNN.csv)")
+      .optional_real("section_width", "m", Range::positive(),
+                     "the width of the slice around the section's plane (unset: one particle spacing)")
+      .needs("section_width", "section", "it is the width of the slice around output.front.section");
   t["spread"]
       .string("phase", std::nullopt, "the phase whose spread is measured")
       .optional_vector("centre", "m", 2, Range::any(),
@@ -641,12 +648,35 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   if (!out.json("front").empty()) {
     ParameterValues fr = scene_table("front").validate(out.json("front"), "output.front", src, D);
     const std::string axis = fr.string("axis");
-    FrontSpec f{fr.string("phase"),           axis == "x" ? 0 : axis == "y" ? 1 : 2,
-                fr.real("link_over_spacing"), 0,
-                fr.optional_real("origin"),   fr.optional_real("base"),
-                fr.optional_real("l0"),       fr.optional_real("h0"),
-                fr.real("stop_fraction")};
+    FrontSpec f{fr.string("phase"),
+                axis == "x"   ? 0
+                : axis == "y" ? 1
+                              : 2,
+                fr.real("link_over_spacing"),
+                0,
+                fr.optional_real("origin"),
+                fr.optional_real("base"),
+                fr.optional_real("l0"),
+                fr.optional_real("h0"),
+                fr.real("stop_fraction"),
+                fr.optional_real("section"),
+                fr.optional_real("section_width")};
     if (f.axis >= D) throw InputError(fmt::format("{}: output.front.axis: '{}' does not exist in {}-D", src, axis, D));
+    if (f.section && D != 3)
+      throw InputError(fmt::format(
+          "{}: output.front.section: a vertical plane across the flow exists in 3-D only (dimension {}); in 2-D the "
+          "profile is already that of the plane",
+          src, D));
+    if (f.section && f.axis == D - 1)
+      throw InputError(fmt::format(
+          "{}: output.front.section: the front's axis is the vertical one ({}); a section needs a horizontal flow axis",
+          src, axis));
+    if (f.section) {
+      const auto across = static_cast<std::size_t>(1 - f.axis);
+      if (!(*f.section >= s.domain_min[across] && *f.section <= s.domain_max[across]))
+        throw InputError(fmt::format("{}: output.front.section: {} m lies outside the domain's {} [{}, {}]", src,
+                                     *f.section, across == 0 ? "x" : "y", s.domain_min[across], s.domain_max[across]));
+    }
     s.output.front = f;
     resolved["output"]["front"] = fr.resolved();
   } else {

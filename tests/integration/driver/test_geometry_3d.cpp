@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -311,4 +312,53 @@ TEST_CASE("geometry 3-D: output.spread measures the lifted-tube column's radius,
     CAPTURE(file);
     CHECK(wcmps::testing::slurp(whole / file) == wcmps::testing::slurp(split / file));
   }
+}
+
+TEST_CASE("geometry 3-D: output.front.section writes the surface in a vertical plane: a chord of the round column") {
+  // The column (radius R = 0.02 m, height 0.04 m, on the lattice (k + 1/2) dl) cut by vertical planes
+  // along x: through the axis the slice [-dl/2, dl/2) holds the row y = -dl/2, off it the slice
+  // around y = 0.018 holds the row y = 0.018. Each row's columns are the lattice x with
+  // x^2 + y^2 < R^2, all h0 high at the start; the whole body's profile spans the diameter.
+  const OutputTestFolder tmp("geometry_section");
+  wcmps::testing::DriverOptions options;
+  options.time_limit_s = 600;
+  const Real R = 0.02;
+  for (const Real y : {-0.5 * dl, 0.018}) {
+    CAPTURE(y);
+    const fs::path out = tmp / fmt::format("y{}", y);
+    const DriverResult r = run_driver(
+        {"run", test_scene("geometry/column_in_round_tank.json").string(), "-o", out.string(), "--quiet", "--max-steps",
+         "2", "--set", fmt::format("output.front={{\"phase\":\"beads\",\"section\":{}}}", y == 0.018 ? 0.0185 : 0.0)},
+        options);
+    CAPTURE(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto index = wcmps::testing::read_csv(out / "profiles" / "section_index.csv");
+    REQUIRE(index.rows.size() >= 1);
+    CHECK(index.rows.front()[index.column("file")] == "section_000000.csv");
+    const auto section = wcmps::testing::read_csv(out / "profiles" / "section_000000.csv");
+    const auto whole = wcmps::testing::read_csv(out / "profiles" / "surface_000000.csv");
+    int expected = 0;
+    Real min_x = R;
+    for (int k = -10; k < 10; ++k) {
+      const Real x = (k + 0.5) * dl;
+      if (x * x + y * y < R * R) ++expected, min_x = std::min(min_x, x);
+    }
+    CHECK(static_cast<int>(section.rows.size()) == expected);
+    CHECK(static_cast<int>(whole.rows.size()) == 10);                                  // the diameter, 2 R / dl columns
+    CHECK(std::stol(index.rows.front()[index.column("particles")]) == expected * 10);  // 10 layers
+    const Real origin = read_json(out / "resolved_scene.json")["output"]["front"]["origin"].get<Real>();
+    CHECK(origin == doctest::Approx(-R));
+    // the row's first column, measured from the back of the column as the whole profile's are
+    CHECK(std::stod(section.rows.front()[section.column("x")]) == doctest::Approx(min_x - origin));
+    for (const auto& row : section.rows) CHECK(std::stod(row[section.column("h")]) == doctest::Approx(0.04));
+  }
+  // A section is 3-D only, and must lie in the domain.
+  const DriverResult flat = run_driver({"check", (fs::path(WCMPS_SOURCE_DIR) / "configs/dam_break.json").string(),
+                                        "--set", "output.front.section=0.05"});
+  CHECK(flat.exit_code == 2);
+  WCMPS_CHECK_CONTAINS(flat.err, "output.front.section: a vertical plane across the flow exists in 3-D only");
+  const DriverResult outside = run_driver({"check", test_scene("geometry/column_in_round_tank.json").string(), "--set",
+                                           "output.front={\"phase\":\"beads\",\"section\":0.5}"});
+  CHECK(outside.exit_code == 2);
+  WCMPS_CHECK_CONTAINS(outside.err, "output.front.section: 0.5 m lies outside the domain's y");
 }

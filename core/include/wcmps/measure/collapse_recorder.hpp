@@ -47,6 +47,7 @@ class CollapseRecorder final : public Recorder<D> {
   void restore_checkpoint_state(const Json& state) override;
 
  private:
+  void write_section(const RecordInput<D>& in, const std::vector<std::size_t>& members, output::RunOutput& out);
   FrontSpec spec_;
   Real spacing_ = 0;
   Real time_scale_ = 1;  // tau_c = sqrt(h0 / g)

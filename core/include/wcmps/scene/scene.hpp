@@ -111,6 +111,10 @@ struct FrontSpec {
   std::optional<Real> l0;      // initial column length [m]
   std::optional<Real> h0;      // initial column height [m]
   Real stop_fraction = 0.01;  // the flow has stopped once the phase's kinetic energy stays below this share of its peak
+  // 3-D: a vertical plane across the flow, at this coordinate of the horizontal axis across it; each
+  // output also writes the profile of the main body's particles in the slice section_width wide around it [m]
+  std::optional<Real> section;
+  std::optional<Real> section_width;  // unset: one particle spacing
 };
 
 /// output.spread (3-D): the axisymmetric spread of a phase around a vertical axis (measure/
