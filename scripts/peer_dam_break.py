@@ -14,6 +14,10 @@ usage:
       under the flow at each gauge: the bottom of its lowest particle (centre minus dl/2) above
       the floor, and its particles per unit width, averaged over the parts from T0 to T1
       (1 to 2 by default); a wcmps run needs output.formats "csv" (snapshots/) and output.front.
+  scripts/peer_dam_break.py rows RUN_3D RUN_2D
+      the front of each row of particles across the width of a 3-D wcmps run (its CSV snapshots
+      and front.csv), the foremost, the median and the rearmost, against the front of RUN_2D
+      (its front.csv, linear in t), in spacings, at each snapshot.
   scripts/peer_dam_break.py compare A.csv B.csv --dl DL [--tmax T]
       |A - B| of the front and of each gauge's height at T = t sqrt(2 g / L) = 0.2, 0.3, ...,
       linear between rows, in spacings DL, with the largest of each.
@@ -220,6 +224,34 @@ def gap(source, where, dp, t_from, t_to):
         print(f"x = {xg:.2f}: {c:3d}  " + (f"{g / c:.4f}  {n / c:.1f}" if c else "-"))
 
 
+def row_fronts(run3d, run2d):
+    with open(os.path.join(run2d, "front.csv"), newline="") as f:
+        flat = [(float(r["t"]), float(r["front"])) for r in csv.DictReader(f)]
+
+    def at(t):
+        for (t0, f0), (t1, f1) in zip(flat, flat[1:]):
+            if t1 >= t:
+                return f0 + (f1 - f0) * (t - t0) / (t1 - t0)
+        fail(f"{run2d}/front.csv ends at t = {flat[-1][0]}, before {t}")
+
+    print("T      rows   foremost  median  rearmost   (row front - 2-D front, in spacings)")
+    for t, pts, dl, three in wcmps_snapshots(run3d):
+        if not three:
+            fail(f"{run3d}: a 2-D run; rows needs a 3-D one")
+        if t <= 0:
+            continue
+        fronts = {}
+        for x, y, _ in main_body(pts, 1.5 * dl):
+            k = round(y / dl - 0.5)  # the lattice row (k + 1/2) dl across the width
+            fronts[k] = max(fronts.get(k, -math.inf), x + 0.5 * dl)
+        fr = sorted(fronts.values())
+        ref = at(t)
+        print(
+            f"{t * math.sqrt(2 * G / L):5.2f}  {len(fr):4d}  {(fr[-1] - ref) / dl:9.2f}  {(fr[len(fr) // 2] - ref) / dl:6.2f}"
+            f"  {(fr[0] - ref) / dl:8.2f}"
+        )
+
+
 def write(rows, path):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
@@ -277,6 +309,9 @@ def main():
     g.add_argument("--dp", type=float, default=0.0, help="the DualSPHysics case's spacing [m]")
     g.add_argument("--from", dest="t_from", type=float, default=1.0)
     g.add_argument("--to", dest="t_to", type=float, default=2.0)
+    rw = sub.add_parser("rows")
+    rw.add_argument("run3d")
+    rw.add_argument("run2d")
     c = sub.add_parser("compare")
     c.add_argument("a")
     c.add_argument("b")
@@ -287,6 +322,8 @@ def main():
         write(reduce_dsph(o.case, o.dp), o.o)
     elif o.what == "wcmps":
         write(reduce_wcmps(o.run), o.o)
+    elif o.what == "rows":
+        row_fronts(o.run3d, o.run2d)
     elif o.what == "gap":
         if o.source == "dsph" and o.dp <= 0:
             fail("gap dsph needs --dp, the case's spacing")

@@ -76,6 +76,34 @@ out="$("$python" "$script" compare "$tmp/wcmps.csv" "$tmp/dsph.csv" --dl 0.01 --
 printf '%s\n' "$out" | grep -q '^ 0.2  *0.21 ' && ok "a front moved is measured in spacings" ||
   fail "expected 0.21 spacings at T = 0.2: $out"
 
+# rows: a 3-D run's two rows across the width, their fronts at 0.06 and 0.04 m (particles to
+# x = 0.055 and 0.035), against a 2-D front of 0.05 m: +1 and -1 spacing
+"$python" - "$tmp" <<'EOF2'
+import os, sys
+tmp = sys.argv[1]
+r3, r2 = os.path.join(tmp, "run3d"), os.path.join(tmp, "run2d")
+os.makedirs(os.path.join(r3, "snapshots"))
+os.makedirs(r2)
+with open(os.path.join(r3, "resolved_scene.json"), "w") as f:
+    f.write('{"dimension": 3, "particle_spacing": 0.01}\n')
+with open(os.path.join(r3, "front.csv"), "w") as f:
+    f.write("t,T,front\n0,0,0.06\n0.01,0.1,0.06\n")
+with open(os.path.join(r2, "front.csv"), "w") as f:
+    f.write("t,T,front\n0,0,0.05\n0.02,0.2,0.05\n")
+for k in (0, 1):
+    with open(os.path.join(r3, "snapshots", f"snapshot_{k:06d}.csv"), "w") as f:
+        f.write("id,phase,x,y,z,vx,vy,vz,pressure,number_density,kind,viscosity\n")
+        n = 0
+        for y, last in ((0.005, 6), (0.015, 4)):
+            for i in range(last):
+                f.write(f"{n},water,{(i + 0.5) * 0.01},{y},0.005,0,0,0,0,0,0,0\n")
+                n += 1
+        f.write(f"{n},wall0,-0.005,0.005,0.005,0,0,0,0,0,1,0\n")  # a ghost: not a row
+EOF2
+out="$("$python" "$script" rows "$tmp/run3d" "$tmp/run2d")"
+printf '%s\n' "$out" | grep -Eq '^ *0.14 +2 +1.00 +1.00 +-1.00$' && ok "rows: foremost, median and rearmost row fronts" ||
+  fail "expected a row '0.14 2 1.00 1.00 -1.00': $out"
+
 rm "$tmp/case/RunPARTs.csv"
 if err="$("$python" "$script" dsph "$tmp/case" --dp 0.01 -o "$tmp/x.csv" 2>&1)"; then
   fail "a case without RunPARTs.csv was accepted"
