@@ -32,17 +32,18 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report import ReportError, load_matplotlib, read_csv, read_json, save  # noqa: E402
 
 # docs/reference_data.md section 6. Runout (R_inf - r0)/r0 = coef a^exponent; "low" for a below
-# the break, "high" above it.
+# the break, "high" above it. "beads": a law of glass beads, the material of the shipped scenes
+# (Lube et al. used sand and salt): the band checked spans those.
 LAWS = [
     {"label": "Lube et al. 2004 (1.24 a / 1.6 a^1/2, break 1.7)", "break": 1.7,
-     "low": (1.24, 1.0), "high": (1.6, 0.5)},
+     "low": (1.24, 1.0), "high": (1.6, 0.5), "beads": False},
     {"label": "Lajeunesse et al. 2004, read from the plot (1.2 a / 1.8 a^1/2, break 3)", "break": 3.0,
-     "low": (1.2, 1.0), "high": (1.8, 0.5)},
+     "low": (1.2, 1.0), "high": (1.8, 0.5), "beads": True},
     {"label": "Lajeunesse et al. 2004, as quoted (1.35 a / 2.0 a^1/2)", "break": 3.0,
-     "low": (1.35, 1.0), "high": (2.0, 0.5)},
+     "low": (1.35, 1.0), "high": (2.0, 0.5), "beads": True},
 ]
 # docs/reference_data.md section 6: the scatter of the glass-bead data about the laws, +-25 % near
-# a = 0.5 and +-15 % above the break; the band checked is the laws' span widened by it.
+# a = 0.5 and +-15 % above the break; the band checked is the glass-bead laws' span widened by it.
 SCATTER_LOW, SCATTER_HIGH = 0.25, 0.15
 # H_inf = h0 (summit undisturbed) below a = 0.74 (Lube; Lajeunesse), within 5 % (the D1 criterion of
 # scripts/report.py); above the summit's fall H_inf / r0 = 0.70 to 0.74 (Lajeunesse).
@@ -65,8 +66,9 @@ def law_runout(law, a):
 
 
 def runout_band(a):
-    values = [law_runout(law, a) for law in LAWS]
-    scatter = SCATTER_LOW if a < min(law["break"] for law in LAWS) else SCATTER_HIGH
+    beads = [law for law in LAWS if law["beads"]]
+    values = [law_runout(law, a) for law in beads]
+    scatter = SCATTER_LOW if a < min(law["break"] for law in beads) else SCATTER_HIGH
     return min(values) * (1 - scatter), max(values) * (1 + scatter)
 
 
