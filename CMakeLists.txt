@@ -52,6 +52,28 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
 if(NOT WCMPS_GIT_REVISION)
   set(WCMPS_GIT_REVISION "unknown")
 endif()
+# Configure again when HEAD moves (a commit, a checkout), so that `wcmps version` and every run's
+# manifest name the commit that was built, not the one the tree was first configured at. Only
+# version.cpp is rebuilt then (core/CMakeLists.txt).
+execute_process(COMMAND git rev-parse --git-path HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE wcmps_git_head OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git symbolic-ref -q HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE wcmps_git_branch OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set(wcmps_git_files "${wcmps_git_head}")
+if(wcmps_git_branch)
+  execute_process(COMMAND git rev-parse --git-path ${wcmps_git_branch} --git-path packed-refs
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE wcmps_git_refs OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  string(REPLACE "\n" ";" wcmps_git_refs "${wcmps_git_refs}")
+  list(APPEND wcmps_git_files ${wcmps_git_refs})
+endif()
+foreach(f IN LISTS wcmps_git_files)
+  if(f)
+    get_filename_component(f "${f}" ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR})
+    if(EXISTS "${f}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${f}")
+    endif()
+  endif()
+endforeach()
 
 include(cmake/wcmps_add_plugin.cmake)
 
