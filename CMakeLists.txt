@@ -55,8 +55,11 @@ endif()
 # Configure again when HEAD moves (a commit, a checkout), so that `wcmps version` and every run's
 # manifest name the commit that was built, not the one the tree was first configured at. Only
 # version.cpp is rebuilt then (core/CMakeLists.txt).
-execute_process(COMMAND git rev-parse --git-path HEAD
+# logs/HEAD, the reflog, grows with every commit even where the branch's ref is packed (a fresh
+# clone) and its loose file does not exist yet.
+execute_process(COMMAND git rev-parse --git-path HEAD --git-path logs/HEAD
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE wcmps_git_head OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+string(REPLACE "\n" ";" wcmps_git_head "${wcmps_git_head}")
 execute_process(COMMAND git symbolic-ref -q HEAD
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE wcmps_git_branch OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 set(wcmps_git_files "${wcmps_git_head}")
