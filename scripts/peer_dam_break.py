@@ -111,8 +111,8 @@ def read_dsph_part(path, dp):
         ]
 
 
-def reduce_dsph(case_dir, dp):
-    """The table of a DualSPHysics run folder: data/PartCsv_NNNN.csv, their times from RunPARTs.csv."""
+def dsph_times(case_dir):
+    """{part: t} from a DualSPHysics run folder's RunPARTs.csv."""
     times = {}
     try:
         with open(os.path.join(case_dir, "RunPARTs.csv"), newline="") as f:
@@ -121,6 +121,24 @@ def reduce_dsph(case_dir, dp):
                     times[int(r["Part"])] = float(r["TimeStep [s]"])
     except (OSError, KeyError, ValueError) as e:
         fail(f"{case_dir}/RunPARTs.csv: cannot be read as DualSPHysics's list of parts ({e})")
+    return times
+
+
+def run_spacing(run):
+    """The particle spacing of a wcmps run folder (its resolved_scene.json)."""
+    try:
+        with open(os.path.join(run, "resolved_scene.json")) as f:
+            m = re.search(r'"particle_spacing"\s*:\s*([-0-9.eE+]+)', f.read())
+    except OSError as e:
+        fail(f"{run}/resolved_scene.json: cannot be read: {e.strerror}")
+    if not m:
+        fail(f"{run}/resolved_scene.json: no particle_spacing")
+    return float(m.group(1))
+
+
+def reduce_dsph(case_dir, dp):
+    """The table of a DualSPHysics run folder: data/PartCsv_NNNN.csv, their times from RunPARTs.csv."""
+    times = dsph_times(case_dir)
     files = sorted(glob.glob(os.path.join(case_dir, "data", "PartCsv_*.csv")))
     if not files:
         fail(f"{case_dir}/data: no PartCsv_*.csv (run DualSPHysics with -sv:csv)")
@@ -150,12 +168,7 @@ def reduce_wcmps(run):
     index = table(os.path.join(run, "profiles", "index.csv"))
     if len(fronts) != len(index):
         fail(f"{run}: front.csv has {len(fronts)} rows and profiles/index.csv {len(index)}")
-    dl = None
-    with open(os.path.join(run, "resolved_scene.json")) as f:
-        m = re.search(r'"particle_spacing"\s*:\s*([-0-9.eE+]+)', f.read())
-        if not m:
-            fail(f"{run}/resolved_scene.json: no particle_spacing")
-        dl = float(m.group(1))
+    dl = run_spacing(run)
     rows = []
     for fr, ix in zip(fronts, index):
         profile = [(float(r["x"]), float(r["h"])) for r in table(os.path.join(run, "profiles", ix["file"]))]
@@ -171,8 +184,7 @@ def reduce_wcmps(run):
 
 def wcmps_snapshots(run):
     """(t, water positions as (x, y, z), dl) of each CSV snapshot of a wcmps run, 2-D or 3-D."""
-    with open(os.path.join(run, "resolved_scene.json")) as f:
-        dl = float(re.search(r'"particle_spacing"\s*:\s*([-0-9.eE+]+)', f.read()).group(1))
+    dl = run_spacing(run)
     # snapshot_K is the K-th output, as is front.csv's K-th row (the recorder writes at every output)
     with open(os.path.join(run, "front.csv"), newline="") as f:
         times = [float(r["t"]) for r in csv.DictReader(f)]
@@ -193,11 +205,7 @@ def wcmps_snapshots(run):
 
 def gap(source, where, dp, t_from, t_to):
     if source == "dsph":
-        times = {}
-        with open(os.path.join(where, "RunPARTs.csv"), newline="") as f:
-            for r in csv.DictReader(f, delimiter=";"):
-                if not r["Part"].startswith("#"):
-                    times[int(r["Part"])] = float(r["TimeStep [s]"])
+        times = dsph_times(where)
         parts = (
             (times[int(re.search(r"PartCsv_(\d+)", p).group(1))], read_dsph_part(p, dp), dp, True)
             for p in sorted(glob.glob(os.path.join(where, "data", "PartCsv_*.csv")))

@@ -30,20 +30,30 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace wcmps;
 
-TEST_CASE("axisymmetric collapse a = 0.5: runout within the published laws' band, the front stopped, round") {
+namespace {
+
+// The deposit's row (spread_deposit.csv) of a run of `config` with `overrides`, run to t_end.
+wcmps::testing::Csv deposit_of(const char* config, const std::vector<std::string>& overrides, const char* folder) {
   Registry registry;
   PluginLoader loader(registry);
-  const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs" / "axisymmetric_collapse_a05.json",
-                                 {"output.formats=[]"}, registry, loader);
-  const wcmps::testing::OutputTestFolder out("axisymmetric_a05");
+  const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs" / config, overrides, registry, loader);
+  const wcmps::testing::OutputTestFolder out(folder);
   const RunSummary s = wcmps::testing::run_scene<3>(scene, registry, out.path());
   REQUIRE(s.stopped_by == "t_end");
-  const auto csv = wcmps::testing::read_csv(out / "spread_deposit.csv");
+  auto csv = wcmps::testing::read_csv(out / "spread_deposit.csv");
   REQUIRE(csv.rows.size() == 1);
+  return csv;
+}
+
+}  // namespace
+
+TEST_CASE("axisymmetric collapse a = 0.5: runout within the published laws' band, the front stopped, round") {
+  const auto csv = deposit_of("axisymmetric_collapse_a05.json", {"output.formats=[]"}, "axisymmetric_a05");
   const auto value = [&](const char* column) { return std::stod(csv.rows[0][csv.column(column)]); };
   const Real a = value("a"), runout = value("runout"), T_stop = value("T_front_stop");
   MESSAGE("a = " << a << ", runout " << runout << ", front stop T = " << T_stop
@@ -53,21 +63,14 @@ TEST_CASE("axisymmetric collapse a = 0.5: runout within the published laws' band
   CHECK(runout <= 1.35 * a * (1 + 0.25));
   CHECK(T_stop >= 2.0);  // NaN (never stopped) fails both
   CHECK(T_stop <= 4.0);
-  CHECK(value("R_std") < scene.spacing);
+  CHECK(value("R_std") < 0.00345);  // one spacing: the shipped dl
 }
 
 TEST_CASE("axisymmetric collapse a = 5: runout within the published laws' band above the break, the front stopped") {
-  Registry registry;
-  PluginLoader loader(registry);
-  const Scene scene = load_scene(fs::path(WCMPS_SOURCE_DIR) / "configs" / "axisymmetric_collapse_a5.json",
-                                 {"particle_spacing=0.0046", "time.t_end=0.35", "output.formats=[]"}, registry, loader);
   // one thread: beside another test on the 2-core CI machine, two would oversubscribe it
   const wcmps::testing::ThreadCount one_thread(1);
-  const wcmps::testing::OutputTestFolder out("axisymmetric_a5");
-  const RunSummary s = wcmps::testing::run_scene<3>(scene, registry, out.path());
-  REQUIRE(s.stopped_by == "t_end");
-  const auto csv = wcmps::testing::read_csv(out / "spread_deposit.csv");
-  REQUIRE(csv.rows.size() == 1);
+  const auto csv = deposit_of("axisymmetric_collapse_a5.json",
+                              {"particle_spacing=0.0046", "time.t_end=0.35", "output.formats=[]"}, "axisymmetric_a5");
   const auto value = [&](const char* column) { return std::stod(csv.rows[0][csv.column(column)]); };
   const Real a = value("a"), runout = value("runout"), T_stop = value("T_front_stop");
   MESSAGE("a = " << a << ", runout " << runout << ", front stop T = " << T_stop
