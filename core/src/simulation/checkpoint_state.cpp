@@ -27,6 +27,7 @@ Json Simulation<D>::checkpoint_state() const {
           {"last_compression", last_compression_},
           {"wall_crossings", wall_crossings_},
           {"last_step_crossings", last_step_crossings_},
+          {"max_wall_push", max_wall_push_},
           {"solver_iterations", solver_stats_.iterations},
           {"solver_solves", solver_stats_.solves},
           {"solver_max_residual", solver_stats_.max_residual},
@@ -84,6 +85,8 @@ void Simulation<D>::restore_checkpoint_state(const Json& s, const std::string& s
     last_compression_ = finite("last_compression", lowest);
     wall_crossings_ = count("wall_crossings");
     last_step_crossings_ = count("last_step_crossings");
+    // Absent from the checkpoints of earlier versions: those runs had measured no push so far.
+    max_wall_push_ = s.contains("max_wall_push") ? finite("max_wall_push", 0) : 0;
     solver_stats_ = {count("solver_iterations"), count("solver_solves"), finite("solver_max_residual", 0)};
   } catch (const Json::exception& e) {
     throw InputError(fmt::format("checkpoint {}: the simulation's state is malformed: {}", source, e.what()));

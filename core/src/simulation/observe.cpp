@@ -96,6 +96,7 @@ Diagnostics Simulation<D>::diagnostics() const {
   d.max_speed = std::sqrt(vmax2);
   d.max_density_error = dn;
   d.wall_crossings = wall_crossings_;
+  d.max_wall_push = max_wall_push_ / scene_.spacing;
   for (const auto& hook : hooks_)
     for (auto& figure : hook->diagnostics()) d.hooks.push_back(std::move(figure));
   return d;

@@ -27,8 +27,8 @@ using Clock = std::chrono::steady_clock;
 std::vector<std::string> diagnostics_columns(const Scene& scene, const Diagnostics& d) {
   std::vector<std::string> c{"t", "step", "dt", "dt_limiter"};
   for (const auto& ph : scene.phases) c.push_back("count_" + ph.name);
-  for (const char* k :
-       {"kinetic_energy", "potential_energy", "max_speed", "mach", "max_density_error", "wall_crossings"})
+  for (const char* k : {"kinetic_energy", "potential_energy", "max_speed", "mach", "max_density_error",
+                        "wall_crossings", "max_wall_push_over_spacing"})
     c.emplace_back(k);
   for (const auto& h : d.hooks) c.push_back(h.name);
   for (const char* k : {"cg_iterations_per_solve", "cg_max_residual", "wall_seconds"}) c.emplace_back(k);
@@ -45,7 +45,7 @@ void record_diagnostics(Simulation<D>& sim, output::RunOutput& out, Real wall) {
       sim.last_time_step().limiter.empty() ? std::string("-") : sim.last_time_step().limiter};
   for (auto c : d.count_per_phase) row.emplace_back(static_cast<Index>(c));
   row.insert(row.end(), {d.kinetic_energy, d.potential_energy, d.max_speed, d.max_speed / sim.sound_speed(),
-                         d.max_density_error, d.wall_crossings});
+                         d.max_density_error, d.wall_crossings, d.max_wall_push});
   for (const auto& h : d.hooks) std::visit([&](auto v) { row.emplace_back(v); }, h.value);
   row.insert(row.end(), {per_solve, solver.max_residual, wall});
   out.table("diagnostics.csv", diagnostics_columns(sim.scene(), d)).add_row(std::move(row));

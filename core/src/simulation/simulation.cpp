@@ -7,6 +7,7 @@
 #include "wcmps/stepping/fused_forces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -346,7 +347,8 @@ void Simulation<D>::run_motion_hooks(Real time, Real dt) {
 }
 
 // Per block: with dt, r^{t+dt} = r^t + dt u^{t+dt} (erratum 2); then the boundaries keep the
-// particles out of the walls, periodic axes wrap; wall crossings and the Mach number counted.
+// particles out of the walls, periodic axes wrap; wall crossings, how far they were put back and the
+// Mach number counted.
 template <int D>
 void Simulation<D>::constrain_particles(std::optional<Real> dt) {
   auto& x = particles_.position();
@@ -354,15 +356,24 @@ void Simulation<D>::constrain_particles(std::optional<Real> dt) {
   const std::size_t n = particles_.size();
   const auto blocks = static_cast<Index>((n + constrain_block - 1) / constrain_block);
   Index crossings = 0;
-  Real vmax2 = 0;
-#pragma omp parallel for schedule(static) reduction(+ : crossings) reduction(max : vmax2)
+  Real vmax2 = 0, push2 = 0;
+#pragma omp parallel for schedule(static) reduction(+ : crossings) reduction(max : vmax2, push2)
   for (Index b = 0; b < blocks; ++b) {
     const std::size_t lo = static_cast<std::size_t>(b) * constrain_block, hi = std::min(n, lo + constrain_block);
     if (dt)
       for (std::size_t i = lo; i < hi; ++i)
         if (phase_mask_[i]) x[i] = old_position_[i] + *dt * u[i];  // erratum 2: r^{t+dt} = r^t + dt u^{t+dt}
-    const ConstrainBlock<D> block{lo, hi, phase_mask_, x, u};
-    for (const std::size_t k : constraining_) crossings += boundaries_[k]->constrain(context_, block);
+    if (!constraining_.empty()) {
+      std::array<Vec<D>, constrain_block> before;  // the block's positions before the walls act
+      std::copy(x.begin() + static_cast<std::ptrdiff_t>(lo), x.begin() + static_cast<std::ptrdiff_t>(hi),
+                before.begin());
+      const ConstrainBlock<D> block{lo, hi, phase_mask_, x, u};
+      Index crossed = 0;
+      for (const std::size_t k : constraining_) crossed += boundaries_[k]->constrain(context_, block);
+      if (crossed > 0)
+        for (std::size_t i = lo; i < hi; ++i) push2 = std::max(push2, (x[i] - before[i - lo]).squaredNorm());
+      crossings += crossed;
+    }
     for (std::size_t i = lo; i < hi; ++i) {
       if (!phase_mask_[i]) continue;
       grid_.wrap(x[i]);
@@ -371,6 +382,7 @@ void Simulation<D>::constrain_particles(std::optional<Real> dt) {
   }
   wall_crossings_ += crossings;
   last_step_crossings_ += crossings;
+  max_wall_push_ = std::max(max_wall_push_, std::sqrt(push2));
   last_mach_ = std::sqrt(vmax2) / eos_.sound_speed;
   max_mach_ = std::max(max_mach_, last_mach_);
 }

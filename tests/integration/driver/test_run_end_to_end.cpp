@@ -232,10 +232,11 @@ TEST_CASE("driver end to end: diagnostics.csv counts DPC collisions only when th
   REQUIRE(hooks.size() == 1);
   CHECK(hooks[0]["model"] == "particle_collision");
   CHECK(hooks[0]["distance"] == 1.0);
-  // The figure sits after wall_crossings, before the solver's columns, as the core's own did.
+  // The figure sits after the core's own (the last is max_wall_push_over_spacing), before the
+  // solver's columns, as the core's own did.
   const auto at = std::find(b.header.begin(), b.header.end(), "collisions");
   REQUIRE(at != b.header.end());
-  CHECK(*(at - 1) == "wall_crossings");
+  CHECK(*(at - 1) == "max_wall_push_over_spacing");
   CHECK(*(at + 1) == "cg_iterations_per_solve");
 }
 
@@ -248,7 +249,8 @@ TEST_CASE("driver end to end: diagnostics.csv has the documented columns and one
   REQUIRE(csv.header.size() > leading.size());
   CHECK(std::vector<std::string>(csv.header.begin(), csv.header.begin() + 8) == leading);
   CHECK(csv.header.back() == "wall_seconds");
-  for (const char* c : {"mach", "max_density_error", "wall_crossings", "cg_iterations_per_solve", "cg_max_residual"}) {
+  for (const char* c : {"mach", "max_density_error", "wall_crossings", "max_wall_push_over_spacing",
+                        "cg_iterations_per_solve", "cg_max_residual"}) {
     CAPTURE(c);
     CHECK(std::find(csv.header.begin(), csv.header.end(), c) != csv.header.end());
   }

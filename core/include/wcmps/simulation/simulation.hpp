@@ -50,6 +50,7 @@ struct Diagnostics {
   Real max_speed = 0;                 // [m/s]
   Real max_density_error = 0;         // max |n/n0 - 1| over phase particles
   Index wall_crossings = 0;           // particles pushed back out of a wall so far
+  Real max_wall_push = 0;             // the farthest a wall put a particle back so far, in spacings
   std::vector<HookDiagnostic> hooks;  // the hooks' own figures, in the order of the hooks
 };
 
@@ -116,6 +117,9 @@ class Simulation {
   StepTimers& timers() { return timers_; }
   /// Particles pushed back out of a wall in the last step.
   Index last_step_crossings() const { return last_step_crossings_; }
+  /// The farthest a boundary has put a phase particle back out of its wall over the run [m]: a grain
+  /// resting on a wall's face is put back by a small fraction of a spacing, one through it by more.
+  Real max_wall_push() const { return max_wall_push_; }
   /// Whether the viscous part of the predictor is implicit (numerics.viscous_integration).
   bool implicit_viscosity() const { return implicit_; }
   /// The last implicit solve (iterations, residual, converged); empty report when explicit.
@@ -222,6 +226,7 @@ class Simulation {
   Real max_compression_ = 0, last_compression_ = 0;
   Index wall_crossings_ = 0;
   Index last_step_crossings_ = 0;
+  Real max_wall_push_ = 0;
   StepTimers timers_;
   bool implicit_ = false;
   WallCouplingScale wall_coupling_;  // valid when a wall law writes the scale
