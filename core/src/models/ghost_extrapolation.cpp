@@ -26,8 +26,8 @@ void extrapolate_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts,
     Real wsum = 0, psum = 0;
     Vec<D> usum = Vec<D>::Zero();
     // No phase particle in the cells around: wsum stays 0 (the same result, without the walk).
-    const bool near_flow =
-        ctx.phase_cells.empty() || ctx.grid.any_cell_around(ctx.grid.cell_of(static_cast<Index>(g)), ctx.phase_cells);
+    const bool near_flow = ctx.cells_near_flow.empty() ||
+                           ctx.cells_near_flow[static_cast<std::size_t>(ctx.grid.cell_of(static_cast<Index>(g)))];
     if (near_flow)
       ctx.grid.for_each_neighbour(x, static_cast<Index>(g), ctx.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
         const auto uj = static_cast<std::size_t>(j);

@@ -117,6 +117,38 @@ void CellGrid<D>::build(std::span<const Vec<D>> positions) {
   }
 }
 
+template <int D>
+void CellGrid<D>::dilate(std::span<const std::uint8_t> flags, std::vector<std::uint8_t>& out,
+                         std::vector<std::uint8_t>& scratch) const {
+  const auto n = static_cast<std::size_t>(num_cells_);
+  out.resize(n);
+  scratch.resize(n);
+  std::span<const std::uint8_t> src = flags;
+  Index stride = 1;
+  for (int a = 0; a < D; ++a) {
+    // The last pass writes out; the passes before alternate so that none reads what it writes.
+    std::vector<std::uint8_t>& dst = (D - 1 - a) % 2 == 0 ? out : scratch;
+    const Index m = cells_[a], period = m * stride;
+    const bool wrap = periodic_[a];
+#pragma omp parallel for schedule(static)
+    for (Index c = 0; c < num_cells_; ++c) {
+      const Index k = (c / stride) % m;  // the cell's coordinate along a
+      std::uint8_t any = src[static_cast<std::size_t>(c)];
+      if (k > 0)
+        any |= src[static_cast<std::size_t>(c - stride)];
+      else if (wrap)
+        any |= src[static_cast<std::size_t>(c - stride + period)];
+      if (k < m - 1)
+        any |= src[static_cast<std::size_t>(c + stride)];
+      else if (wrap)
+        any |= src[static_cast<std::size_t>(c + stride - period)];
+      dst[static_cast<std::size_t>(c)] = any;
+    }
+    src = dst;
+    stride *= m;
+  }
+}
+
 template class CellGrid<2>;
 template class CellGrid<3>;
 

@@ -60,8 +60,9 @@ void Simulation<D>::find_neighbours() {
 template <int D>
 void Simulation<D>::update_ghosts(Real time) {
   ScopedStageTimer timer(timers_, Stage::ghosts);
-  // The cells holding a phase particle (each cell gathers its own flag): ghosts far from the flow
-  // skip their neighbour walk (models/ghost_extrapolation.cpp). In 3-D most ghosts are such.
+  // The cells holding a phase particle (each cell gathers its own flag), then those with one in or
+  // next to them: ghosts far from the flow skip their neighbour walk (models/ghost_extrapolation.cpp)
+  // on one look-up each. In 3-D most ghosts are such.
   phase_cells_.resize(static_cast<std::size_t>(grid_.num_cells()));
   const auto sorted = grid_.sorted_indices();
   const auto start = grid_.cell_start();
@@ -73,8 +74,9 @@ void Simulation<D>::update_ghosts(Real time) {
       any = phase_mask_[static_cast<std::size_t>(sorted[static_cast<std::size_t>(s)])];
     phase_cells_[static_cast<std::size_t>(c)] = any;
   }
+  grid_.dilate(phase_cells_, cells_near_flow_, dilate_scratch_);
   StepContext<D> ctx = step_context(time, last_dt_.dt);
-  ctx.phase_cells = phase_cells_;
+  ctx.cells_near_flow = cells_near_flow_;
   for (std::size_t b = 0; b < boundaries_.size(); ++b) boundaries_[b]->update_ghosts(ctx, ghost_access(b));
 }
 

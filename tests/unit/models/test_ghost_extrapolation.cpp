@@ -1,6 +1,6 @@
 // The ghosts' pressure and velocity from the flow (models/ghost_extrapolation): the hydrostatic
 // extrapolation of a fluid at rest is exact, a ghost with no phase neighbour gets p = 0 and the
-// wall's velocity, and the skip of ghosts far from the flow (StepContext::phase_cells) changes no
+// wall's velocity, and the skip of ghosts far from the flow (StepContext::cells_near_flow) changes no
 // ghost's value by a single bit.
 #include <doctest/doctest.h>
 
@@ -49,12 +49,14 @@ TEST_CASE("ghost extrapolation: hydrostatic at rest, and the far-ghost skip is b
   std::vector<std::uint8_t> cells(static_cast<std::size_t>(grid.num_cells()), 0);
   for (std::size_t i = 0; i < phase.size(); ++i)
     cells[static_cast<std::size_t>(grid.cell_of(static_cast<Index>(i)))] = 1;
+  std::vector<std::uint8_t> near, scratch;
+  grid.dilate(cells, near, scratch);
 
   auto run = [&](bool skip) {
     std::vector<Vec<3>> x(ps.position().begin(), ps.position().end()), u(ps.size(), Vec<3>::Constant(7));
     std::vector<Real> p(ps.size(), 7);
     StepContext<3> ctx{scene, ps, grid, kernel, 0.0, 1e-4, is_phase};
-    if (skip) ctx.phase_cells = cells;
+    if (skip) ctx.cells_near_flow = near;
     extrapolate_ghosts<3>(ctx, GhostAccess<3>{ghosts, x, u, p, normal}, WallSlip::no_slip, Vec<3>::Zero(), true);
     return std::pair{p, u};
   };

@@ -342,3 +342,37 @@ TEST_CASE("cell grid: any_cell_around sees exactly the flagged cells among the 3
     }
   }
 }
+
+TEST_CASE("cell grid: dilate gives any_cell_around of every cell, in 2-D and 3-D, wrapped where periodic") {
+  std::mt19937 rng(11);
+  auto check = [&](const auto& grid) {
+    const auto cells = static_cast<std::size_t>(grid.num_cells());
+    std::vector<std::uint8_t> flags(cells), out, scratch;
+    // none flagged, three cells flagged, a fifth of them flagged
+    for (const int flagged : {0, 3, -5}) {
+      std::fill(flags.begin(), flags.end(), 0);
+      if (flagged > 0)
+        for (int k = 0; k < flagged; ++k) flags[std::uniform_int_distribution<std::size_t>(0, cells - 1)(rng)] = 1;
+      if (flagged < 0)
+        for (auto& f : flags) f = std::uniform_int_distribution<int>(0, -flagged - 1)(rng) == 0 ? 1 : 0;
+      grid.dilate(flags, out, scratch);
+      REQUIRE(out.size() == cells);
+      std::size_t set = 0;
+      for (Index c = 0; c < grid.num_cells(); ++c) {
+        CHECK(static_cast<bool>(out[static_cast<std::size_t>(c)]) == grid.any_cell_around(c, flags));
+        set += out[static_cast<std::size_t>(c)];
+      }
+      if (flagged == 0) CHECK(set == 0);
+      if (flagged == 3) {  // the comparison saw both answers
+        CHECK(set > 0);
+        CHECK(set < cells);
+      }
+    }
+  };
+  for (const bool wrap : {false, true}) {
+    CAPTURE(wrap);
+    check(CellGrid<3>(Vec<3>(0, 0, 0), Vec<3>(1.0, 0.6, 0.5), 0.1, {wrap, false, wrap}));
+    check(CellGrid<3>(Vec<3>(0, 0, 0), Vec<3>(0.3, 0.7, 0.4), 0.1, {false, wrap, false}));
+    check(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1.3, 0.45), 0.1, {wrap, wrap}));
+  }
+}

@@ -68,10 +68,11 @@ struct StepContext {
   /// 1 for the phase (moving) particles, 0 for ghosts; one entry per particle (empty only in
   /// hand-made contexts of tests).
   std::span<const std::uint8_t> is_phase = {};
-  /// 1 for each cell of the grid that holds a phase particle at the grid's last build (one entry
-  /// per cell; empty where the core did not compute it): a ghost with no such cell around its own
-  /// has no phase neighbour, and its update can skip the walk.
-  std::span<const std::uint8_t> phase_cells = {};
+  /// 1 for each cell of the grid that holds a phase particle, or has one among the 3^D cells
+  /// around it (periodic axes wrapped), at the grid's last build: one entry per cell, empty where
+  /// the core did not compute it. A ghost whose cell has 0 has no phase neighbour, and its update
+  /// can skip the walk.
+  std::span<const std::uint8_t> cells_near_flow = {};
 };
 
 }  // namespace wcmps

@@ -144,6 +144,11 @@ class CellGrid {
       if (a == D) return false;
     }
   }
+  /// out[c] = any_cell_around(c, flags) for every cell c, by one pass per axis (each cell ORs its
+  /// two neighbours along it: 3 D reads a cell, where any_cell_around reads 3^D). `scratch` holds
+  /// the passes between; both are resized to num_cells().
+  void dilate(std::span<const std::uint8_t> flags, std::vector<std::uint8_t>& out,
+              std::vector<std::uint8_t>& scratch) const;
   /// As for_each_neighbour, around an arbitrary point x: every particle j with |r_j - x| < re.
   template <class F>
   void for_each_neighbour_of_point(std::span<const Vec<D>> positions, const Vec<D>& x, Real re, F&& f) const {

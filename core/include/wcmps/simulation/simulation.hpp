@@ -207,6 +207,8 @@ class Simulation {
   std::vector<std::vector<Index>> ghost_members_;   // per boundary
   std::vector<std::uint8_t> phase_mask_;            // 1 for phase particles
   std::vector<std::uint8_t> phase_cells_;           // 1 for the grid's cells holding a phase particle (update_ghosts)
+  std::vector<std::uint8_t> cells_near_flow_;       // ... or next to one (3^D cells), for the ghosts' update
+  std::vector<std::uint8_t> dilate_scratch_;        // CellGrid::dilate's one-axis-at-a-time pass
   std::vector<std::uint8_t> wall_mask_;             // 1 for ghosts
   std::vector<std::uint8_t> granular_mask_;         // 1 for particles of a granular phase (volume fraction only)
   std::vector<std::size_t> moving_, constraining_;  // the boundaries that move, that constrain
