@@ -53,9 +53,11 @@ class Wall final : public BoundaryModel<D> {
     }
     all_faces_ = faces.empty();
     clamp_ = scene.clamp_negative_pressure;
+    // Unset, the ghosts are the lattice points within r_e of the face: a phase particle is kept on
+    // the flow's side of the face, so a deeper one is never its neighbour (3 layers at r_e = 3.1 dl,
+    // where ceil(r_e / dl) = 4 laid a fourth that no particle ever saw).
     const Index layers = p.integer("layers");
-    layers_ = layers > 0 ? layers : static_cast<Index>(std::ceil(scene.re / scene.spacing - 1e-9));
-    thickness_ = static_cast<Real>(layers_) * scene.spacing;
+    thickness_ = layers > 0 ? static_cast<Real>(layers) * scene.spacing : scene.re;
     if (shape == "cylinder" || shape == "height_map" || shape == "stl") {
       if constexpr (D == 3) {
         shape_ = shape == "cylinder" ? make_cylinder_wall(p, scene) : make_terrain_wall(p, scene);
@@ -238,7 +240,6 @@ class Wall final : public BoundaryModel<D> {
   std::array<bool, 6> friction_faces_{};  // +x, -x, +y, -y, +z, -z
   bool all_faces_ = true;
   Vec<D> min_, max_;
-  Index layers_ = 0;
   Real thickness_ = 0;
   std::unique_ptr<WallShape<D>> shape_;  // cylinder, height_map, stl
 };
@@ -281,7 +282,7 @@ void register_wall(Registry& registry) {
                        "(unset: none)")
       .optional_real("scale", "-", Range::positive(),
                      "stl: the vertices' factor to metres (0.001 for a file in mm; unset: 1)")
-      .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: enough to fill r_e, ceil(r_e / dl))")
+      .integer("layers", 0, Range::closed(0, 20), "ghost layers (0: every lattice point within r_e of the wall's face)")
       .required_if("min", "shape", {"tank", "box"})
       .required_if("max", "shape", {"tank", "box"})
       .only_if("min", "shape", {"tank", "box"})

@@ -281,7 +281,7 @@ TEST_CASE("driver: check exits 0 on a good scene with the resolved scene on stdo
 
   const DriverResult tiny_check = run_driver({"check", test_scene("tiny_tank.json").string()}, in_tmp);
   CHECK(tiny_check.exit_code == 0);
-  WCMPS_CHECK_CONTAINS(tiny_check.err, "valid (100 phase particles, 272 wall particles)");
+  WCMPS_CHECK_CONTAINS(tiny_check.err, "valid (100 phase particles, 198 wall particles)");
 
   for (const char* bad : {"typo_t_ned.json", "malformed.json", "unknown_rheology.json", "body_outside_domain.json"}) {
     CAPTURE(bad);

@@ -63,6 +63,7 @@ TEST_CASE("geometry 3-D: wcmps check counts each body shape near its volume, and
   const Real pi = std::numbers::pi;
   Json s = column();
   s["boundaries"] = Json::array({s["boundaries"][0]});  // the round tank alone: nothing cuts the bodies
+  s["boundaries"][0]["layers"] = 4;
   auto counts = [&](const Json& body) {
     Json t = s;
     t["bodies"] = Json::array({body});
@@ -72,9 +73,10 @@ TEST_CASE("geometry 3-D: wcmps check counts each body shape near its volume, and
   // cylinder r = 0.02, h = 0.04
   const auto [cyl, tank] = counts(column()["bodies"][0]);
   check_count(cyl, pi * 0.02 * 0.02 * 0.04, 2 * pi * 0.02 * (0.04 + 0.02));
-  // The round tank's ghosts fill the points within t = ceil(r_e / dl) dl = 4 dl of its interior
+  // The round tank laid 4 layers deep (layers = 4) fills the points within t = 4 dl of its interior
   // (R = 0.09, H = 0.1, open top): the mantle's annulus, the floor's disc and the quarter torus of
-  // the rounded edge between them, pi^2 R t^2 / 2 + 2/3 pi t^3 (Pappus), within 3 %.
+  // the rounded edge between them, pi^2 R t^2 / 2 + 2/3 pi t^3 (Pappus), within 3 %. (Unset, t is
+  // r_e = 3.1 dl: the floor, on a lattice face, takes 3 whole layers and the mantle 3.1 dl.)
   const Real R = 0.09, H = 0.1, t = 4 * dl;
   const Real shell =
       pi * ((R + t) * (R + t) - R * R) * H + pi * R * R * t + pi * pi * R * t * t / 2 + 2.0 / 3 * pi * t * t * t;

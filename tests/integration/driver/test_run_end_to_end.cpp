@@ -1,4 +1,4 @@
-// End to end through the real driver: a tiny 2-D Newtonian tank (100 water + 272 wall
+// End to end through the real driver: a tiny 2-D Newtonian tank (100 water + 198 wall
 // particles, 142 steps, well under a second) and what it leaves in OUT; the run-length options;
 // the informational commands; numerical failures (exit 3); user plugins on the search path.
 #include <doctest/doctest.h>
@@ -35,7 +35,9 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 constexpr std::size_t water_particles = 100;  // 10 x 10 at dl = 1 cm
-constexpr std::size_t wall_particles = 272;
+// The tank's interior 0.2 x 0.2, open at the top, its walls every lattice point within r_e = 3.1 dl
+// of a face, 3 layers: the floor (20 + 2 x 3) x 3, the two sides 3 x 20 each.
+constexpr std::size_t wall_particles = 26 * 3 + 2 * 3 * 20;
 constexpr double t_end = 0.02;
 constexpr double output_interval = 0.005;
 
@@ -140,7 +142,7 @@ TEST_CASE("driver end to end: log.txt, and particles.pvd lists readable VTU file
   REQUIRE(run.result.exit_code == 0);
   const std::string log = wcmps::testing::slurp(run.out / "log.txt");
   CHECK_FALSE(log.empty());
-  WCMPS_CHECK_CONTAINS(log, "100 phase particles, 272 wall particles");
+  WCMPS_CHECK_CONTAINS(log, "100 phase particles, 198 wall particles");
   WCMPS_CHECK_CONTAINS(log, "done:");
   WCMPS_CHECK_CONTAINS(log, "plugin newtonian 1.0.0 from ");
 

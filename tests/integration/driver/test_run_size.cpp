@@ -78,10 +78,10 @@ TEST_CASE("run size: a scene that cannot fit is refused before anything is gener
   };
   // 1e8 particles: more than the machine has (once 10 GB were allocated before bad_alloc).
   refused({"--set", "particle_spacing=1e-5"},
-          {"particle_spacing 1e-05 m: 2.01e+08 particles", "more than the", "this process may use"});
+          {"particle_spacing 1e-05 m: 2e+08 particles", "more than the", "this process may use"});
   // The limit given on the command line replaces the machine's.
   refused({"--set", "particle_spacing=0.0005", "--max-memory", "10M"},
-          {"particle_spacing 0.0005 m: 9.04e+04 particles (8e+04 in the bodies",
+          {"particle_spacing 0.0005 m: 8.82e+04 particles (8e+04 in the bodies",
            "more than the 10 MiB this process "
            "may use (--max-memory)"});
   // The neighbour grid's and the lattice's own limits, whatever the memory.
@@ -95,5 +95,5 @@ TEST_CASE("run size: a scene that cannot fit is refused before anything is gener
 TEST_CASE("run size: check prints the estimate") {
   const DriverResult r = run_driver({"check", config("dam_break.json")});
   CHECK(r.exit_code == 0);
-  WCMPS_CHECK_CONTAINS(r.err, "estimated before generating: 3200 phase particles, at most 2111 wall particles");
+  WCMPS_CHECK_CONTAINS(r.err, "estimated before generating: 3200 phase particles, at most 1657 wall particles");
 }
