@@ -9,11 +9,17 @@
 namespace wcmps::mps {
 
 template <int D>
-CellGrid<D>::CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real cell_size, Periodicity periodic)
-    : lower_(lower), upper_(upper), cell_size_(cell_size), periodic_(periodic) {
-  if (!std::isfinite(cell_size) || !(cell_size > 0)) {
-    throw std::invalid_argument(fmt::format("cell grid: cell size must be finite and > 0, got {}", cell_size));
+CellGrid<D>::CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real reach, Periodicity periodic, int subdivisions)
+    : lower_(lower), upper_(upper), reach_(reach), subdivisions_(subdivisions), periodic_(periodic) {
+  if (!std::isfinite(reach) || !(reach > 0)) {
+    throw std::invalid_argument(fmt::format("cell grid: reach must be finite and > 0, got {}", reach));
   }
+  if (subdivisions < 1 || subdivisions > max_subdivisions) {
+    throw std::invalid_argument(
+        fmt::format("cell grid: subdivisions must be in [1, {}], got {}", max_subdivisions, subdivisions));
+  }
+  const Real cell_size = reach / Real(subdivisions);
+  cell_size_ = cell_size;
   Real total = 1;
   for (int a = 0; a < D; ++a) {
     if (!std::isfinite(lower[a]) || !std::isfinite(upper[a]) || !(upper[a] > lower[a])) {
@@ -30,11 +36,11 @@ CellGrid<D>::CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real cell_size, 
     }
     Index n = std::max<Index>(1, static_cast<Index>(ratio));
     while (n > 1 && extent / Real(n) < cell_size) --n;  // width >= cell_size despite rounding
-    if (periodic[a] && n < 3) {
+    if (periodic[a] && n < 2 * subdivisions + 1) {
       throw std::invalid_argument(
           fmt::format("cell grid: periodic axis {} has {} cell(s) (extent {}, cell size {}); it needs at "
-                      "least 3 so that no neighbour is seen twice",
-                      a, n, extent, cell_size));
+                      "least {} so that no neighbour is seen twice",
+                      a, n, extent, cell_size, 2 * subdivisions + 1));
     }
     cells_[a] = n;
     extent_[a] = extent;
@@ -57,11 +63,9 @@ void CellGrid<D>::require_radius(Real re) const {
   if (!std::isfinite(re) || !(re > 0)) {
     throw std::invalid_argument(fmt::format("cell grid: search radius must be finite and > 0, got {}", re));
   }
-  if (re > cell_size_) {
-    throw std::invalid_argument(
-        fmt::format("cell grid: search radius {} exceeds the cell size {}; build the grid with a cell size "
-                    ">= r_e",
-                    re, cell_size_));
+  if (re > reach_) {
+    throw std::invalid_argument(fmt::format(
+        "cell grid: search radius {} exceeds the grid's reach {}; build the grid with a reach >= r_e", re, reach_));
   }
 }
 
@@ -130,18 +134,21 @@ void CellGrid<D>::dilate(std::span<const std::uint8_t> flags, std::vector<std::u
     std::vector<std::uint8_t>& dst = (D - 1 - a) % 2 == 0 ? out : scratch;
     const Index m = cells_[a], period = m * stride;
     const bool wrap = periodic_[a];
+    const Index reach = subdivisions_;
 #pragma omp parallel for schedule(static)
     for (Index c = 0; c < num_cells_; ++c) {
       const Index k = (c / stride) % m;  // the cell's coordinate along a
       std::uint8_t any = src[static_cast<std::size_t>(c)];
-      if (k > 0)
-        any |= src[static_cast<std::size_t>(c - stride)];
-      else if (wrap)
-        any |= src[static_cast<std::size_t>(c - stride + period)];
-      if (k < m - 1)
-        any |= src[static_cast<std::size_t>(c + stride)];
-      else if (wrap)
-        any |= src[static_cast<std::size_t>(c + stride - period)];
+      for (Index o = 1; o <= reach && !any; ++o) {
+        if (k - o >= 0)
+          any |= src[static_cast<std::size_t>(c - o * stride)];
+        else if (wrap)
+          any |= src[static_cast<std::size_t>(c - o * stride + period)];
+        if (k + o < m)
+          any |= src[static_cast<std::size_t>(c + o * stride)];
+        else if (wrap)
+          any |= src[static_cast<std::size_t>(c + o * stride - period)];
+      }
       dst[static_cast<std::size_t>(c)] = any;
     }
     src = dst;

@@ -81,6 +81,12 @@ std::map<std::string, ParameterTable> make_tables() {
               "implicit where the viscous time-step limit would bind")
       .object("implicit", false, "settings of the implicit viscous solve")
       .integer("sort_interval", 10, Range::closed(1, 1e9), "steps between reorderings of particles by cell")
+      .integer("cells_per_re", 0, Range::closed(0, 4),
+               "cells of the neighbour grid per r_e along each axis, 1 to 4, or 0: 2 in 3-D with r_e >= 3 dl, else 1 "
+               "(the faster on this project's benchmarks: docs/benchmarks.md, \"Narrower cells\"); narrower cells "
+               "scan fewer "
+               "candidates per neighbour, at more cells to visit; the results differ only in the order of the "
+               "neighbour sums")
       .boolean("keep_pairs", true,
                "keep the pairs of the number-density walk at r* (12 bytes each: about 340 B per particle in 2-D, "
                "1.5 kB in 3-D) for the pressure gradient at r*, which then needs no walk of its own (paper "
@@ -585,6 +591,9 @@ Scene validate_scene(const Json& raw, const fs::path& source, const Registry& re
   s.numerics.pressure_gradient =
       option_of(num.string("pressure_gradient"), {PressureGradient::paper, PressureGradient::corrected});
   s.numerics.sort_interval = num.integer("sort_interval");
+  s.numerics.cells_per_re = static_cast<int>(num.integer("cells_per_re"));
+  if (s.numerics.cells_per_re == 0)  // docs/benchmarks.md, "Narrower cells"
+    s.numerics.cells_per_re = s.dimension == 3 && s.numerics.re_over_spacing >= 3 ? 2 : 1;
   s.numerics.keep_pairs = num.boolean("keep_pairs");
   s.numerics.eos = {eos.real("gamma"), eos.optional_real("sound_speed"), eos.boolean("clamp_negative_pressure")};
   s.numerics.viscous_integration =

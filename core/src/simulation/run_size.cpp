@@ -106,7 +106,7 @@ RunSize estimate_run_size(const Scene& s, const Registry& registry) {
   for (int a = 0; a < s.dimension; ++a) {
     const auto k = static_cast<std::size_t>(a);
     const double extent = s.domain_max[k] - s.domain_min[k];
-    r.cells *= std::max(1.0, std::floor(extent / re));
+    r.cells *= std::max(1.0, std::floor(extent / re * s.numerics.cells_per_re));
     r.lattice_per_axis = std::max(r.lattice_per_axis, extent / dl);
   }
   // Implicit viscosity when the scene asks for it, or leaves it to `auto` with a granular phase (whose
@@ -135,9 +135,11 @@ void check_run_size(const RunSize& r, const Scene& s, const std::optional<Memory
         src, s.spacing, r.lattice_per_axis, RunSizeLimits::max_lattice_per_axis));
   if (r.cells > RunSizeLimits::max_cells)
     throw InputError(fmt::format(
-        "{}: particle_spacing {} m: the neighbour grid would have {:.3g} cells (cell size r_e = {:.4g} m over the "
-        "domain), more than the {:.0f} allowed; raise particle_spacing or shrink the domain",
-        src, s.spacing, r.cells, s.numerics.re_over_spacing * s.spacing, RunSizeLimits::max_cells));
+        "{}: particle_spacing {} m: the neighbour grid would have {:.3g} cells (cell size r_e / "
+        "numerics.cells_per_re = {:.4g} m over the domain), more than the {:.0f} allowed; raise particle_spacing, "
+        "lower numerics.cells_per_re or shrink the domain",
+        src, s.spacing, r.cells, s.numerics.re_over_spacing * s.spacing / s.numerics.cells_per_re,
+        RunSizeLimits::max_cells));
   if (r.particles() > RunSizeLimits::max_particles)
     throw InputError(
         fmt::format("{}: particle_spacing {} m: {:.3g} particles ({:.3g} in the bodies, at most {:.3g} "

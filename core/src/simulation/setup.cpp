@@ -139,6 +139,7 @@ Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
   setup_models();
 
   scene_.resolved["numerics"]["viscous_integration_used"] = implicit_ ? "implicit" : "explicit";
+  scene_.resolved["numerics"]["cells_per_re_used"] = scene_.numerics.cells_per_re;
   scene_.resolved["numerics"]["eos"]["sound_speed"] = eos_.sound_speed;
   scene_.resolved["numerics"]["n0"] = context_.n0;
   scene_.resolved["numerics"]["lambda"] = context_.lambda;
@@ -316,7 +317,7 @@ void Simulation<D>::build_grid() {
   }
   typename mps::CellGrid<D>::Periodicity periodic{};
   for (int a = 0; a < D; ++a) periodic[static_cast<std::size_t>(a)] = context_.periodic[static_cast<std::size_t>(a)];
-  grid_ = mps::CellGrid<D>(lo, hi, kernel_.re, periodic);
+  grid_ = mps::CellGrid<D>(lo, hi, kernel_.re, periodic, scene_.numerics.cells_per_re);
 }
 
 // Equation of state; c0 derived when unset (docs/paper_notes.md, "Sound speed": c0 = 10 sqrt(2 g H),

@@ -165,28 +165,52 @@ void check_sort(const CellGrid<D>& grid, const std::vector<Vec<D>>& x) {
 }  // namespace
 
 TEST_CASE("mps cell grid: 2-D random particles, borders and edges, match brute force") {
-  // Extent 1 / cell 0.07: 14 cells of width 0.0714 > re (no pair sits at exactly re).
-  for (const bool periodic_x : {false, true}) {
-    CAPTURE(periodic_x);
-    CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 0.8), 0.07, {periodic_x, false});
-    const auto x = random_particles(grid, 800, 7);
-    grid.build(x);
-    check_sort(grid, x);
-    CHECK(compare_with_brute_force(grid, x, 0.07) > 1000);
-    CHECK(compare_with_brute_force(grid, x, 0.05) > 500);  // radius below the cell size
+  // Extent 1 / reach 0.07: 14 cells of width 0.0714 > re (no pair sits at exactly re), or s times
+  // as many with s subdivisions (the particles snapped onto their borders).
+  for (int s = 1; s <= CellGrid<2>::max_subdivisions; ++s) {
+    for (const bool periodic_x : {false, true}) {
+      CAPTURE(s);
+      CAPTURE(periodic_x);
+      CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 0.8), 0.07, {periodic_x, false}, s);
+      CHECK(grid.cells_per_axis()[0] == static_cast<Index>(std::floor(1 / (0.07 / s))));
+      const auto x = random_particles(grid, 800, 7);
+      grid.build(x);
+      check_sort(grid, x);
+      CHECK(compare_with_brute_force(grid, x, 0.07) > 1000);
+      CHECK(compare_with_brute_force(grid, x, 0.05) > 500);  // radius below the reach
+      CHECK(compare_with_brute_force(grid, x, 0.012) > 10);  // below one cell of the finest grid
+    }
   }
 }
 
 TEST_CASE("mps cell grid: 3-D random particles, periodic x and z, match brute force") {
-  CellGrid<3> grid(Vec<3>(-0.5, 0, 1), Vec<3>(0.5, 0.7, 1.6), 0.11, {true, false, true});
-  const auto x = random_particles(grid, 1200, 11);
-  grid.build(x);
-  check_sort(grid, x);
-  CHECK(compare_with_brute_force(grid, x, 0.11) > 2000);
-  CellGrid<3> closed(Vec<3>(-0.5, 0, 1), Vec<3>(0.5, 0.7, 1.6), 0.11);
-  closed.build(x);
-  check_sort(closed, x);
-  CHECK(compare_with_brute_force(closed, x, 0.11) > 2000);
+  for (int s = 1; s <= 3; ++s) {
+    CAPTURE(s);
+    CellGrid<3> grid(Vec<3>(-0.5, 0, 1), Vec<3>(0.5, 0.7, 1.6), 0.11, {true, false, true}, s);
+    const auto x = random_particles(grid, 1200, 11);
+    grid.build(x);
+    check_sort(grid, x);
+    CHECK(compare_with_brute_force(grid, x, 0.11) > 2000);
+    CHECK(compare_with_brute_force(grid, x, 0.06) > 300);
+    CellGrid<3> closed(Vec<3>(-0.5, 0, 1), Vec<3>(0.5, 0.7, 1.6), 0.11, {}, s);
+    closed.build(x);
+    check_sort(closed, x);
+    CHECK(compare_with_brute_force(closed, x, 0.11) > 2000);
+  }
+}
+
+TEST_CASE("mps cell grid: a periodic axis of the fewest cells sees each neighbour once") {
+  // 2 s + 1 cells along the periodic axes: the cells within s of a particle's are all of them.
+  for (int s = 1; s <= 3; ++s) {
+    CAPTURE(s);
+    const Real reach = 0.1;
+    const Real extent = (2 * s + 1) * reach / s + 1e-9;
+    CellGrid<3> grid(Vec<3>(0, 0, 0), Vec<3>(extent, extent, 0.5), reach, {true, true, false}, s);
+    REQUIRE(grid.cells_per_axis()[0] == 2 * s + 1);
+    const auto x = random_particles(grid, 400, 5);
+    grid.build(x);
+    CHECK(compare_with_brute_force(grid, x, reach) > 400);
+  }
 }
 
 TEST_CASE("mps cell grid: lattice particles exactly on cell borders and domain edges") {
@@ -198,23 +222,29 @@ TEST_CASE("mps cell grid: lattice particles exactly on cell borders and domain e
     for (const bool periodic : {false, true}) {
       CAPTURE(periodic);
       // Periodic: the points on x = 2 coincide with those on x = 0 (r = 0 neighbours).
-      CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(2, 2), 0.25, {periodic, periodic});
-      grid.build(x);
-      check_sort(grid, x);
-      const auto pairs = compare_with_brute_force(grid, x, 0.25);
-      CHECK(pairs > 17 * 17 * 4);
-      if (!periodic) CHECK(pairs == 2 * (2 * 17 * 16) + 2 * (2 * 16 * 16));  // 4- and diagonal
+      for (int s = 1; s <= 2; ++s) {  // cells 0.25 and 0.125 wide: every lattice point on a border
+        CAPTURE(s);
+        CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(2, 2), 0.25, {periodic, periodic}, s);
+        grid.build(x);
+        check_sort(grid, x);
+        const auto pairs = compare_with_brute_force(grid, x, 0.25);
+        CHECK(pairs > 17 * 17 * 4);
+        if (!periodic) CHECK(pairs == 2 * (2 * 17 * 16) + 2 * (2 * 16 * 16));  // 4- and diagonal
+      }
     }
   }
   SUBCASE("3-D") {
     const auto x = wcmps::mps::test::make_lattice<3>({9, 9, 9}, 0.25, Vec<3>(0, 0, 0));
     for (const bool periodic : {false, true}) {
       CAPTURE(periodic);
-      CellGrid<3> grid(Vec<3>(0, 0, 0), Vec<3>(2, 2, 2), 0.5, {periodic, false, periodic});
-      grid.build(x);
-      check_sort(grid, x);
-      CHECK(compare_with_brute_force(grid, x, 0.5) > 729 * 6);
-      CHECK(compare_with_brute_force(grid, x, 0.3) > 729 * 4);
+      for (int s = 1; s <= 2; ++s) {
+        CAPTURE(s);
+        CellGrid<3> grid(Vec<3>(0, 0, 0), Vec<3>(2, 2, 2), 0.5, {periodic, false, periodic}, s);
+        grid.build(x);
+        check_sort(grid, x);
+        CHECK(compare_with_brute_force(grid, x, 0.5) > 729 * 6);
+        CHECK(compare_with_brute_force(grid, x, 0.3) > 729 * 4);
+      }
     }
   }
 }
@@ -263,26 +293,29 @@ TEST_CASE("mps cell grid: wrap and minimum-image displacement") {
 }
 
 TEST_CASE("mps cell grid: outside and non-finite positions do not crash") {
-  CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, {true, false});
-  const Real nan = std::numeric_limits<Real>::quiet_NaN();
-  const Real inf = std::numeric_limits<Real>::infinity();
-  std::vector<Vec<2>> x = {Vec<2>(0.5, 0.5),   Vec<2>(0.55, 0.5),     Vec<2>(nan, 0.5),  Vec<2>(0.5, inf),
-                           Vec<2>(-inf, -inf), Vec<2>(1e300, -1e300), Vec<2>(0.5, 1.05), Vec<2>(0.52, 1.1)};
-  grid.build(x);
-  check_sort(grid, x);
-  auto count = [&](Index i) {
-    int c = 0;
-    grid.for_each_neighbour(std::span<const Vec<2>>(x), i, 0.1, [&](Index, const Vec<2>&, Real) { ++c; });
-    return c;
-  };
-  CHECK(count(0) == 1);
-  CHECK(count(1) == 1);
-  CHECK(count(2) == 0);
-  CHECK(count(3) == 0);
-  CHECK(count(4) == 0);
-  CHECK(count(5) == 0);
-  CHECK(count(6) == 1);  // both above the box: clamped into the top row, still neighbours
-  CHECK(count(7) == 1);
+  for (int s = 1; s <= 3; ++s) {
+    CAPTURE(s);
+    CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, {true, false}, s);
+    const Real nan = std::numeric_limits<Real>::quiet_NaN();
+    const Real inf = std::numeric_limits<Real>::infinity();
+    std::vector<Vec<2>> x = {Vec<2>(0.5, 0.5),   Vec<2>(0.55, 0.5),     Vec<2>(nan, 0.5),  Vec<2>(0.5, inf),
+                             Vec<2>(-inf, -inf), Vec<2>(1e300, -1e300), Vec<2>(0.5, 1.05), Vec<2>(0.52, 1.1)};
+    grid.build(x);
+    check_sort(grid, x);
+    auto count = [&](Index i) {
+      int c = 0;
+      grid.for_each_neighbour(std::span<const Vec<2>>(x), i, 0.1, [&](Index, const Vec<2>&, Real) { ++c; });
+      return c;
+    };
+    CHECK(count(0) == 1);
+    CHECK(count(1) == 1);
+    CHECK(count(2) == 0);
+    CHECK(count(3) == 0);
+    CHECK(count(4) == 0);
+    CHECK(count(5) == 0);
+    CHECK(count(6) == 1);  // both above the box: clamped into the top row, still neighbours
+    CHECK(count(7) == 1);
+  }
 }
 
 TEST_CASE("mps cell grid: invalid construction and radius throw") {
@@ -298,6 +331,12 @@ TEST_CASE("mps cell grid: invalid construction and radius throw") {
   CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.4, P{true, false}), std::invalid_argument);
   CHECK_NOTHROW(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.4, P{false, false}));
   CHECK_NOTHROW(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 1.0 / 3, P{true, true}));
+  // With s subdivisions it needs 2 s + 1: 1 / (0.4 / 2) gives 5, enough for 2; 1 / (0.45 / 3) gives 6, not 7.
+  CHECK_NOTHROW(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.4, P{true, false}, 2));
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.45, P{true, false}, 3), std::invalid_argument);
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, P{}, 0), std::invalid_argument);
+  CHECK_THROWS_AS(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, P{}, CellGrid<2>::max_subdivisions + 1),
+                  std::invalid_argument);
   // A box smaller than one cell is one cell along that axis.
   const CellGrid<2> small(Vec<2>(0, 0), Vec<2>(0.05, 1), 0.1);
   CHECK(small.cells_per_axis()[0] == 1);
@@ -308,6 +347,11 @@ TEST_CASE("mps cell grid: invalid construction and radius throw") {
   CHECK_THROWS_AS(grid.require_radius(0.1000001), std::invalid_argument);
   CHECK_THROWS_AS(grid.require_radius(0.0), std::invalid_argument);
   CHECK_THROWS_AS(grid.require_radius(std::numeric_limits<Real>::infinity()), std::invalid_argument);
+  const CellGrid<2> fine(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, {}, 4);  // the reach, not the cell, bounds it
+  CHECK(fine.cell_size() == doctest::Approx(0.025));
+  CHECK(fine.reach() == 0.1);
+  CHECK_NOTHROW(fine.require_radius(0.1));
+  CHECK_THROWS_AS(fine.require_radius(0.1000001), std::invalid_argument);
   // Every width is >= the cell size, despite rounding.
   for (const Real h : {0.1, 0.07, 1.0 / 3, 0.2 + 1e-16}) {
     const CellGrid<3> g(Vec<3>(0, 0, 0), Vec<3>(1, 0.7, 0.3), h);
@@ -317,35 +361,37 @@ TEST_CASE("mps cell grid: invalid construction and radius throw") {
   }
 }
 
-TEST_CASE("cell grid: any_cell_around sees exactly the flagged cells among the 3^D around, wrapped where periodic") {
+TEST_CASE("cell grid: any_cell_around sees exactly the flagged cells within s cells, wrapped where periodic") {
   std::mt19937 rng(7);
-  for (const bool wrap : {false, true}) {
-    const CellGrid<3> grid(Vec<3>(0, 0, 0), Vec<3>(1.0, 0.6, 0.5), 0.1, {wrap, false, wrap});
-    const auto& n = grid.cells_per_axis();
-    std::vector<std::uint8_t> flags(static_cast<std::size_t>(grid.num_cells()));
-    for (int trial = 0; trial < 200; ++trial) {
-      std::fill(flags.begin(), flags.end(), 0);
-      const Index flagged = std::uniform_int_distribution<Index>(0, grid.num_cells() - 1)(rng);
-      flags[static_cast<std::size_t>(flagged)] = 1;
-      const auto f = grid.cell_coords(flagged);
-      for (Index c = 0; c < grid.num_cells(); ++c) {
-        // Brute force: the flagged cell is within one cell on every axis (by the minimum image where periodic).
-        const auto k = grid.cell_coords(c);
-        bool near = true;
-        for (int a = 0; a < 3; ++a) {
-          Index d = std::abs(k[a] - f[a]);
-          if (grid.periodic()[a]) d = std::min(d, n[a] - d);
-          near = near && d <= 1;
+  for (int s = 1; s <= 2; ++s)
+    for (const bool wrap : {false, true}) {
+      CAPTURE(s);
+      const CellGrid<3> grid(Vec<3>(0, 0, 0), Vec<3>(1.0, 0.6, 0.5), 0.1 * s, {wrap, false, wrap}, s);
+      const auto& n = grid.cells_per_axis();
+      std::vector<std::uint8_t> flags(static_cast<std::size_t>(grid.num_cells()));
+      for (int trial = 0; trial < 200; ++trial) {
+        std::fill(flags.begin(), flags.end(), 0);
+        const Index flagged = std::uniform_int_distribution<Index>(0, grid.num_cells() - 1)(rng);
+        flags[static_cast<std::size_t>(flagged)] = 1;
+        const auto f = grid.cell_coords(flagged);
+        for (Index c = 0; c < grid.num_cells(); ++c) {
+          // Brute force: the flagged cell is within s cells on every axis (by the minimum image where periodic).
+          const auto k = grid.cell_coords(c);
+          bool near = true;
+          for (int a = 0; a < 3; ++a) {
+            Index d = std::abs(k[a] - f[a]);
+            if (grid.periodic()[a]) d = std::min(d, n[a] - d);
+            near = near && d <= s;
+          }
+          CHECK(grid.any_cell_around(c, flags) == near);
         }
-        CHECK(grid.any_cell_around(c, flags) == near);
       }
     }
-  }
 }
 
 TEST_CASE("cell grid: dilate gives any_cell_around of every cell, in 2-D and 3-D, wrapped where periodic") {
   std::mt19937 rng(11);
-  auto check = [&](const auto& grid) {
+  auto check = [&](const auto& grid, bool partial) {
     const auto cells = static_cast<std::size_t>(grid.num_cells());
     std::vector<std::uint8_t> flags(cells), out, scratch;
     // none flagged, three cells flagged, a fifth of them flagged
@@ -363,16 +409,19 @@ TEST_CASE("cell grid: dilate gives any_cell_around of every cell, in 2-D and 3-D
         set += out[static_cast<std::size_t>(c)];
       }
       if (flagged == 0) CHECK(set == 0);
-      if (flagged == 3) {  // the comparison saw both answers
+      if (flagged == 3 && partial) {  // the comparison saw both answers
         CHECK(set > 0);
         CHECK(set < cells);
       }
     }
   };
-  for (const bool wrap : {false, true}) {
-    CAPTURE(wrap);
-    check(CellGrid<3>(Vec<3>(0, 0, 0), Vec<3>(1.0, 0.6, 0.5), 0.1, {wrap, false, wrap}));
-    check(CellGrid<3>(Vec<3>(0, 0, 0), Vec<3>(0.3, 0.7, 0.4), 0.1, {false, wrap, false}));
-    check(CellGrid<2>(Vec<2>(0, 0), Vec<2>(1.3, 0.45), 0.1, {wrap, wrap}));
+  for (int s = 1; s <= 3; ++s) {
+    for (const bool wrap : {false, true}) {
+      CAPTURE(s);
+      CAPTURE(wrap);
+      check(CellGrid<3>(Vec<3>(0, 0, 0), Vec<3>(1.6, 0.9, 0.8), 0.1 * s, {wrap, false, wrap}, s), true);
+      check(CellGrid<3>(Vec<3>(0, 0, 0), Vec<3>(0.3, 0.75, 0.4), 0.1 * s, {false, wrap, false}, s), s == 1);
+      check(CellGrid<2>(Vec<2>(0, 0), Vec<2>(2.3, 0.95), 0.1 * s, {wrap, wrap}, s), true);
+    }
   }
 }

@@ -1,7 +1,10 @@
 #pragma once
 // The cell grid (linked-cell neighbour search): particles are counting-sorted by the cell that
-// holds them, and the neighbours of a particle are found in the 3^D cells around its own. The grid
-// stores no neighbour lists; every operator walks the cells again.
+// holds them, and the neighbours of a particle are found in the cells within r_e of it. The grid
+// stores no neighbour lists; every operator walks the cells again. Cells narrower than r_e
+// (`subdivisions` per reach) scan fewer candidates per neighbour: docs/benchmarks.md, "Narrower
+// cells".
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -14,11 +17,12 @@ namespace wcmps::mps {
 
 /// A uniform grid of cells over the box [lower, upper] in D dimensions (D = 2, 3).
 ///
-/// Along each axis the box is cut into n = floor(extent / cell_size) cells (at least 1) of equal
-/// width extent / n >= cell_size. A neighbour search of radius r_e is complete when
-/// r_e <= cell_size (require_radius checks this).
+/// The grid serves searches of radius up to `reach`. With s = subdivisions, each axis of the box is
+/// cut into n = floor(extent / cell_size) cells (at least 1) of equal width extent / n >= cell_size
+/// = reach / s, so the cells within a search radius r_e <= reach lie within s cells of a particle's
+/// own along every axis (require_radius checks r_e <= reach).
 ///
-/// A periodic axis has period extent = upper - lower and needs n >= 3 cells, so the three cells
+/// A periodic axis has period extent = upper - lower and needs n >= 2 s + 1 cells, so the cells
 /// around a particle are distinct and no neighbour is seen twice; distances along it are taken by
 /// the minimum image. On a non-periodic axis, positions outside the box are counted in the edge
 /// cells (clamped); on a periodic axis they are wrapped. Either way the search stays complete and
@@ -36,10 +40,13 @@ class CellGrid {
  public:
   using Periodicity = std::array<bool, D>;
 
-  /// Throws std::invalid_argument if a corner is not finite, upper <= lower on some axis,
-  /// cell_size is not finite and > 0, a periodic axis has fewer than 3 cells, or the grid would
-  /// have more than max_cells cells.
-  CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real cell_size, Periodicity periodic = {});
+  /// Throws std::invalid_argument if a corner is not finite, upper <= lower on some axis, reach is
+  /// not finite and > 0, subdivisions is not in [1, max_subdivisions], a periodic axis has fewer
+  /// than 2 subdivisions + 1 cells, or the grid would have more than max_cells cells.
+  CellGrid(const Vec<D>& lower, const Vec<D>& upper, Real reach, Periodicity periodic = {}, int subdivisions = 1);
+
+  /// The most cells per reach a grid may be cut into.
+  static constexpr int max_subdivisions = 4;
 
   /// The largest number of cells a grid may have (memory: one Index per cell).
   static constexpr Index max_cells = Index{1} << 31;
@@ -61,8 +68,12 @@ class CellGrid {
 
   Index num_cells() const noexcept { return num_cells_; }
   const std::array<Index, D>& cells_per_axis() const noexcept { return cells_; }
-  /// The cell size asked for: a lower bound of every axis' cell width.
+  /// The cell size asked for, reach / subdivisions: a lower bound of every axis' cell width.
   Real cell_size() const noexcept { return cell_size_; }
+  /// The largest search radius the grid serves.
+  Real reach() const noexcept { return reach_; }
+  /// Cells per reach: a search of radius <= reach() meets the cells within this many of its own.
+  int subdivisions() const noexcept { return subdivisions_; }
   const Vec<D>& cell_width() const noexcept { return width_; }
   const Vec<D>& lower() const noexcept { return lower_; }
   const Vec<D>& upper() const noexcept { return upper_; }
@@ -70,7 +81,7 @@ class CellGrid {
   const Vec<D>& extent() const noexcept { return extent_; }
   const Periodicity& periodic() const noexcept { return periodic_; }
 
-  /// Throws std::invalid_argument unless re is finite, > 0 and <= cell_size(): the condition for
+  /// Throws std::invalid_argument unless re is finite, > 0 and <= reach(): the condition for
   /// for_each_neighbour to be complete. Call it before a parallel loop.
   void require_radius(Real re) const;
 
@@ -116,15 +127,19 @@ class CellGrid {
   template <class F>
   void for_each_neighbour(std::span<const Vec<D>> positions, Index i, Real re, F&& f) const {
     const auto ui = static_cast<std::size_t>(i);
-    visit(positions, positions[ui], cell_of_[ui], i, re, f);
+    if (subdivisions_ == 1)
+      visit_around(positions, positions[ui], cell_of_[ui], i, re, f);
+    else
+      visit_clipped(positions, positions[ui], i, re, f);
   }
 
-  /// Whether any of the (up to) 3^D cells around `cell` (itself included, wrapped on periodic
-  /// axes) has flags[c] != 0; flags has one entry per cell.
+  /// Whether any of the (up to) (2 s + 1)^D cells within s = subdivisions() of `cell` along every
+  /// axis (itself included, wrapped on periodic axes) has flags[c] != 0; flags has one entry per
+  /// cell. Those cells hold every particle within reach() of any point of `cell`.
   bool any_cell_around(Index cell, std::span<const std::uint8_t> flags) const noexcept {
     const std::array<Index, D> c = cell_coords(cell);
     std::array<Index, D> lo{}, hi{};
-    for (int a = 0; a < D; ++a) lo[a] = c[a] - 1, hi[a] = c[a] + 1;
+    for (int a = 0; a < D; ++a) lo[a] = c[a] - subdivisions_, hi[a] = c[a] + subdivisions_;
     std::array<Index, D> k = lo;
     while (true) {
       Index index = 0, stride = 1;
@@ -144,20 +159,124 @@ class CellGrid {
       if (a == D) return false;
     }
   }
-  /// out[c] = any_cell_around(c, flags) for every cell c, by one pass per axis (each cell ORs its
-  /// two neighbours along it: 3 D reads a cell, where any_cell_around reads 3^D). `scratch` holds
-  /// the passes between; both are resized to num_cells().
+  /// out[c] = any_cell_around(c, flags) for every cell c, by one pass per axis (each cell ORs the
+  /// 2 s cells around it along the axis: (2 s + 1) D reads a cell, where any_cell_around reads
+  /// (2 s + 1)^D). `scratch` holds the passes between; both are resized to num_cells().
   void dilate(std::span<const std::uint8_t> flags, std::vector<std::uint8_t>& out,
               std::vector<std::uint8_t>& scratch) const;
   /// As for_each_neighbour, around an arbitrary point x: every particle j with |r_j - x| < re.
   template <class F>
   void for_each_neighbour_of_point(std::span<const Vec<D>> positions, const Vec<D>& x, Real re, F&& f) const {
-    visit(positions, x, cell_index(x), Index{-1}, re, f);
+    if (subdivisions_ == 1)
+      visit_around(positions, x, cell_index(x), Index{-1}, re, f);
+    else
+      visit_clipped(positions, x, Index{-1}, re, f);
   }
 
  private:
+  // floor(v) as an index for v > -64 (the callers' v are within reach() cells of [-1, n]):
+  // truncation of a positive number, without a call to floor.
+  static Index floor_index(Real v) noexcept { return static_cast<Index>(v + Real(64)) - 64; }
+
+  // Calls f(j, d, r) for every particle j != skip with r = |d| < re, d = r_j - x, scanning only the
+  // cells whose content can lie within re of x: along each axis the cells [x - re, x + re] meets;
+  // of those, the rows (cells along axis 0) whose distance from x across the other axes is below
+  // re; and in a row only the cells that the chord of the sphere through the row meets. The
+  // clipping is conservative by a relative 1e-9 (a scanned cell too many costs a rejected
+  // candidate, never a neighbour); the order of the calls is the cells' order, then the sorted
+  // indices, so it is fixed by the grid and the positions alone.
   template <class F>
-  void visit(std::span<const Vec<D>> positions, const Vec<D>& x, Index cell, Index skip, Real re, F& f) const {
+  void visit_clipped(std::span<const Vec<D>> positions, const Vec<D>& x, Index skip, Real re, F& f) const {
+    constexpr Real slack = 1e-9;
+    const Real re2 = re * re;
+    const Real re2_clip = re2 * (1 + slack);
+    std::array<Real, D> t{};  // x in cell units, clamped to [-1, n] on non-periodic axes
+    std::array<Index, D> lo{}, hi{};
+    for (int a = 0; a < D; ++a) {
+      if (!std::isfinite(x[a])) return;  // a non-finite position has no neighbours
+      const Index n = cells_[a];
+      Real s = x[a] - lower_[a];
+      if (periodic_[a]) s -= extent_[a] * std::floor(s * inv_extent_[a]);
+      const Real u = s * inv_width_[a];
+      t[a] = periodic_[a] ? u : std::clamp(u, Real(-1), Real(n));
+      const Real reach = re * inv_width_[a] * (1 + slack) + slack;
+      lo[a] = floor_index(t[a] - reach);
+      hi[a] = floor_index(t[a] + reach);
+      if (!periodic_[a]) {
+        lo[a] = std::clamp<Index>(lo[a], 0, n - 1);
+        hi[a] = std::clamp<Index>(hi[a], 0, n - 1);
+      } else {
+        hi[a] = std::min(hi[a], lo[a] + n - 1);  // each cell once
+      }
+    }
+    // The squared distance across axis a from x to the content of the cell at unwrapped coordinate
+    // q: the cell's slab, extended to infinity beyond the edge cells of a non-periodic axis (they
+    // also hold the positions outside the grid).
+    auto gap2 = [&](int a, Index q) {
+      Real below = Real(q) - t[a], above = t[a] - Real(q + 1);
+      if (!periodic_[a] && q == 0) below = 0;
+      if (!periodic_[a] && q == cells_[a] - 1) above = 0;
+      const Real g = std::max({Real(0), below, above}) * width_[a];
+      return g * g;
+    };
+    auto wrapped = [&](int a, Index q) { return q < 0 ? q + cells_[a] : (q >= cells_[a] ? q - cells_[a] : q); };
+    auto scan = [&](Index first, Index last) {
+      for (Index k = first; k < last; ++k) {
+        const Index j = sorted_[static_cast<std::size_t>(k)];
+        if (j == skip) continue;
+        const Vec<D> d = displacement(x, positions[static_cast<std::size_t>(j)]);
+        const Real r2 = d.squaredNorm();
+        if (!(r2 < re2)) continue;
+        const Real r = std::sqrt(r2);
+        if (r < re) f(j, static_cast<const Vec<D>&>(d), r);
+      }
+    };
+    // One row: the cells along axis 0 that the chord of half-length sqrt(re^2 - across2) meets,
+    // in ascending unwrapped order, as contiguous ranges of the sorted indices.
+    auto scan_row = [&](Index row, Real across2) {
+      const Real h = std::sqrt(std::max(Real(0), re2_clip - across2)) * inv_width_[0] * (1 + slack) + slack;
+      Index first = std::max(lo[0], floor_index(t[0] - h));
+      Index last = std::min(hi[0], floor_index(t[0] + h));
+      const Index n = cells_[0];
+      if (!periodic_[0]) {
+        first = std::clamp<Index>(first, 0, n - 1);
+        last = std::clamp<Index>(last, 0, n - 1);
+      }
+      if (periodic_[0]) last = std::min(last, first + n - 1);  // each cell once
+      // Contiguous runs of the row, split where the unwrapped coordinates wrap.
+      for (Index q = first; q <= last;) {
+        const Index w = wrapped(0, q);
+        const Index run_last = std::min(last, q + (n - 1 - w));
+        scan(cell_start_[static_cast<std::size_t>(row + w)],
+             cell_start_[static_cast<std::size_t>(row + w + (run_last - q) + 1)]);
+        q = run_last + 1;
+      }
+    };
+    if constexpr (D == 2) {
+      for (Index q1 = lo[1]; q1 <= hi[1]; ++q1) {
+        const Real g1 = gap2(1, q1);
+        if (g1 >= re2_clip) continue;
+        scan_row(wrapped(1, q1) * cells_[0], g1);
+      }
+    } else {
+      for (Index q2 = lo[2]; q2 <= hi[2]; ++q2) {
+        const Real g2 = gap2(2, q2);
+        if (g2 >= re2_clip) continue;
+        const Index plane = wrapped(2, q2) * cells_[1];
+        for (Index q1 = lo[1]; q1 <= hi[1]; ++q1) {
+          const Real g12 = g2 + gap2(1, q1);
+          if (g12 >= re2_clip) continue;
+          scan_row((plane + wrapped(1, q1)) * cells_[0], g12);
+        }
+      }
+    }
+  }
+
+  // One subdivision: the 3^D cells around the particle's own, rows of three scanned whole (fewer
+  // operations per particle than clipping them, which costs more than it saves with cells as wide
+  // as r_e: docs/benchmarks.md, "Narrower cells").
+  template <class F>
+  void visit_around(std::span<const Vec<D>> positions, const Vec<D>& x, Index cell, Index skip, Real re, F& f) const {
     const std::array<Index, D> c = cell_coords(cell);
     // The (up to) three distinct cells along each axis around c.
     std::array<std::array<Index, 3>, D> around{};
@@ -219,6 +338,8 @@ class CellGrid {
   Vec<D> width_;
   Vec<D> inv_width_;
   Real cell_size_ = 0;
+  Real reach_ = 0;
+  int subdivisions_ = 1;
   Periodicity periodic_{};
   std::array<Index, D> cells_{};
   Index num_cells_ = 0;

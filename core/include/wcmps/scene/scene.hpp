@@ -92,6 +92,7 @@ struct NumericsSpec {
   ViscousLaplacian viscous_laplacian = ViscousLaplacian::paper;
   PressureGradient pressure_gradient = PressureGradient::paper;
   Index sort_interval = 0;  // steps between reorderings of particles by cell
+  int cells_per_re = 1;     // cells of the neighbour grid per r_e along each axis (mps/cell_grid.hpp)
   bool keep_pairs = true;   // the number density's pairs at r* kept for the pressure gradient (mps/pair_list.hpp)
   EosSpec eos;
   ViscousIntegration viscous_integration = ViscousIntegration::automatic;
