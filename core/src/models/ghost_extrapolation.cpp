@@ -20,6 +20,9 @@ void extrapolate_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts,
   const auto p_out = ghosts.pressure;
   const auto u_out = ghosts.velocity;
   const auto n = static_cast<Index>(ghosts.ghosts.size());
+  // The phase particles' grid where the core built one: the same neighbours in the same order,
+  // without the ghosts among the candidates.
+  const mps::CellGrid<D>& grid = ctx.flow_grid != nullptr ? *ctx.flow_grid : ctx.grid;
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < n; ++k) {
     const auto g = static_cast<std::size_t>(ghosts.ghosts[static_cast<std::size_t>(k)]);
@@ -28,8 +31,9 @@ void extrapolate_ghosts(const StepContext<D>& ctx, const GhostAccess<D>& ghosts,
     // No phase particle in the cells around: wsum stays 0 (the same result, without the walk).
     const bool near_flow = ctx.cells_near_flow.empty() ||
                            ctx.cells_near_flow[static_cast<std::size_t>(ctx.grid.cell_of(static_cast<Index>(g)))];
+    // From the ghost's position: a ghost has no cell in the flow grid (and is never its own neighbour there).
     if (near_flow)
-      ctx.grid.for_each_neighbour(x, static_cast<Index>(g), ctx.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
+      grid.for_each_neighbour_of_point(x, x[g], ctx.kernel.re, [&](Index j, const Vec<D>& d, Real r) {
         const auto uj = static_cast<std::size_t>(j);
         if (kind[uj] != static_cast<std::uint8_t>(ParticleKind::phase)) return;
         const Real w = ctx.kernel(r);

@@ -122,6 +122,32 @@ void CellGrid<D>::build(std::span<const Vec<D>> positions) {
 }
 
 template <int D>
+void CellGrid<D>::build(std::span<const Vec<D>> positions, std::span<const Index> members) {
+  const auto m = static_cast<Index>(members.size());
+  cell_of_.resize(positions.size());
+  sorted_.resize(members.size());
+#pragma omp parallel for schedule(static) if (m > 8192)
+  for (Index k = 0; k < m; ++k) {
+    const auto i = static_cast<std::size_t>(members[static_cast<std::size_t>(k)]);
+    cell_of_[i] = cell_index(positions[i]);
+  }
+  // The counting sort of build(), over the members in ascending order.
+  std::fill(cell_start_.begin(), cell_start_.end(), Index{0});
+  for (const Index i : members) ++cell_start_[static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)])];
+  Index running = 0;
+  for (std::size_t c = 0; c < static_cast<std::size_t>(num_cells_); ++c) {
+    running += cell_start_[c];
+    cell_start_[c] = running;
+  }
+  cell_start_[static_cast<std::size_t>(num_cells_)] = m;
+  for (Index k = m - 1; k >= 0; --k) {
+    const Index i = members[static_cast<std::size_t>(k)];
+    const auto c = static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)]);
+    sorted_[static_cast<std::size_t>(--cell_start_[c])] = i;
+  }
+}
+
+template <int D>
 void CellGrid<D>::dilate(std::span<const std::uint8_t> flags, std::vector<std::uint8_t>& out,
                          std::vector<std::uint8_t>& scratch) const {
   const auto n = static_cast<std::size_t>(num_cells_);

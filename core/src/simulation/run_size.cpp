@@ -31,7 +31,7 @@ constexpr double bytes_per_implicit_particle = 1536;
 // numerics.keep_pairs (mps/pair_list.hpp): 12 B per pair within r_e, about pi (r_e/dl)^2 pairs per
 // phase particle in 2-D and 4/3 pi (r_e/dl)^3 in 3-D; twice that, for the buffers' growth.
 constexpr double bytes_per_kept_pair = 2 * 12;
-constexpr double bytes_per_cell = 16;            // the grid's cell starts, and their copy while sorting
+constexpr double bytes_per_cell = 32;  // the grid's and the flow grid's cell starts, their copies while sorting
 constexpr double base_bytes = double(32 << 20);  // the program and its plugins (7-15 MiB measured), with a margin
 
 // Lattice points x = (k + 1/2) dl with lo <= x <= hi (the generator's lattice).

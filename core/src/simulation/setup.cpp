@@ -107,7 +107,8 @@ template <int D>
 Simulation<D>::Simulation(const Scene& scene, const Registry& registry)
     : scene_(scene),
       kernel_{scene.numerics.kernel, scene.numerics.re_over_spacing * scene.spacing},
-      grid_(to_vec<D>(scene.domain_min), to_vec<D>(scene.domain_max), kernel_.re) {
+      grid_(to_vec<D>(scene.domain_min), to_vec<D>(scene.domain_max), kernel_.re),
+      flow_grid_(grid_) {
   if (scene.dimension != D) throw std::logic_error("Simulation<D> built for a scene of another dimension");
   const std::string src = scene.source.string();
   // Scene constants: n0 and lambda from the initial lattice (docs/paper_notes.md, "Lattice constants").
@@ -318,6 +319,7 @@ void Simulation<D>::build_grid() {
   typename mps::CellGrid<D>::Periodicity periodic{};
   for (int a = 0; a < D; ++a) periodic[static_cast<std::size_t>(a)] = context_.periodic[static_cast<std::size_t>(a)];
   grid_ = mps::CellGrid<D>(lo, hi, kernel_.re, periodic, scene_.numerics.cells_per_re);
+  flow_grid_ = grid_;
 }
 
 // Equation of state; c0 derived when unset (docs/paper_notes.md, "Sound speed": c0 = 10 sqrt(2 g H),

@@ -60,23 +60,22 @@ void Simulation<D>::find_neighbours() {
 template <int D>
 void Simulation<D>::update_ghosts(Real time) {
   ScopedStageTimer timer(timers_, Stage::ghosts);
-  // The cells holding a phase particle (each cell gathers its own flag), then those with one in or
-  // next to them: ghosts far from the flow skip their neighbour walk (models/ghost_extrapolation.cpp)
-  // on one look-up each. In 3-D most ghosts are such.
-  phase_cells_.resize(static_cast<std::size_t>(grid_.num_cells()));
-  const auto sorted = grid_.sorted_indices();
-  const auto start = grid_.cell_start();
-  const Index cells = grid_.num_cells();
+  // The phase particles alone in grid_'s cells, at the positions grid_ was built on: a ghost's
+  // walk then skips the other ghosts (models/ghost_extrapolation.cpp). The cells holding one, then
+  // those near them: ghosts far from the flow skip their walk on one look-up each. In 3-D most
+  // ghosts are such.
+  flow_grid_.build(particles_.position(), flow_members_);
+  phase_cells_.resize(static_cast<std::size_t>(flow_grid_.num_cells()));
+  const auto start = flow_grid_.cell_start();
+  const Index cells = flow_grid_.num_cells();
 #pragma omp parallel for schedule(static)
-  for (Index c = 0; c < cells; ++c) {
-    std::uint8_t any = 0;
-    for (Index s = start[static_cast<std::size_t>(c)]; s < start[static_cast<std::size_t>(c + 1)] && !any; ++s)
-      any = phase_mask_[static_cast<std::size_t>(sorted[static_cast<std::size_t>(s)])];
-    phase_cells_[static_cast<std::size_t>(c)] = any;
-  }
-  grid_.dilate(phase_cells_, cells_near_flow_, dilate_scratch_);
+  for (Index c = 0; c < cells; ++c)
+    phase_cells_[static_cast<std::size_t>(c)] =
+        start[static_cast<std::size_t>(c + 1)] > start[static_cast<std::size_t>(c)] ? 1 : 0;
+  flow_grid_.dilate(phase_cells_, cells_near_flow_, dilate_scratch_);
   StepContext<D> ctx = step_context(time, last_dt_.dt);
   ctx.cells_near_flow = cells_near_flow_;
+  ctx.flow_grid = &flow_grid_;
   for (std::size_t b = 0; b < boundaries_.size(); ++b) boundaries_[b]->update_ghosts(ctx, ghost_access(b));
 }
 
@@ -445,6 +444,7 @@ template <int D>
 void Simulation<D>::rebuild_index_lists() {
   const std::size_t n = particles_.size();
   phase_members_.assign(scene_.phases.size(), {});
+  flow_members_.clear();
   ghost_members_.assign(boundaries_.size(), {});
   phase_mask_.assign(n, 0);
   wall_mask_.assign(n, 0);
@@ -458,6 +458,7 @@ void Simulation<D>::rebuild_index_lists() {
       phase_mask_[i] = 1;
       if (volume_fraction_) granular_mask_[i] = context_.phases[owner].granular() ? 1 : 0;
       phase_members_[owner].push_back(static_cast<Index>(i));
+      flow_members_.push_back(static_cast<Index>(i));
     }
   }
   if (strain_rate_) strain_tensor_.resize(n);

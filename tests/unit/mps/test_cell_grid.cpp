@@ -425,3 +425,35 @@ TEST_CASE("cell grid: dilate gives any_cell_around of every cell, in 2-D and 3-D
     }
   }
 }
+
+TEST_CASE("cell grid: a grid of some members gives their neighbours alone, in the full grid's order") {
+  for (int s = 1; s <= 2; ++s) {
+    CAPTURE(s);
+    CellGrid<3> full(Vec<3>(0, 0, 0), Vec<3>(1.0, 0.7, 0.6), 0.12, {true, false, false}, s);
+    const auto x = random_particles(full, 1500, 21);
+    full.build(x);
+    std::vector<Index> members;
+    std::vector<std::uint8_t> is_member(x.size(), 0);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (i % 3 != 0) members.push_back(static_cast<Index>(i)), is_member[i] = 1;
+    CellGrid<3> some = full;
+    some.build(x, members);
+    REQUIRE(some.sorted_indices().size() == members.size());
+    CHECK(some.cell_start().back() == static_cast<Index>(members.size()));
+    for (const Index i : members) CHECK(some.cell_of(i) == full.cell_of(i));
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      // The full grid's neighbours of r_i that are members, in its order, against the member grid's.
+      std::vector<Index> want, got;
+      full.for_each_neighbour_of_point(std::span<const Vec<3>>(x), x[i], 0.12, [&](Index j, const Vec<3>&, Real) {
+        if (is_member[static_cast<std::size_t>(j)]) want.push_back(j);
+      });
+      some.for_each_neighbour_of_point(std::span<const Vec<3>>(x), x[i], 0.12,
+                                       [&](Index j, const Vec<3>&, Real) { got.push_back(j); });
+      CAPTURE(i);
+      REQUIRE(got == want);
+      pairs += got.size();
+    }
+    CHECK(pairs > 3000);
+  }
+}

@@ -55,6 +55,11 @@ class CellGrid {
   /// the result does not depend on the number of threads. The cell of every particle is computed
   /// in parallel; the counting and placing passes are serial O(N + cells).
   void build(std::span<const Vec<D>> positions);
+  /// As build, but only the particles `members` (ascending indices into positions) are sorted into
+  /// the cells: the walks then see those alone, in the order build() would give them. The work is
+  /// O(members + cells). cell_of() is set for the members only: walk from any other point with
+  /// for_each_neighbour_of_point.
+  void build(std::span<const Vec<D>> positions, std::span<const Index> members);
 
   /// Particle indices ordered by cell; those of cell c are
   /// sorted_indices()[cell_start()[c] .. cell_start()[c + 1]).

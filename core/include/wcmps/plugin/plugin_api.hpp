@@ -13,7 +13,7 @@
 #endif
 
 /// Bumped whenever the descriptor, the registry or a model interface changes incompatibly.
-#define WCMPS_PLUGIN_API_VERSION 6u
+#define WCMPS_PLUGIN_API_VERSION 7u
 
 namespace wcmps {
 class Registry;

@@ -204,8 +204,10 @@ class Simulation {
 
   // Index lists rebuilt after every reordering.
   std::vector<std::vector<Index>> phase_members_;   // per phase
+  std::vector<Index> flow_members_;                 // every phase particle, ascending
   std::vector<std::vector<Index>> ghost_members_;   // per boundary
   std::vector<std::uint8_t> phase_mask_;            // 1 for phase particles
+  mps::CellGrid<D> flow_grid_;                      // grid_'s cells with the phase particles alone (update_ghosts)
   std::vector<std::uint8_t> phase_cells_;           // 1 for the grid's cells holding a phase particle (update_ghosts)
   std::vector<std::uint8_t> cells_near_flow_;       // ... or next to one (3^D cells), for the ghosts' update
   std::vector<std::uint8_t> dilate_scratch_;        // CellGrid::dilate's one-axis-at-a-time pass
