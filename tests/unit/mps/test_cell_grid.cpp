@@ -457,3 +457,25 @@ TEST_CASE("cell grid: a grid of some members gives their neighbours alone, in th
     CHECK(pairs > 3000);
   }
 }
+
+TEST_CASE("cell grid: on a periodic axis of 2 s + 1 cells the nearer image of a cell is the one walked") {
+  // Reach 0.25 and 2 subdivisions: cells 0.125 wide, 5 across the period 0.625 (all exact binary
+  // fractions). From y = 0.375 + 2e-10 the cells within reach along y are 0..5: cell 0 twice, once
+  // 0.25 + 2e-10 below (out of reach) and once, through the period, 0.25 - 1e-10 above, where the
+  // particle at y = 1e-10 is a neighbour.
+  const Real y_i = 0.375 + 2e-10, y_j = 1e-10;
+  SUBCASE("2-D") {
+    CellGrid<2> grid(Vec<2>(0, 0), Vec<2>(1.0, 0.625), 0.25, {false, true}, 2);
+    REQUIRE(grid.cells_per_axis()[1] == 5);
+    const std::vector<Vec<2>> x = {Vec<2>(0.3, y_i), Vec<2>(0.3, y_j)};
+    grid.build(x);
+    CHECK(compare_with_brute_force(grid, x, 0.25) == 2);
+  }
+  SUBCASE("3-D") {
+    CellGrid<3> grid(Vec<3>(0, 0, 0), Vec<3>(0.625, 1.0, 0.625), 0.25, {true, false, true}, 2);
+    const std::vector<Vec<3>> x = {Vec<3>(0.3, 0.4, y_i), Vec<3>(0.3, 0.4, y_j), Vec<3>(y_i, 0.6, 0.2),
+                                   Vec<3>(y_j, 0.6, 0.2)};
+    grid.build(x);
+    CHECK(compare_with_brute_force(grid, x, 0.25) == 4);
+  }
+}

@@ -210,8 +210,6 @@ class CellGrid {
       if (!periodic_[a]) {
         lo[a] = std::clamp<Index>(lo[a], 0, n - 1);
         hi[a] = std::clamp<Index>(hi[a], 0, n - 1);
-      } else {
-        hi[a] = std::min(hi[a], lo[a] + n - 1);  // each cell once
       }
     }
     // The squared distance across axis a from x to the content of the cell at unwrapped coordinate
@@ -225,6 +223,14 @@ class CellGrid {
       return g * g;
     };
     auto wrapped = [&](int a, Index q) { return q < 0 ? q + cells_[a] : (q >= cells_[a] ? q - cells_[a] : q); };
+    // On a periodic axis of 2 s + 1 cells the range can meet one cell twice, at q and q + n: it is
+    // visited once, at q, with the nearer of the two gaps (at most one is below r_e: they sum to
+    // (n - 1) widths >= 2 r_e).
+    auto last_once = [&](int a) { return periodic_[a] ? std::min(hi[a], lo[a] + cells_[a] - 1) : hi[a]; };
+    auto gap2_once = [&](int a, Index q) {
+      const Real g = gap2(a, q);
+      return periodic_[a] && q + cells_[a] <= hi[a] ? std::min(g, gap2(a, q + cells_[a])) : g;
+    };
     auto scan = [&](Index first, Index last) {
       for (Index k = first; k < last; ++k) {
         const Index j = sorted_[static_cast<std::size_t>(k)];
@@ -258,18 +264,18 @@ class CellGrid {
       }
     };
     if constexpr (D == 2) {
-      for (Index q1 = lo[1]; q1 <= hi[1]; ++q1) {
-        const Real g1 = gap2(1, q1);
+      for (Index q1 = lo[1], e1 = last_once(1); q1 <= e1; ++q1) {
+        const Real g1 = gap2_once(1, q1);
         if (g1 >= re2_clip) continue;
         scan_row(wrapped(1, q1) * cells_[0], g1);
       }
     } else {
-      for (Index q2 = lo[2]; q2 <= hi[2]; ++q2) {
-        const Real g2 = gap2(2, q2);
+      for (Index q2 = lo[2], e2 = last_once(2); q2 <= e2; ++q2) {
+        const Real g2 = gap2_once(2, q2);
         if (g2 >= re2_clip) continue;
         const Index plane = wrapped(2, q2) * cells_[1];
-        for (Index q1 = lo[1]; q1 <= hi[1]; ++q1) {
-          const Real g12 = g2 + gap2(1, q1);
+        for (Index q1 = lo[1], e1 = last_once(1); q1 <= e1; ++q1) {
+          const Real g12 = g2 + gap2_once(1, q1);
           if (g12 >= re2_clip) continue;
           scan_row((plane + wrapped(1, q1)) * cells_[0], g12);
         }
