@@ -92,59 +92,45 @@ Index CellGrid<D>::cell_index(const Vec<D>& x) const noexcept {
   return cell;
 }
 
+// The cells of the particles index_at(0 .. count - 1) (ascending), then their counting sort:
+// cell_start_[c] first counts cell c, then (inclusive prefix sum) marks its end; placing the
+// particles backwards moves it to the start of c, ascending indices within a cell.
 template <int D>
-void CellGrid<D>::build(std::span<const Vec<D>> positions) {
-  const auto n = static_cast<Index>(positions.size());
+template <class IndexAt>
+void CellGrid<D>::sort_into_cells(std::span<const Vec<D>> positions, Index count, const IndexAt& index_at) {
   cell_of_.resize(positions.size());
-  sorted_.resize(positions.size());
-
+  sorted_.resize(static_cast<std::size_t>(count));
   // The cell of each particle: independent per particle.
-#pragma omp parallel for schedule(static) if (n > 8192)
-  for (Index i = 0; i < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    cell_of_[ui] = cell_index(positions[ui]);
+#pragma omp parallel for schedule(static) if (count > 8192)
+  for (Index k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(index_at(k));
+    cell_of_[i] = cell_index(positions[i]);
   }
-
-  // Counting sort. cell_start_[c] first counts cell c, then (inclusive prefix sum) marks its end;
-  // placing the particles backwards moves it to the start of c, ascending indices within a cell.
   std::fill(cell_start_.begin(), cell_start_.end(), Index{0});
-  for (const Index c : cell_of_) ++cell_start_[static_cast<std::size_t>(c)];
+  for (Index k = 0; k < count; ++k)
+    ++cell_start_[static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(index_at(k))])];
   Index running = 0;
   for (std::size_t c = 0; c < static_cast<std::size_t>(num_cells_); ++c) {
     running += cell_start_[c];
     cell_start_[c] = running;
   }
-  cell_start_[static_cast<std::size_t>(num_cells_)] = n;
-  for (Index i = n - 1; i >= 0; --i) {
+  cell_start_[static_cast<std::size_t>(num_cells_)] = count;
+  for (Index k = count - 1; k >= 0; --k) {
+    const Index i = index_at(k);
     const auto c = static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)]);
     sorted_[static_cast<std::size_t>(--cell_start_[c])] = i;
   }
 }
 
 template <int D>
+void CellGrid<D>::build(std::span<const Vec<D>> positions) {
+  sort_into_cells(positions, static_cast<Index>(positions.size()), [](Index k) { return k; });
+}
+
+template <int D>
 void CellGrid<D>::build(std::span<const Vec<D>> positions, std::span<const Index> members) {
-  const auto m = static_cast<Index>(members.size());
-  cell_of_.resize(positions.size());
-  sorted_.resize(members.size());
-#pragma omp parallel for schedule(static) if (m > 8192)
-  for (Index k = 0; k < m; ++k) {
-    const auto i = static_cast<std::size_t>(members[static_cast<std::size_t>(k)]);
-    cell_of_[i] = cell_index(positions[i]);
-  }
-  // The counting sort of build(), over the members in ascending order.
-  std::fill(cell_start_.begin(), cell_start_.end(), Index{0});
-  for (const Index i : members) ++cell_start_[static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)])];
-  Index running = 0;
-  for (std::size_t c = 0; c < static_cast<std::size_t>(num_cells_); ++c) {
-    running += cell_start_[c];
-    cell_start_[c] = running;
-  }
-  cell_start_[static_cast<std::size_t>(num_cells_)] = m;
-  for (Index k = m - 1; k >= 0; --k) {
-    const Index i = members[static_cast<std::size_t>(k)];
-    const auto c = static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)]);
-    sorted_[static_cast<std::size_t>(--cell_start_[c])] = i;
-  }
+  sort_into_cells(positions, static_cast<Index>(members.size()),
+                  [members](Index k) { return members[static_cast<std::size_t>(k)]; });
 }
 
 template <int D>

@@ -179,6 +179,26 @@ class CellGrid {
   }
 
  private:
+  template <class IndexAt>
+  void sort_into_cells(std::span<const Vec<D>> positions, Index count, const IndexAt& index_at);
+
+  // Tests the particles sorted_[first, last) against x: f(j, d, r) for each j != skip with
+  // r = |d| < re, d = r_j - x by the minimum image.
+  template <class F>
+  void scan(std::span<const Vec<D>> positions, const Vec<D>& x, Index skip, Real re, Index first, Index last,
+            F& f) const {
+    const Real re2 = re * re;
+    for (Index k = first; k < last; ++k) {
+      const Index j = sorted_[static_cast<std::size_t>(k)];
+      if (j == skip) continue;
+      const Vec<D> d = displacement(x, positions[static_cast<std::size_t>(j)]);
+      const Real r2 = d.squaredNorm();
+      if (!(r2 < re2)) continue;
+      const Real r = std::sqrt(r2);
+      if (r < re) f(j, static_cast<const Vec<D>&>(d), r);
+    }
+  }
+
   // floor(v) as an index for v > -64 (the callers' v are within reach() cells of [-1, n]):
   // truncation of a positive number, without a call to floor.
   static Index floor_index(Real v) noexcept { return static_cast<Index>(v + Real(64)) - 64; }
@@ -231,17 +251,6 @@ class CellGrid {
       const Real g = gap2(a, q);
       return periodic_[a] && q + cells_[a] <= hi[a] ? std::min(g, gap2(a, q + cells_[a])) : g;
     };
-    auto scan = [&](Index first, Index last) {
-      for (Index k = first; k < last; ++k) {
-        const Index j = sorted_[static_cast<std::size_t>(k)];
-        if (j == skip) continue;
-        const Vec<D> d = displacement(x, positions[static_cast<std::size_t>(j)]);
-        const Real r2 = d.squaredNorm();
-        if (!(r2 < re2)) continue;
-        const Real r = std::sqrt(r2);
-        if (r < re) f(j, static_cast<const Vec<D>&>(d), r);
-      }
-    };
     // One row: the cells along axis 0 that the chord of half-length sqrt(re^2 - across2) meets,
     // in ascending unwrapped order, as contiguous ranges of the sorted indices.
     auto scan_row = [&](Index row, Real across2) {
@@ -258,8 +267,8 @@ class CellGrid {
       for (Index q = first; q <= last;) {
         const Index w = wrapped(0, q);
         const Index run_last = std::min(last, q + (n - 1 - w));
-        scan(cell_start_[static_cast<std::size_t>(row + w)],
-             cell_start_[static_cast<std::size_t>(row + w + (run_last - q) + 1)]);
+        scan(positions, x, skip, re, cell_start_[static_cast<std::size_t>(row + w)],
+             cell_start_[static_cast<std::size_t>(row + w + (run_last - q) + 1)], f);
         q = run_last + 1;
       }
     };
@@ -303,30 +312,17 @@ class CellGrid {
         around[a][static_cast<std::size_t>(count[a]++)] = k;
       }
     }
-    const Real re2 = re * re;
-    // Scans the particles sorted_[first, last) of consecutive cells.
-    auto scan = [&](Index first, Index last) {
-      for (Index s = first; s < last; ++s) {
-        const Index j = sorted_[static_cast<std::size_t>(s)];
-        if (j == skip) continue;
-        const Vec<D> d = displacement(x, positions[static_cast<std::size_t>(j)]);
-        const Real r2 = d.squaredNorm();
-        if (!(r2 < re2)) continue;
-        const Real r = std::sqrt(r2);
-        if (r < re) f(j, static_cast<const Vec<D>&>(d), r);
-      }
-    };
     // Along axis 0 (the fastest) the cells around c are consecutive in memory unless the axis
     // wraps: one range per row then.
     const bool consecutive = around[0][static_cast<std::size_t>(count[0] - 1)] - around[0][0] == Index{count[0] - 1};
     auto scan_row = [&](Index row) {
       if (consecutive) {
-        scan(cell_start_[static_cast<std::size_t>(row + around[0][0])],
-             cell_start_[static_cast<std::size_t>(row + around[0][static_cast<std::size_t>(count[0] - 1)] + 1)]);
+        scan(positions, x, skip, re, cell_start_[static_cast<std::size_t>(row + around[0][0])],
+             cell_start_[static_cast<std::size_t>(row + around[0][static_cast<std::size_t>(count[0] - 1)] + 1)], f);
       } else {
         for (int a = 0; a < count[0]; ++a) {
           const auto cell_id = static_cast<std::size_t>(row + around[0][static_cast<std::size_t>(a)]);
-          scan(cell_start_[cell_id], cell_start_[cell_id + 1]);
+          scan(positions, x, skip, re, cell_start_[cell_id], cell_start_[cell_id + 1], f);
         }
       }
     };
