@@ -84,9 +84,8 @@ std::map<std::string, ParameterTable> make_tables() {
       .integer("cells_per_re", 0, Range::closed(0, 4),
                "cells of the neighbour grid per r_e along each axis, 1 to 4, or 0: 2 in 3-D with r_e >= 3 dl, else 1 "
                "(the faster on this project's benchmarks: docs/benchmarks.md, \"Narrower cells\"); narrower cells "
-               "scan fewer "
-               "candidates per neighbour, at more cells to visit; the results differ only in the order of the "
-               "neighbour sums")
+               "scan fewer candidates per neighbour, at more cells to visit; the results differ only in the order "
+               "of the neighbour sums")
       .boolean("keep_pairs", true,
                "keep the pairs of the number-density walk at r* (12 bytes each: about 340 B per particle in 2-D, "
                "1.5 kB in 3-D) for the pressure gradient at r*, which then needs no walk of its own (paper "

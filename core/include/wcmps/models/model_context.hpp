@@ -68,10 +68,10 @@ struct StepContext {
   /// 1 for the phase (moving) particles, 0 for ghosts; one entry per particle (empty only in
   /// hand-made contexts of tests).
   std::span<const std::uint8_t> is_phase = {};
-  /// 1 for each cell of the grid that holds a phase particle, or has one among the cells within
-  /// the grid's subdivisions() of it (periodic axes wrapped), at the grid's last build: one entry per cell, empty where
-  /// the core did not compute it. A ghost whose cell has 0 has no phase neighbour, and its update
-  /// can skip the walk.
+  /// 1 for each cell of the grid that holds a phase particle, or has one within the grid's
+  /// subdivisions() cells of it (periodic axes wrapped), at the grid's last build: one entry per
+  /// cell, empty where the core did not compute it. A ghost whose cell has 0 has no phase
+  /// neighbour, and its update can skip the walk.
   std::span<const std::uint8_t> cells_near_flow = {};
   /// The grid's cells holding the phase particles alone (the same cells as `grid`, built at the
   /// same positions), for a walk that needs only the flow's particles (a ghost's extrapolation):
