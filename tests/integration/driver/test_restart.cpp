@@ -1,6 +1,6 @@
 // Checkpoint and exact restart (docs/robustness.md, "Checkpoints"): 2N steps in one run equal N
 // steps, a restart and N more, bit for bit, on 1 and 2 threads, for a Newtonian, a granular
-// (implicit viscosity) and a two-phase scene; a corrupt or mismatched checkpoint is refused, and
+// (implicit viscosity), a two-phase and a 3-D scene; a corrupt or mismatched checkpoint is refused, and
 // `latest` falls back to the newest one that reads whole.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
@@ -35,7 +35,9 @@ struct Case {
 std::vector<Case> cases() {
   return {{"Newtonian dam break", config("dam_break.json"), {"particle_spacing=0.01"}, 15},
           {"granular collapse, implicit viscosity", test_scene("tiny_collapse.json").string(), {}, 15},
-          {"two-phase submerged collapse", config("submerged_collapse_s1.json"), {"particle_spacing=0.004"}, 8}};
+          {"two-phase submerged collapse", config("submerged_collapse_s1.json"), {"particle_spacing=0.004"}, 8},
+          // 3-D, r_e = 3.1 dl: the grid's narrower cells and clipped walk (numerics.cells_per_re 2).
+          {"3-D dam break", config("dam_break_3d.json"), {"particle_spacing=0.01"}, 10}};
 }
 
 std::vector<std::string> run_args(const Case& c, const fs::path& out, int max_steps, int threads) {
